@@ -1,0 +1,1 @@
+# components/monitor: see the sensor-drivers, perception and end-to-end issues.

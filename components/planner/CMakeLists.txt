@@ -1,0 +1,1 @@
+# components/planner: see the sensor-drivers, perception and end-to-end issues.

@@ -1,0 +1,1 @@
+# components/tactile: see the sensor-drivers, perception and end-to-end issues.

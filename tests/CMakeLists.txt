@@ -1,0 +1,19 @@
+# Every test runs through CTest. Unit tests live in tests/unit/<part>/, integration tests (separate
+# processes over DDS) in tests/integration/, fault injection in tests/fault/, benchmarks in
+# tests/bench/ (built, run by tests/bench/run.sh, not by CTest), fuzz targets in tests/fuzz/.
+#
+# ajar_add_gtest(<name> SOURCES ... LIBS ... [LABELS ...])
+function(ajar_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "AJAR_BUILD_DIR=${CMAKE_BINARY_DIR};AJAR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 30)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(integration)
+add_subdirectory(bench)

@@ -41,7 +41,19 @@ include(GoogleTest)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+# AJAR_PARTS: build only these folders (e.g. "runtime;demo;cli"), empty = everything. Lets one
+# engineer build their part while another's is half-written.
+set(AJAR_PARTS "" CACHE STRING "Folders under components/ and hw_emulators/ to build; empty = all")
+macro(ajar_add_part dir)
+  if(NOT AJAR_PARTS OR "${dir}" IN_LIST AJAR_PARTS)
+    add_subdirectory(${dir})
+  endif()
+endmacro()
+
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(hw_emulators)
-add_subdirectory(tests)
+option(AJAR_TESTS "Build the tests and benchmarks" ON)
+if(AJAR_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,1 +1,12 @@
-# runtime
+# ajar_runtime: participant and typed endpoints (QoS from XML profiles), component lifecycle,
+# Clock (wall or sim), deployment loading, logging. Every node links it.
+add_library(ajar_runtime STATIC
+  src/clock.cpp
+  src/config.cpp
+  src/log.cpp
+  src/participant.cpp
+  src/node.cpp
+  src/graph.cpp)
+target_include_directories(ajar_runtime PUBLIC include)
+target_link_libraries(ajar_runtime PUBLIC ajar_msgs ajar_config fastrtps fastcdr spdlog::spdlog
+  CLI11::CLI11 Threads::Threads)

@@ -1,0 +1,3 @@
+#include "listener_node.hpp"
+
+int main(int argc, char** argv) { return ajar::runtime::run_node<ajar::demo::ListenerNode>(argc, argv); }

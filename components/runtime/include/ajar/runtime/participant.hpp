@@ -1,0 +1,209 @@
+// A DDS participant with ajar's conventions, and typed writers/readers on it.
+//
+// - QoS comes from a Fast DDS XML profile file (deployments/qos/ajar_qos.xml): writers and readers
+//   are created from profiles by name, never configured in code.
+// - Topic names are given ROS 2 style without prefix ("ft/wrench"); on the wire they carry the
+//   ROS 2 "rt/" prefix, types carry ROS 2 names (fastddsgen -typeros2), so ROS 2 tools see ajar.
+// - Incompatible QoS between a writer and a reader is logged as an error naming the policy, and
+//   counted (incompatible_qos_count()), never silent.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace spdlog { class logger; }
+
+namespace ajar::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+
+struct ParticipantOptions {
+  uint32_t domain_id = 0;
+  std::string qos_file;            // Fast DDS XML profiles; empty = Fast DDS defaults
+  std::string participant_profile; // participant profile name in qos_file; empty = default QoS
+  std::string name = "ajar";
+};
+
+/// Wire name of a topic: "rt/" + name (ROS 2 convention). Names already prefixed are kept.
+std::string wire_topic_name(const std::string& name);
+
+/// Name of a QoS policy id, e.g. "RELIABILITY", for error messages.
+std::string qos_policy_name(uint32_t policy_id);
+
+class EndpointStatus {
+ public:
+  size_t matched() const { return matched_.load(); }
+  size_t incompatible_qos_count() const { return incompatible_.load(); }
+  /// Waits until at least `count` peers are matched. Returns false on timeout.
+  bool wait_for_matched(size_t count, std::chrono::milliseconds timeout) const;
+
+ protected:
+  void set_matched(int current);
+  std::atomic<size_t> matched_{0};
+  std::atomic<size_t> incompatible_{0};
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+};
+
+class WriterBase : public EndpointStatus, protected dds::DataWriterListener {
+ public:
+  /// Deletes the DDS writer first, so no listener call can reach a destroyed object.
+  ~WriterBase() override;
+  const std::string& topic() const { return topic_; }
+  dds::DataWriter* raw() const { return writer_; }
+
+ protected:
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override;
+  void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) override;
+  void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override;
+  void on_liveliness_lost(dds::DataWriter*, const dds::LivelinessLostStatus& s) override;
+  friend class Participant;
+  std::string topic_;
+  dds::DataWriter* writer_ = nullptr;
+  dds::Publisher* owner_ = nullptr;
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+template <class PubSubT>
+class Writer final : public WriterBase {
+ public:
+  using Msg = typename PubSubT::type;
+  bool publish(const Msg& m) { return writer_->write(const_cast<Msg*>(&m)); }
+  /// A sample in the writer's own memory (data sharing / shared memory), nullptr when the type or
+  /// the QoS does not allow loans. Fill it, then publish_loan(); no copy is made on the way.
+  Msg* loan() {
+    void* sample = nullptr;
+    if (writer_->loan_sample(sample) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return nullptr;
+    return static_cast<Msg*>(sample);
+  }
+  bool publish_loan(Msg* sample) { return writer_->write(sample); }
+  /// Gives a loan back without publishing it.
+  void discard_loan(Msg* sample) {
+    void* s = sample;
+    writer_->discard_loan(s);
+  }
+};
+
+class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
+ public:
+  /// Deletes the DDS reader first, so no listener call can reach a destroyed object.
+  ~ReaderBase() override;
+  const std::string& topic() const { return topic_; }
+  dds::DataReader* raw() const { return reader_; }
+  /// Called (on a DDS thread) when a writer missed the requested deadline.
+  void on_deadline_missed(std::function<void()> fn);
+  /// Called when the last alive writer lost liveliness (lost = true) or one regained it (false).
+  void on_liveliness_changed(std::function<void(bool lost)> fn);
+  size_t alive_writers() const { return alive_.load(); }
+  /// Deliveries are gated by the owning component's lifecycle (only while active).
+  void set_gate(const std::atomic<bool>* active) { gate_ = active; }
+
+ protected:
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override;
+  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) override;
+  void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& s) override;
+  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& s) override;
+  bool gate_open() const { return gate_ == nullptr || gate_->load(); }
+  friend class Participant;
+  std::string topic_;
+  dds::DataReader* reader_ = nullptr;
+  dds::Subscriber* owner_ = nullptr;
+  std::shared_ptr<spdlog::logger> log_;
+  std::mutex callbacks_mutex_;
+  std::function<void()> deadline_fn_;
+  std::function<void(bool)> liveliness_fn_;
+  std::atomic<size_t> alive_{0};
+  const std::atomic<bool>* gate_ = nullptr;
+};
+
+/// Delivers each valid sample to a callback on the DDS listener thread. Samples are taken as
+/// loans, so with data sharing a sample is read in place, never copied.
+template <class PubSubT>
+class Reader final : public ReaderBase {
+ public:
+  using Msg = typename PubSubT::type;
+  using Callback = std::function<void(const Msg&)>;
+  explicit Reader(Callback cb) : callback_(std::move(cb)) {}
+
+ private:
+  void on_data_available(dds::DataReader* reader) override {
+    dds::LoanableSequence<Msg> data;
+    dds::SampleInfoSeq infos;
+    while (reader->take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+        if (infos[i].valid_data && gate_open() && callback_) callback_(data[i]);
+      }
+      reader->return_loan(data, infos);
+    }
+  }
+  Callback callback_;
+};
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// A writer on `topic` with the data_writer profile `profile` (empty = defaults).
+  template <class PubSubT>
+  std::shared_ptr<Writer<PubSubT>> make_writer(const std::string& topic, const std::string& profile) {
+    auto w = std::shared_ptr<Writer<PubSubT>>(new Writer<PubSubT>());
+    attach_writer(*w, topic, register_type(new PubSubT()), profile);
+    return w;
+  }
+
+  /// A reader on `topic` with the data_reader profile `profile` (empty = defaults).
+  template <class PubSubT>
+  std::shared_ptr<Reader<PubSubT>> make_reader(const std::string& topic, const std::string& profile,
+                                               typename Reader<PubSubT>::Callback callback,
+                                               const std::atomic<bool>* gate = nullptr) {
+    auto r = std::make_shared<Reader<PubSubT>>(std::move(callback));
+    r->set_gate(gate);
+    attach_reader(*r, topic, register_type(new PubSubT()), profile);
+    return r;
+  }
+
+  dds::DomainParticipant* raw() const { return participant_; }
+  dds::Publisher* publisher() const { return publisher_; }
+  dds::Subscriber* subscriber() const { return subscriber_; }
+  /// Finds or creates the Topic for a wire name (one Topic object per name and participant).
+  dds::Topic* topic(const std::string& wire_name, const std::string& type_name);
+  uint32_t domain_id() const { return domain_id_; }
+  const std::string& qos_file() const { return qos_file_; }
+
+ private:
+  std::string register_type(dds::TopicDataType* type);
+  void attach_writer(WriterBase& w, const std::string& topic, const std::string& type, const std::string& profile);
+  void attach_reader(ReaderBase& r, const std::string& topic, const std::string& type, const std::string& profile);
+
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, dds::Topic*> topics_;
+  std::shared_ptr<spdlog::logger> log_;
+  uint32_t domain_id_ = 0;
+  std::string qos_file_;
+};
+
+}  // namespace ajar::runtime

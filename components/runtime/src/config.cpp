@@ -1,0 +1,92 @@
+#include "ajar/runtime/config.hpp"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ajar::runtime {
+namespace {
+
+class CollectingErrors final : public google::protobuf::io::ErrorCollector {
+ public:
+  explicit CollectingErrors(std::string path) : path_(std::move(path)) {}
+  void AddError(int line, google::protobuf::io::ColumnNumber column, const std::string& message) override {
+    add("error", line, column, message);
+  }
+  void AddWarning(int line, google::protobuf::io::ColumnNumber column, const std::string& message) override {
+    add("warning", line, column, message);
+  }
+  std::string text() const { return out_.str(); }
+
+ private:
+  void add(const char* what, int line, int column, const std::string& message) {
+    // protobuf counts lines and columns from 0; editors and compilers from 1.
+    out_ << path_ << ':' << line + 1 << ':' << column + 1 << ": " << what << ": " << message << '\n';
+  }
+  std::string path_;
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+void load_text_proto(const std::string& path, google::protobuf::Message& message) {
+  std::ifstream in(path);
+  if (!in) {
+    throw ConfigError(path + ": cannot open file (check the path; relative paths are resolved "
+                      "against the working directory or the deployment file)");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  CollectingErrors errors(path);
+  google::protobuf::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(buffer.str(), &message)) {
+    throw ConfigError(errors.text().empty() ? path + ": parse error" : errors.text());
+  }
+}
+
+ajar::config::Deployment load_deployment(const std::string& path) {
+  ajar::config::Deployment d;
+  load_text_proto(path, d);
+  std::set<std::string> names;
+  std::set<std::string> hosts;
+  for (const auto& h : d.hosts()) hosts.insert(h.name());
+  for (int i = 0; i < d.components_size(); ++i) {
+    const auto& c = d.components(i);
+    const std::string where = path + ": component #" + std::to_string(i + 1);
+    if (c.name().empty()) throw ConfigError(where + ": has no name (add name: \"...\")");
+    if (c.kind().empty()) throw ConfigError(where + " '" + c.name() + "': has no kind (add kind: \"...\")");
+    if (!names.insert(c.name()).second) throw ConfigError(where + ": duplicate name '" + c.name() + "'");
+    if (!c.host().empty() && !hosts.count(c.host())) {
+      throw ConfigError(where + " '" + c.name() + "': host '" + c.host() + "' is not in hosts { }");
+    }
+  }
+  for (const auto& u : d.until_exit_of()) {
+    if (!names.count(u)) throw ConfigError(path + ": until_exit_of names unknown component '" + u + "'");
+  }
+  return d;
+}
+
+const ajar::config::Component& find_component(const ajar::config::Deployment& deployment,
+                                              const std::string& name, const std::string& path) {
+  std::string known;
+  for (const auto& c : deployment.components()) {
+    if (c.name() == name) return c;
+    known += (known.empty() ? "" : ", ") + c.name();
+  }
+  throw ConfigError(path + ": no component named '" + name + "' (components: " + known + ")");
+}
+
+std::string resolve_relative_to(const std::string& file, const std::string& relative) {
+  namespace fs = std::filesystem;
+  if (relative.empty()) return relative;
+  fs::path r(relative);
+  if (r.is_absolute()) return relative;
+  return (fs::path(file).parent_path() / r).lexically_normal().string();
+}
+
+}  // namespace ajar::runtime

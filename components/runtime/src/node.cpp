@@ -1,0 +1,221 @@
+#include "ajar/runtime/node.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <iostream>
+#include <mutex>
+
+#include "ajar/runtime/log.hpp"
+#include "rosgraph_msgs/ClockPubSubTypes.h"
+
+namespace ajar::runtime {
+namespace {
+
+// The only process-wide state: the signal flag, written by the handler, watched by a thread that
+// wakes the contexts (a signal handler may not lock mutexes).
+std::atomic<bool> g_signal_received{false};
+std::mutex g_contexts_mutex;
+std::condition_variable g_exit_cv;
+
+void on_signal(int) { g_signal_received = true; }
+
+}  // namespace
+
+const char* to_string(LifecycleState s) {
+  switch (s) {
+    case LifecycleState::kUnconfigured: return "unconfigured";
+    case LifecycleState::kInactive: return "inactive";
+    case LifecycleState::kActive: return "active";
+    case LifecycleState::kFinalized: return "finalized";
+  }
+  return "?";
+}
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+NodeContext::NodeContext(const std::string& deployment_path, const std::string& component_name,
+                         int domain_override)
+    : deployment_path_(deployment_path),
+      deployment_(load_deployment(deployment_path)),
+      component_(find_component(deployment_, component_name, deployment_path)),
+      log_(ajar::runtime::logger(component_name)) {
+  ParticipantOptions options;
+  options.domain_id = domain_override >= 0 ? static_cast<uint32_t>(domain_override) : deployment_.domain_id();
+  options.qos_file = deployment_.qos_file().empty() ? "" : resolve_path(deployment_.qos_file());
+  options.name = component_name;
+  participant_ = std::make_unique<Participant>(options);
+  if (deployment_.clock() == ajar::config::CLOCK_SIM) {
+    auto sim = std::make_unique<SimClock>();
+    SimClock* raw = sim.get();
+    clock_ = std::move(sim);
+    // The clock is not gated by the lifecycle: time must advance while the node configures.
+    clock_reader_ = participant_->make_reader<rosgraph_msgs::msg::ClockPubSubType>(
+        topic("clock"), qos_profile("clock", "clock"),
+        [raw](const rosgraph_msgs::msg::Clock& c) { raw->set(from_msg(c.clock())); });
+  } else {
+    clock_ = std::make_unique<WallClock>();
+  }
+}
+
+NodeContext::~NodeContext() {
+  stop_loops();
+  clock_reader_.reset();
+}
+
+std::string NodeContext::resolve_path(const std::string& relative) const {
+  return resolve_relative_to(deployment_path_, relative);
+}
+
+std::string NodeContext::topic(const std::string& default_topic) const {
+  for (const auto& b : component_.topics()) {
+    if (b.name() == default_topic && !b.remap().empty()) return b.remap();
+  }
+  return default_topic;
+}
+
+std::string NodeContext::qos_profile(const std::string& default_topic, const std::string& default_profile) const {
+  for (const auto& b : component_.topics()) {
+    if (b.name() == default_topic && !b.qos_profile().empty()) return b.qos_profile();
+  }
+  // Without a QoS file there are no profiles: use Fast DDS defaults.
+  return deployment_.qos_file().empty() ? std::string() : default_profile;
+}
+
+void NodeContext::add_periodic(const std::string& name, Duration period, PeriodicFn fn) {
+  if (period <= Duration::zero()) throw std::invalid_argument("periodic '" + name + "': period must be > 0");
+  auto p = std::make_unique<Periodic>();
+  p->name = name;
+  p->period = period;
+  p->fn = std::move(fn);
+  periodic_.push_back(std::move(p));
+  if (state_ == LifecycleState::kActive) {
+    Periodic& ref = *periodic_.back();
+    ref.thread = std::thread([this, &ref] { run_periodic(ref); });
+  }
+}
+
+void NodeContext::run_periodic(Periodic& p) {
+  Time next = clock_->now() + p.period;
+  while (!stopping_) {
+    if (!clock_->sleep_until(next)) return;
+    if (stopping_) return;
+    const Time now = clock_->now();
+    if (active_) p.fn(now, p.period);
+    next += p.period;
+    if (!clock_->is_sim() && now - next > p.period) {
+      const auto missed = (now - next) / p.period;
+      log_->warn("loop '{}' fell {} periods behind wall time; skipping them", p.name, missed);
+      next += p.period * missed;
+    }
+  }
+}
+
+void NodeContext::start_loops() {
+  stopping_ = false;
+  for (auto& p : periodic_) {
+    if (!p->thread.joinable()) {
+      Periodic& ref = *p;
+      p->thread = std::thread([this, &ref] { run_periodic(ref); });
+    }
+  }
+}
+
+void NodeContext::stop_loops() {
+  stopping_ = true;
+  clock_->interrupt();
+  for (auto& p : periodic_) {
+    if (p->thread.joinable()) p->thread.join();
+  }
+}
+
+void NodeContext::set_state(LifecycleState s) {
+  state_ = s;
+  active_ = s == LifecycleState::kActive;
+  log_->debug("lifecycle: {}", to_string(s));
+}
+
+void NodeContext::request_exit(int code) {
+  exit_code_ = code;
+  exit_requested_ = true;
+  g_exit_cv.notify_all();
+}
+
+void NodeContext::wait_for_exit() {
+  std::unique_lock<std::mutex> lock(g_contexts_mutex);
+  // Polling the signal flag at 20 Hz keeps the handler async-signal-safe.
+  while (!exit_requested_ && !g_signal_received) {
+    g_exit_cv.wait_for(lock, std::chrono::milliseconds(50));
+  }
+}
+
+bool parse_node_args(int argc, char** argv, NodeArgs& args, int& exit_code) {
+  CLI::App app{"ajar component: runs one component of a deployment (started by `ajar launch`)"};
+  app.add_option("--deployment", args.deployment, "deployment file (.pbtxt)")->required();
+  app.add_option("--component", args.component, "name of this component in the deployment")->required();
+  app.add_option("--domain", args.domain, "DDS domain, overriding the deployment's");
+  app.add_option("--log-level", args.log_level, "trace, debug, info, warn, error");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e) == 0 ? 0 : 2;
+    return false;
+  }
+  return true;
+}
+
+int run_node(int argc, char** argv, const NodeFactory& factory) {
+  NodeArgs args;
+  int code = 0;
+  if (!parse_node_args(argc, argv, args, code)) return code;
+  set_log_level(args.log_level);
+  install_signal_handlers();
+  std::unique_ptr<NodeContext> ctx;
+  try {
+    ctx = std::make_unique<NodeContext>(args.deployment, args.component, args.domain);
+  } catch (const ConfigError& e) {
+    std::cerr << e.what() << (std::string(e.what()).back() == '\n' ? "" : "\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << args.component << ": cannot start: " << e.what() << '\n';
+    return 1;
+  }
+  auto& log = ctx->log();
+  std::unique_ptr<Node> node;
+  try {
+    node = factory(*ctx);  // configure
+    ctx->set_state(LifecycleState::kInactive);
+    node->on_activate();
+    ctx->set_state(LifecycleState::kActive);
+    ctx->start_loops();
+    log.info("active ({} clock, domain {})", ctx->clock().is_sim() ? "sim" : "wall", ctx->participant().domain_id());
+    ctx->wait_for_exit();
+  } catch (const ConfigError& e) {
+    log.error("configuration: {}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log.error("failed: {}", e.what());
+    ctx->stop_loops();
+    return 1;
+  }
+  ctx->stop_loops();
+  ctx->set_state(LifecycleState::kInactive);
+  try {
+    node->on_deactivate();
+  } catch (const std::exception& e) {
+    log.error("on_deactivate failed: {}", e.what());
+  }
+  node.reset();
+  ctx->set_state(LifecycleState::kFinalized);
+  const int exit_code = ctx->exit_requested() ? (ctx->exit_code() == 0 ? 0 : 3) : 0;
+  log.info("finalized (exit {})", exit_code);
+  return exit_code;
+}
+
+}  // namespace ajar::runtime

@@ -1,0 +1,206 @@
+#include "ajar/runtime/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+
+#include <stdexcept>
+
+#include "ajar/runtime/log.hpp"
+
+namespace ajar::msgs { void register_all_type_objects(); }
+
+namespace ajar::runtime {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string wire_topic_name(const std::string& name) {
+  if (name.rfind("rt/", 0) == 0) return name;
+  return "rt/" + (name.rfind('/', 0) == 0 ? name.substr(1) : name);
+}
+
+std::string qos_policy_name(uint32_t id) {
+  switch (id) {
+    case dds::DURABILITY_QOS_POLICY_ID: return "DURABILITY";
+    case dds::PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
+    case dds::DEADLINE_QOS_POLICY_ID: return "DEADLINE";
+    case dds::LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
+    case dds::OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
+    case dds::LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
+    case dds::PARTITION_QOS_POLICY_ID: return "PARTITION";
+    case dds::RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
+    case dds::DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
+    case dds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    case dds::DISABLEPOSITIVEACKS_QOS_POLICY_ID: return "DISABLE_POSITIVE_ACKS";
+    default: return "policy #" + std::to_string(id);
+  }
+}
+
+bool EndpointStatus::wait_for_matched(size_t count, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return cv_.wait_for(lock, timeout, [&] { return matched_.load() >= count; });
+}
+
+void EndpointStatus::set_matched(int current) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  matched_ = current < 0 ? 0 : static_cast<size_t>(current);
+  cv_.notify_all();
+}
+
+void WriterBase::on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) {
+  set_matched(s.current_count);
+}
+
+void WriterBase::on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) {
+  ++incompatible_;
+  log_->error("incompatible QoS on '{}': a reader requests a {} this writer does not offer "
+              "(check the qos_profile of both ends in the deployment)",
+              topic_, qos_policy_name(s.last_policy_id));
+}
+
+void WriterBase::on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) {
+  log_->debug("offered deadline missed on '{}' ({} in all)", topic_, s.total_count);
+}
+
+void WriterBase::on_liveliness_lost(dds::DataWriter*, const dds::LivelinessLostStatus& s) {
+  log_->warn("liveliness lost on '{}' ({} in all)", topic_, s.total_count);
+}
+
+WriterBase::~WriterBase() {
+  if (writer_ != nullptr && owner_ != nullptr) {
+    writer_->set_listener(nullptr);
+    owner_->delete_datawriter(writer_);
+  }
+}
+
+ReaderBase::~ReaderBase() {
+  if (reader_ != nullptr && owner_ != nullptr) {
+    reader_->set_listener(nullptr);
+    owner_->delete_datareader(reader_);
+  }
+}
+
+void ReaderBase::on_deadline_missed(std::function<void()> fn) {
+  std::lock_guard<std::mutex> lock(callbacks_mutex_);
+  deadline_fn_ = std::move(fn);
+}
+
+void ReaderBase::on_liveliness_changed(std::function<void(bool)> fn) {
+  std::lock_guard<std::mutex> lock(callbacks_mutex_);
+  liveliness_fn_ = std::move(fn);
+}
+
+void ReaderBase::on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) {
+  set_matched(s.current_count);
+}
+
+void ReaderBase::on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) {
+  ++incompatible_;
+  log_->error("incompatible QoS on '{}': this reader requests a {} no writer offers "
+              "(check the qos_profile of both ends in the deployment)",
+              topic_, qos_policy_name(s.last_policy_id));
+}
+
+void ReaderBase::on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus&) {
+  std::function<void()> fn;
+  {
+    std::lock_guard<std::mutex> lock(callbacks_mutex_);
+    fn = deadline_fn_;
+  }
+  if (fn && gate_open()) fn();
+}
+
+void ReaderBase::on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& s) {
+  alive_ = s.alive_count < 0 ? 0 : static_cast<size_t>(s.alive_count);
+  std::function<void(bool)> fn;
+  {
+    std::lock_guard<std::mutex> lock(callbacks_mutex_);
+    fn = liveliness_fn_;
+  }
+  if (!fn || !gate_open()) return;
+  if (s.alive_count == 0 && s.alive_count_change < 0) fn(true);
+  if (s.alive_count_change > 0) fn(false);
+}
+
+Participant::Participant(const ParticipantOptions& options)
+    : log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
+  ajar::msgs::register_all_type_objects();
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  if (!options.qos_file.empty() && factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot load Fast DDS XML profiles '" + options.qos_file +
+                             "' (check the deployment's qos_file and the XML syntax)");
+  }
+  if (options.participant_profile.empty()) {
+    dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    qos.name(options.name);
+    participant_ = factory->create_participant(options.domain_id, qos);
+  } else {
+    participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile);
+  }
+  if (participant_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
+                             (options.participant_profile.empty() ? "" : " with profile '" + options.participant_profile + "'"));
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string Participant::register_type(dds::TopicDataType* type) {
+  dds::TypeSupport support(type);
+  const std::string name = support.get_type_name();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (participant_->find_type(name).empty()) support.register_type(participant_);
+  return name;
+}
+
+dds::Topic* Participant::topic(const std::string& wire_name, const std::string& type_name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = topics_.find(wire_name);
+  if (it != topics_.end()) {
+    if (it->second->get_type_name() != type_name) {
+      throw std::runtime_error("topic '" + wire_name + "' is used with two types: " +
+                               it->second->get_type_name() + " and " + type_name);
+    }
+    return it->second;
+  }
+  dds::Topic* t = participant_->create_topic(wire_name, type_name, dds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error("cannot create topic '" + wire_name + "' of type " + type_name);
+  topics_[wire_name] = t;
+  return t;
+}
+
+void Participant::attach_writer(WriterBase& w, const std::string& topic_name, const std::string& type,
+                                const std::string& profile) {
+  w.topic_ = topic_name;
+  w.log_ = log_;
+  w.owner_ = publisher_;
+  dds::Topic* t = topic(wire_topic_name(topic_name), type);
+  w.writer_ = profile.empty() ? publisher_->create_datawriter(t, dds::DATAWRITER_QOS_DEFAULT, &w)
+                              : publisher_->create_datawriter_with_profile(t, profile, &w);
+  if (w.writer_ == nullptr) {
+    throw std::runtime_error("cannot create a writer on '" + topic_name + "' with QoS profile '" + profile +
+                             "' (is the profile defined as <data_writer> in " + qos_file_ + "?)");
+  }
+}
+
+void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, const std::string& type,
+                                const std::string& profile) {
+  r.topic_ = topic_name;
+  r.log_ = log_;
+  r.owner_ = subscriber_;
+  dds::Topic* t = topic(wire_topic_name(topic_name), type);
+  r.reader_ = profile.empty() ? subscriber_->create_datareader(t, dds::DATAREADER_QOS_DEFAULT, &r)
+                              : subscriber_->create_datareader_with_profile(t, profile, &r);
+  if (r.reader_ == nullptr) {
+    throw std::runtime_error("cannot create a reader on '" + topic_name + "' with QoS profile '" + profile +
+                             "' (is the profile defined as <data_reader> in " + qos_file_ + "?)");
+  }
+}
+
+}  // namespace ajar::runtime

@@ -1,0 +1,133 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  ajar's Fast DDS QoS profiles. Components name a profile per topic (their defaults, or the
+  deployment's `topics { name: ... qos_profile: ... }`); QoS is never set in code.
+  Every profile exists as <data_writer> and <data_reader> of the same name.
+
+  sensor        best effort, keep last 5, deadline 200 ms: 30-100 Hz sensor streams
+  sensor_1khz   best effort, keep last 20, deadline 50 ms: 1 kHz F/T
+  control       reliable, keep last 1, deadline 100 ms: 1 kHz arm state and torque commands
+                (reliable: in lockstep a lost sample would stall the world)
+  command       reliable, keep last 1, deadline 500 ms, automatic liveliness lease 1 s: planner
+                to arm commands; the arm holds when the deadline or the liveliness is missed
+  state         reliable, transient local, keep last 1: latest-value topics (observation, status,
+                joint states, gripper pose) a late joiner must see
+  event         reliable, transient local, keep last 100: semantic events, task goals
+  camera_frame  best effort, keep last 2, data sharing on, preallocated memory: 1.5-2 MB plain
+                frames travel between processes without a copy
+  clock         reliable, keep last 1, volatile: sim time
+  trigger       reliable, keep last 10, volatile: requests such as ft/tare
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="ajar_udp_only">
+      <!-- For deployments (or tests) whose hosts share /dev/shm but must talk over the network. -->
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>udp</transport_id></userTransports>
+      </rtps>
+    </participant>
+
+    <data_writer profile_name="sensor">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="sensor">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="sensor_1khz">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="sensor_1khz">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="control">
+      <qos><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="control">
+      <qos><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="command">
+      <qos><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="command">
+      <qos><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="state">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="state">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="event">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="event">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="camera_frame">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="camera_frame">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="clock">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="clock">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="trigger">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="trigger">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+    </data_reader>
+  </profiles>
+</dds>

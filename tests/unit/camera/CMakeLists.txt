@@ -1,1 +1,6 @@
-# unit tests of camera
+# unit tests of camera (core library, no DDS)
+ajar_add_gtest(test_camera_core
+  SOURCES test_depth_conversion.cpp test_camera_model.cpp test_point_cloud.cpp
+          test_planar_scan.cpp test_rate_divider.cpp
+  LIBS ajar_camera_core
+  LABELS unit camera)

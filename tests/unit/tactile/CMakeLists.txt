@@ -1,1 +1,9 @@
-# unit tests of tactile
+# Unit tests of ajar_tactile_core (issue 3, seed 000 eq. 1-11): fixed inputs, hand-computed values.
+ajar_add_gtest(test_tactile_core
+  SOURCES
+    test_tactile_calibration.cpp
+    test_tactile_moments.cpp
+    test_tactile_pairs.cpp
+    test_tactile_config.cpp
+  LIBS ajar_tactile_core
+  LABELS unit tactile)

@@ -1,0 +1,91 @@
+// The planner's numbers, resolved from config::PlannerParameters (idl/config/planner.proto): a
+// field left at 0 takes the papers' default (seed 000 VII, seed 001 VI, seed 002 IV). Angles are
+// converted to radians here, so the core never sees degrees.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "ajar/planner/types.hpp"
+#include "config/planner.pb.h"
+
+namespace ajar::planner {
+
+struct PlannerSettings {
+  Strategy default_strategy = Strategy::kFused;
+  double loop_period = 0.02;            // [s] 50 Hz equilibrium points
+  // Seed 001 VI-C twist.
+  double twist_angle = 20.0 * M_PI / 180.0;
+  double twist_step = 0.005;
+  double twist_period = 0.1;            // [s] 10 Hz
+  double push_force = 10.0;
+  double force_limit = 45.0;
+  double slip_force = 2.0;
+  double twist_grace = 0.5;
+  double twist_max_travel = 0.15;
+  // Seed 001 VI-D push.
+  double push_distance = 0.30;
+  double push_force_limit = 30.0;
+  double push_speed = 0.05;
+  // Seed 000 VII pull.
+  double door_decision_travel = 0.20;
+  double door_decision_angle = 10.0 * M_PI / 180.0;
+  double door_done_angle = 35.0 * M_PI / 180.0;
+  double drawer_done_travel = 0.25;
+  double pull_speed = 0.04;
+  double ft_position_gain = 0.003;
+  double tactile_position_gain = 0.003;
+  double ft_orientation_gain = 0.5;
+  double ft_reset_time = 2.0;
+  double tactile_orientation_gain = 2.0;
+  double ft_to_tcp = 0.16;
+  Eigen::Vector3d tactile_signs{-1.0, 1.0, 1.0};  // rho, theta, phi
+  // Seed 000 VI grasp phases and seed 002 Procedure 1.
+  double pregrasp_distance = 0.12;
+  double coarse_speed = 0.15;
+  double coarse_angular_speed = 0.6;
+  double fine_speed = 0.03;
+  double open_width = 0.09;
+  double gripper_interval = 0.002;
+  double arm_interval = 0.002;
+  double grasp_force_threshold = 2.0;
+  double grip_force = 30.0;
+  double grasp_step_period = 0.1;
+  double grasp_timeout = 10.0;
+  double align_duration = 1.0;
+  // Seed 001 VI-B hook contact.
+  double contact_force = 5.0;
+  double back_off = 0.02;
+  double hook_above = 0.06;
+  double hook_standoff = 0.15;
+  double tip_inset = 0.04;
+  // Handle operation while grasped (seed 002 II-B.3).
+  double lever_turn_angle = 45.0 * M_PI / 180.0;
+  double knob_turn_angle = 70.0 * M_PI / 180.0;
+  double turn_speed = 30.0 * M_PI / 180.0;
+  // Check, retreat, retries.
+  uint32_t motion_points = 20;
+  double check_travel = 0.05;
+  double retreat_distance = 0.10;
+  uint32_t max_attempts = 3;
+  bool keep_holding_after_success = false;
+  // Reach and base.
+  Eigen::Vector3d shoulder_W{0.0, 0.0, 0.91};
+  double reach = 0.8;
+  double base_speed = 0.2;
+  double stiffness_scale = 1.0;
+  double perceive_timeout = 10.0;
+  double phase_timeout = 60.0;
+  // Task from the parameters.
+  bool has_start_task = false;
+  Eigen::Vector3d start_point_W = Eigen::Vector3d::Zero();
+  bool exit_when_done = false;
+  std::string knowledge_base;
+};
+
+// Resolves defaults and checks ranges. Returns false with `error` naming the field and what to do.
+bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings& out,
+                      std::string& error);
+
+}  // namespace ajar::planner

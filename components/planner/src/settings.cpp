@@ -1,0 +1,142 @@
+#include "ajar/planner/settings.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace ajar::planner {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A field left at 0 keeps the default; a negative or non-finite one is an error.
+bool take(double value, const char* field, double& target, std::string& error,
+          double scale = 1.0) {
+  if (!std::isfinite(value) || value < 0.0) {
+    std::ostringstream os;
+    os << "planner parameter " << field << " = " << value
+       << " is invalid: give a positive number or leave it out for the default";
+    error = os.str();
+    return false;
+  }
+  if (value > 0.0) target = value * scale;
+  return true;
+}
+
+bool take_vector(const google::protobuf::RepeatedField<double>& values, const char* field,
+                 Eigen::Vector3d& target, bool& present, std::string& error) {
+  present = false;
+  if (values.empty()) return true;
+  if (values.size() != 3) {
+    error = std::string("planner parameter ") + field + " needs exactly 3 numbers, got " +
+            std::to_string(values.size());
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(values[i])) {
+      error = std::string("planner parameter ") + field + " has a non-finite value";
+      return false;
+    }
+    target[i] = values[i];
+  }
+  present = true;
+  return true;
+}
+
+}  // namespace
+
+bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings& s,
+                      std::string& error) {
+  s = PlannerSettings{};
+  if (!parse_strategy(p.default_strategy(), Strategy::kFused, s.default_strategy)) {
+    error = "planner parameter default_strategy = \"" + p.default_strategy() +
+            "\" is unknown: use fused, ft_only or tactile_only";
+    return false;
+  }
+  double rate = 0.0, twist_rate = 0.0;
+  bool ok = take(p.loop_rate_hz(), "loop_rate_hz", rate, error) &&
+            take(p.twist_rate_hz(), "twist_rate_hz", twist_rate, error) &&
+            take(p.twist_angle_deg(), "twist_angle_deg", s.twist_angle, error, kDeg) &&
+            take(p.twist_step(), "twist_step", s.twist_step, error) &&
+            take(p.push_force(), "push_force", s.push_force, error) &&
+            take(p.force_limit(), "force_limit", s.force_limit, error) &&
+            take(p.slip_force(), "slip_force", s.slip_force, error) &&
+            take(p.twist_grace(), "twist_grace", s.twist_grace, error) &&
+            take(p.twist_max_travel(), "twist_max_travel", s.twist_max_travel, error) &&
+            take(p.push_distance(), "push_distance", s.push_distance, error) &&
+            take(p.push_force_limit(), "push_force_limit", s.push_force_limit, error) &&
+            take(p.push_speed(), "push_speed", s.push_speed, error) &&
+            take(p.door_decision_travel(), "door_decision_travel", s.door_decision_travel, error) &&
+            take(p.door_decision_angle_deg(), "door_decision_angle_deg", s.door_decision_angle, error, kDeg) &&
+            take(p.door_done_angle_deg(), "door_done_angle_deg", s.door_done_angle, error, kDeg) &&
+            take(p.drawer_done_travel(), "drawer_done_travel", s.drawer_done_travel, error) &&
+            take(p.pull_speed(), "pull_speed", s.pull_speed, error) &&
+            take(p.ft_position_gain(), "ft_position_gain", s.ft_position_gain, error) &&
+            take(p.tactile_position_gain(), "tactile_position_gain", s.tactile_position_gain, error) &&
+            take(p.ft_orientation_gain(), "ft_orientation_gain", s.ft_orientation_gain, error) &&
+            take(p.ft_reset_time(), "ft_reset_time", s.ft_reset_time, error) &&
+            take(p.tactile_orientation_gain(), "tactile_orientation_gain", s.tactile_orientation_gain, error) &&
+            take(p.ft_to_tcp(), "ft_to_tcp", s.ft_to_tcp, error) &&
+            take(p.pregrasp_distance(), "pregrasp_distance", s.pregrasp_distance, error) &&
+            take(p.coarse_speed(), "coarse_speed", s.coarse_speed, error) &&
+            take(p.coarse_angular_speed(), "coarse_angular_speed", s.coarse_angular_speed, error) &&
+            take(p.fine_speed(), "fine_speed", s.fine_speed, error) &&
+            take(p.open_width(), "open_width", s.open_width, error) &&
+            take(p.gripper_interval(), "gripper_interval", s.gripper_interval, error) &&
+            take(p.arm_interval(), "arm_interval", s.arm_interval, error) &&
+            take(p.grasp_force_threshold(), "grasp_force_threshold", s.grasp_force_threshold, error) &&
+            take(p.grip_force(), "grip_force", s.grip_force, error) &&
+            take(p.grasp_step_period(), "grasp_step_period", s.grasp_step_period, error) &&
+            take(p.grasp_timeout(), "grasp_timeout", s.grasp_timeout, error) &&
+            take(p.align_duration(), "align_duration", s.align_duration, error) &&
+            take(p.contact_force(), "contact_force", s.contact_force, error) &&
+            take(p.back_off(), "back_off", s.back_off, error) &&
+            take(p.hook_above(), "hook_above", s.hook_above, error) &&
+            take(p.hook_standoff(), "hook_standoff", s.hook_standoff, error) &&
+            take(p.tip_inset(), "tip_inset", s.tip_inset, error) &&
+            take(p.lever_turn_angle_deg(), "lever_turn_angle_deg", s.lever_turn_angle, error, kDeg) &&
+            take(p.knob_turn_angle_deg(), "knob_turn_angle_deg", s.knob_turn_angle, error, kDeg) &&
+            take(p.turn_speed_deg(), "turn_speed_deg", s.turn_speed, error, kDeg) &&
+            take(p.check_travel(), "check_travel", s.check_travel, error) &&
+            take(p.retreat_distance(), "retreat_distance", s.retreat_distance, error) &&
+            take(p.reach(), "reach", s.reach, error) &&
+            take(p.base_speed(), "base_speed", s.base_speed, error) &&
+            take(p.stiffness_scale(), "stiffness_scale", s.stiffness_scale, error) &&
+            take(p.perceive_timeout(), "perceive_timeout", s.perceive_timeout, error) &&
+            take(p.phase_timeout(), "phase_timeout", s.phase_timeout, error);
+  if (!ok) return false;
+  if (rate > 0.0) {
+    if (rate < 10.0 || rate > 100.0) {
+      error = "planner parameter loop_rate_hz = " + std::to_string(rate) +
+              " is outside the arm's 10-100 Hz equilibrium point range";
+      return false;
+    }
+    s.loop_period = 1.0 / rate;
+  }
+  if (twist_rate > 0.0) s.twist_period = 1.0 / twist_rate;
+  if (p.motion_points() > 0) s.motion_points = p.motion_points();
+  if (p.max_attempts() > 0) s.max_attempts = p.max_attempts();
+  if (s.slip_force >= s.force_limit) {
+    error = "planner parameter slip_force must be below force_limit";
+    return false;
+  }
+  bool present = false;
+  if (!take_vector(p.shoulder_w(), "shoulder_W", s.shoulder_W, present, error)) return false;
+  if (!take_vector(p.designated_point_w(), "designated_point_W", s.start_point_W,
+                   s.has_start_task, error))
+    return false;
+  Eigen::Vector3d signs = s.tactile_signs;
+  if (!take_vector(p.tactile_signs(), "tactile_signs", signs, present, error)) return false;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(std::abs(signs[i]) - 1.0) > 1e-9) {
+      error = "planner parameter tactile_signs must hold -1 or 1 values";
+      return false;
+    }
+  }
+  s.tactile_signs = signs;
+  s.exit_when_done = p.exit_when_done();
+  s.keep_holding_after_success = p.keep_holding_after_success();
+  s.knowledge_base = p.knowledge_base();
+  return true;
+}
+
+}  // namespace ajar::planner

@@ -1,0 +1,377 @@
+// The planner core against the quasi-static worlds of door_world.hpp, stepped at 50 Hz.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+
+#include "ajar/planner/planner.hpp"
+#include "door_world.hpp"
+
+namespace ajar::planner {
+namespace {
+
+using test::door_view;
+using test::GraspWorld;
+using test::LeverWorld;
+
+constexpr double kDt = 0.02;
+
+Goal goal(Direction d, Strategy s = Strategy::kFused) {
+  Goal g;
+  g.task_id = "t1";
+  g.designated_point_W = Eigen::Vector3d(0.7, 0.0, 1.0);
+  g.direction = d;
+  g.strategy = s;
+  return g;
+}
+
+struct RunResult {
+  double t = 0.0;
+  Outputs out;
+  std::vector<Outputs> history;
+};
+
+// Steps planner and world until the task ends or `max_time`; `hook` may edit the inputs.
+template <class World>
+RunResult run(Planner& p, World& w, const DoorView& door, const Goal& g, double max_time,
+        const std::function<void(double, Inputs&, const Planner&)>& hook = {}) {
+  RunResult r;
+  r.out.X_WG_eq = w.X_WG;
+  r.out.ep_active = false;
+  bool first = true;
+  while (r.t < max_time) {
+    Outputs ep = r.out;
+    if (!ep.ep_active) ep.X_WG_eq = w.X_WG;
+    Inputs in = w.step(ep, kDt);
+    if (first) in.goal = g;
+    first = false;
+    DoorView d = door;
+    d.task_id = g.task_id;
+    in.observation = d;
+    if (hook) hook(r.t, in, p);
+    const std::string before = std::string(to_string(p.phase())) + "/" + p.status().sub_operation;
+    r.out = p.step(in, r.t, kDt);
+    const std::string after = std::string(to_string(p.phase())) + "/" + p.status().sub_operation;
+    if (std::getenv("AJAR_TEST_VERBOSE") && before != after)
+      std::printf("%7.2f %-28s -> %-28s %s | %s\n", r.t, before.c_str(), after.c_str(),
+                  p.status().variant.c_str(), p.status().reason.c_str());
+    r.history.push_back(r.out);
+    r.t += kDt;
+    if (r.out.finished) break;
+  }
+  return r;
+}
+
+TEST(PlannerSettings, DefaultsAreThePapersNumbers) {
+  config::PlannerParameters p;
+  PlannerSettings s;
+  std::string err;
+  ASSERT_TRUE(resolve_settings(p, s, err)) << err;
+  EXPECT_NEAR(s.twist_angle, 20.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.twist_step, 0.005);
+  EXPECT_DOUBLE_EQ(s.twist_period, 0.1);
+  EXPECT_DOUBLE_EQ(s.force_limit, 45.0);
+  EXPECT_DOUBLE_EQ(s.slip_force, 2.0);
+  EXPECT_DOUBLE_EQ(s.push_distance, 0.30);
+  EXPECT_DOUBLE_EQ(s.push_force_limit, 30.0);
+  EXPECT_DOUBLE_EQ(s.door_decision_travel, 0.20);
+  EXPECT_NEAR(s.door_done_angle, 35.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.drawer_done_travel, 0.25);
+  EXPECT_FALSE(s.has_start_task);
+}
+
+TEST(PlannerSettings, BadValuesAreReportedWithTheField) {
+  config::PlannerParameters p;
+  PlannerSettings s;
+  std::string err;
+  p.set_force_limit(-3);
+  EXPECT_FALSE(resolve_settings(p, s, err));
+  EXPECT_NE(err.find("force_limit"), std::string::npos);
+  p = {};
+  p.add_designated_point_w(1.0);
+  EXPECT_FALSE(resolve_settings(p, s, err));
+  EXPECT_NE(err.find("designated_point_W"), std::string::npos);
+  p = {};
+  p.set_default_strategy("magic");
+  EXPECT_FALSE(resolve_settings(p, s, err));
+  p = {};
+  p.set_loop_rate_hz(500);
+  EXPECT_FALSE(resolve_settings(p, s, err));
+  p = {};
+  for (double v : {0.7, 0.0, 1.0}) p.add_designated_point_w(v);
+  p.set_exit_when_done(true);
+  ASSERT_TRUE(resolve_settings(p, s, err)) << err;
+  EXPECT_TRUE(s.has_start_task);
+  EXPECT_TRUE(s.exit_when_done);
+}
+
+TEST(Patterns, LeverPushTriesBothTipsAndInterleavesDirections) {
+  BuiltinPatterns b;
+  DoorView d = door_view(HandleType::kLever, {0.7, 0, 1});
+  auto push = b.variants(HandleType::kLever, Direction::kPush, d);
+  ASSERT_EQ(push.size(), 2u);
+  EXPECT_EQ(push[0].name, "push/left");
+  EXPECT_EQ(push[1].name, "push/right");
+  EXPECT_EQ(push[0].ops.front(), SubOp::kHook);
+  d.hinge_side = 2;  // right hinge: the free end is the right tip
+  EXPECT_EQ(b.variants(HandleType::kLever, Direction::kPush, d)[0].name, "push/right");
+  auto all = b.variants(HandleType::kLever, Direction::kAuto, d);
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(all[0].direction, Direction::kPush);
+  EXPECT_EQ(all[1].direction, Direction::kPull);
+  // Prior knowledge: after pulls worked twice, pulling goes first.
+  b.record(HandleType::kLever, all[1], true);
+  b.record(HandleType::kLever, all[1], true);
+  EXPECT_EQ(b.variants(HandleType::kLever, Direction::kAuto, d)[0].direction, Direction::kPull);
+  auto drawer = b.variants(HandleType::kPull, Direction::kAuto, d);
+  ASSERT_EQ(drawer.size(), 2u);
+  EXPECT_EQ(drawer[0].name, "pull/none");
+}
+
+TEST(PullController, ProjectsTheForceNormalToTheTcpAxisAndSelectsLoops) {
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d f = project_normal_to_axis(Eigen::Vector3d(5, 2, -3), axis);
+  EXPECT_NEAR(f.x(), 0.0, 1e-12);
+  EXPECT_NEAR(f.y(), 2.0, 1e-12);
+  EXPECT_NEAR(f.z(), -3.0, 1e-12);
+
+  PlannerSettings s;
+  PullController c(s);
+  const Pose X = test::start_pose();
+  WrenchView w;
+  w.force_W = Eigen::Vector3d(0, 4, 0);
+  // Applied at the TCP: no torque about it.
+  w.torque_W = (s.ft_to_tcp * X.linear().col(2)).cross(w.force_W);
+  TactileView t;
+  t.pair_valid = true;
+  t.force_difference = 2.0;  // finger A (+y_G = up) pressed harder
+  Pose ep = c.update(X, X, w, t, Strategy::kFtOnly, 0.02);
+  EXPECT_GT(c.dx_ft.y(), 0.0);
+  EXPECT_NEAR((ep.translation() - X.translation()).z(), 0.0, 1e-12);
+  EXPECT_NEAR((ep.translation() - X.translation()).x(), -s.pull_speed * 0.02, 1e-12);
+  ep = c.update(X, X, w, t, Strategy::kTactileOnly, 0.02);
+  EXPECT_GT((ep.translation() - X.translation()).z(), 0.0);
+  EXPECT_NEAR((ep.translation() - X.translation()).y(), 0.0, 1e-12);
+  c.reset();
+  ep = c.update(X, X, w, t, Strategy::kFused, 0.02);
+  const Eigen::Vector3d d = ep.translation() - X.translation() + s.pull_speed * 0.02 * X.linear().col(2);
+  EXPECT_NEAR(d.y(), 0.5 * c.dx_ft.y(), 1e-12);
+  EXPECT_NEAR(d.z(), 0.5 * c.dx_tactile.z(), 1e-12);
+}
+
+class PullDoor : public ::testing::TestWithParam<Strategy> {};
+
+TEST_P(PullDoor, DecidesDoorAfter20cmAndStopsAt35Degrees) {
+  PlannerSettings s;
+  Planner p(s);
+  GraspWorld w;
+  const DoorView door = door_view(HandleType::kPull, w.handle0);
+  double decided_at_travel = -1.0;
+  RunResult r = run(p, w, door, goal(Direction::kPull, GetParam()), 60.0,
+              [&](double, Inputs&, const Planner& pl) {
+                if (decided_at_travel < 0 && pl.status().object_kind != ObjectKind::kUnknown)
+                  decided_at_travel = pl.status().travel;
+              });
+  ASSERT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+  EXPECT_EQ(p.status().outcome, "success");
+  EXPECT_EQ(p.status().object_kind, ObjectKind::kDoor);
+  EXPECT_GE(decided_at_travel, s.door_decision_travel);
+  EXPECT_LT(decided_at_travel, s.door_decision_travel + 0.01);
+  EXPECT_GE(w.q, 33.0 * M_PI / 180.0);  // the door turned with the gripper
+  EXPECT_LT(w.q, 45.0 * M_PI / 180.0);
+  EXPECT_LT(w.max_force, s.force_limit);
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, PullDoor,
+                         ::testing::Values(Strategy::kFused, Strategy::kFtOnly, Strategy::kTactileOnly));
+
+TEST(PlannerCore, DrawerIsDecidedByTheSmallOrientationChangeAndDoneAt25cm) {
+  Planner p(PlannerSettings{});
+  GraspWorld w;
+  w.drawer = true;
+  RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 60.0);
+  ASSERT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+  EXPECT_EQ(p.status().object_kind, ObjectKind::kDrawer);
+  EXPECT_GE(w.q, 0.25);
+  EXPECT_LT(w.q, 0.30);
+}
+
+TEST(PlannerCore, Procedure1MovesTheArmUpWhileOnlyTheUpperFingerIsLoaded) {
+  Planner p(PlannerSettings{});
+  GraspWorld w;
+  w.locked = true;  // only the grasp matters here
+  DoorView door = door_view(HandleType::kPull, w.handle0 - Eigen::Vector3d(0, 0, 0.012));
+  double z_at_close = 0.0, z_grasped = 0.0;
+  int up_moves = 0;
+  double last_z = 0.0;
+  run(p, w, door, goal(Direction::kPull), 30.0, [&](double, Inputs& in, const Planner& pl) {
+    if (pl.status().sub_operation == "close") {
+      const double z = pl.equilibrium().translation().z();
+      if (z_at_close == 0.0) z_at_close = z;
+      if (last_z != 0.0 && z > last_z + 1e-6) {
+        ++up_moves;
+        // Procedure 1 line 10: UP loaded, DOWN not.
+        EXPECT_GE(in.tactile->force_a, 0.0);
+      }
+      last_z = z;
+    }
+    if (pl.status().grasped && z_grasped == 0.0) z_grasped = pl.equilibrium().translation().z();
+  });
+  EXPECT_GT(up_moves, 0);
+  EXPECT_GT(z_grasped, z_at_close + 0.004);
+  EXPECT_NEAR(z_grasped, w.handle0.z(), 0.005);
+}
+
+TEST(PlannerCore, SlipEventMakesThePlannerReleaseRetreatAndRetry) {
+  Planner p(PlannerSettings{});
+  GraspWorld w;
+  bool slipped = false, back_home = false;
+  const Pose home = w.X_WG;
+  std::size_t slip_step = 0;
+  RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 90.0,
+                    [&](double t, Inputs& in, const Planner& pl) {
+                      if (!slipped && pl.phase() == Phase::kOpen && pl.status().travel > 0.08) {
+                        slipped = true;
+                        slip_step = static_cast<std::size_t>(std::lround(t / kDt));
+                        w.slippery = true;
+                        w.grasped = false;
+                        in.events.push_back(EventKind::kSlip);
+                      }
+                      if (slipped && pl.phase() == Phase::kRetreat) {
+                        w.slippery = false;
+                        w.q = 0.0;  // the door fell shut while the gripper was away
+                      }
+                      if (slipped && !back_home && pl.phase() == Phase::kPerceive)
+                        back_home = (pl.equilibrium().translation() - home.translation()).norm() < 1e-3;
+                    });
+  ASSERT_TRUE(slipped);
+  // Procedure 2 HANDLEEXCEPTION: gripper.open() at once, then arm.initialPosition().
+  ASSERT_LT(slip_step, r.history.size());
+  ASSERT_TRUE(r.history[slip_step].gripper.has_value());
+  EXPECT_EQ(r.history[slip_step].gripper->mode, GripperCmd::kPosition);
+  EXPECT_GE(r.history[slip_step].gripper->width, 0.08);
+  EXPECT_FALSE(r.history[slip_step].status.grasped);
+  EXPECT_TRUE(back_home);
+  EXPECT_EQ(p.status().attempt, 2u);
+  EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+}
+
+TEST(PlannerCore, SlipRetriesAreBounded) {
+  PlannerSettings s;
+  s.max_attempts = 2;
+  Planner p(s);
+  GraspWorld w;
+  int slips = 0;
+  run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 120.0,
+      [&](double, Inputs& in, const Planner& pl) {
+        if (pl.phase() == Phase::kOpen && pl.status().travel > 0.05 && w.grasped) {
+          w.grasped = false;
+          w.q = 0.0;
+          in.events.push_back(EventKind::kSlip);
+          ++slips;
+        }
+      });
+  EXPECT_EQ(slips, 2);
+  EXPECT_EQ(p.phase(), Phase::kFailed);
+  EXPECT_EQ(p.status().outcome, "mistakes");
+}
+
+DoorView lever_view(const LeverWorld& w) {
+  DoorView d = door_view(HandleType::kLever, w.pivot + Eigen::Vector3d(0, 0.08, 0));
+  d.tip_left_W = w.pivot + Eigen::Vector3d(0, w.length, 0);
+  d.tip_right_W = w.pivot;
+  return d;
+}
+
+TEST(PlannerCore, LeverTwistStopsOnDoorMotionThenPushesTheDoorOpen) {
+  PlannerSettings s;
+  Planner p(s);
+  LeverWorld w;
+  bool twisted = false;
+  double twist_end_force = 0.0;
+  Phase last = Phase::kIdle;
+  run(p, w, lever_view(w), goal(Direction::kPush), 60.0, [&](double, Inputs& in, const Planner& pl) {
+    if (pl.phase() == Phase::kOperateHandle) twisted = true;
+    if (last == Phase::kOperateHandle && pl.phase() == Phase::kOpen)
+      twist_end_force = in.wrench->force_W.norm();
+    last = pl.phase();
+  });
+  EXPECT_TRUE(twisted);
+  EXPECT_TRUE(w.unlatched);
+  EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+  EXPECT_GT(w.door_s, 0.2);
+  EXPECT_LT(twist_end_force, s.force_limit);
+  EXPECT_LT(w.max_force, s.force_limit + 2.0);
+}
+
+TEST(PlannerCore, LockedLeverDoorStopsAt45NOnBothTipsAndFailsAsLocked) {
+  PlannerSettings s;
+  Planner p(s);
+  LeverWorld w;
+  w.locked = true;
+  w.K_z = 1500.0;  // stiff enough to reach 45 N within the twist line
+  std::vector<std::string> variants;
+  int limit_stops = 0;
+  run(p, w, lever_view(w), goal(Direction::kPush), 120.0, [&](double, Inputs&, const Planner& pl) {
+    if (variants.empty() || variants.back() != pl.status().variant) variants.push_back(pl.status().variant);
+    if (pl.status().reason.find("force_limit") != std::string::npos && pl.phase() == Phase::kCheck &&
+        pl.status().sub_operation == "check")
+      ++limit_stops;
+  });
+  EXPECT_EQ(p.phase(), Phase::kFailed);
+  EXPECT_EQ(p.status().outcome, "locked");
+  EXPECT_NE(std::find(variants.begin(), variants.end(), "push/left"), variants.end());
+  EXPECT_NE(std::find(variants.begin(), variants.end(), "push/right"), variants.end());
+  EXPECT_GT(limit_stops, 0);
+  EXPECT_LT(w.max_force, s.force_limit + 10.0);  // one step past the limit at most
+}
+
+TEST(PlannerCore, TwistBelow2NMeansSlippedOffAndIsRetried) {
+  PlannerSettings s;
+  Planner p(s);
+  LeverWorld w;
+  bool removed = false;
+  bool saw_retry = false;
+  run(p, w, lever_view(w), goal(Direction::kPush), 60.0, [&](double, Inputs&, const Planner& pl) {
+    if (!removed && pl.phase() == Phase::kOperateHandle && pl.status().travel > 0.01) {
+      w.no_lever = true;  // the end effector slips off the lever
+      removed = true;
+    }
+    if (removed && pl.phase() == Phase::kRetreat && pl.status().reason.find("slip") != std::string::npos)
+      saw_retry = true;
+    if (removed && pl.phase() == Phase::kPerceive) w.no_lever = false;
+  });
+  EXPECT_TRUE(saw_retry);
+  EXPECT_EQ(p.status().attempt, 2u);
+}
+
+TEST(PlannerCore, EnvironmentEventsEndTheTask) {
+  Planner p(PlannerSettings{});
+  GraspWorld w;
+  run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 60.0,
+      [&](double, Inputs& in, const Planner& pl) {
+        if (pl.phase() == Phase::kOpen && pl.status().travel > 0.05) in.events.push_back(EventKind::kBlocked);
+      });
+  EXPECT_EQ(p.phase(), Phase::kFailed);
+  EXPECT_EQ(p.status().outcome, "blocked");
+  EXPECT_FALSE(p.status().grasped);
+}
+
+TEST(PlannerCore, NoObservationFailsAfterTheTimeout) {
+  PlannerSettings s;
+  s.perceive_timeout = 1.0;
+  Planner p(s);
+  GraspWorld w;
+  Inputs in = w.step(Outputs{}, kDt);
+  in.goal = goal(Direction::kPull);
+  p.step(in, 0.0, kDt);
+  Outputs o;
+  for (double t = kDt; t < 2.0 && !o.finished; t += kDt) o = p.step(w.step(o, kDt), t, kDt);
+  EXPECT_EQ(p.phase(), Phase::kFailed);
+  EXPECT_EQ(p.status().outcome, "not_found");
+}
+
+}  // namespace
+}  // namespace ajar::planner

@@ -1,1 +1,5 @@
-# unit tests of monitor
+# unit tests of the semantic monitor core (no DDS), scripted inputs.
+ajar_add_gtest(monitor_core_test
+  SOURCES test_monitor_core.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)

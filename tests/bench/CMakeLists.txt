@@ -1,1 +1,13 @@
 # benchmarks
+
+# --- sensor drivers: tactile and ft_sensor (issue 3) ---------------------------------------
+# build/bin/bench_ft_filters: F/T chain samples/s on one core (target >= 1e6).
+# build/bin/bench_tactile_features: tactile frames/s (target >= 50,000).
+if(TARGET ajar_ft_sensor_core)  # absent when AJAR_PARTS leaves ft_sensor out
+  add_executable(bench_ft_filters bench_ft_filters.cpp)
+  target_link_libraries(bench_ft_filters PRIVATE ajar_ft_sensor_core)
+endif()
+if(TARGET ajar_tactile_core)
+  add_executable(bench_tactile_features bench_tactile_features.cpp)
+  target_link_libraries(bench_tactile_features PRIVATE ajar_tactile_core)
+endif()

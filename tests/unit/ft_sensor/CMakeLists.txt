@@ -1,4 +1,7 @@
 # Unit tests of ajar_ft_sensor_core (issue 3, seed 000 section V): fixed inputs, hand-computed values.
+if(NOT TARGET ajar_ft_sensor_core)  # AJAR_PARTS left the component out
+  return()
+endif()
 ajar_add_gtest(test_ft_sensor_core
   SOURCES
     test_ft_filters.cpp

@@ -47,23 +47,60 @@ TEST(FtFilters, MedianOfSevenRemovesUpToThreeConsecutiveOutliers) {
   EXPECT_EQ(median.push(9.0), 9.0);
 }
 
+Vector6 all(double v) {
+  Vector6 x;
+  x.fill(v);
+  return x;
+}
+
 TEST(FtFilters, MovingAverageIsTheMeanOfTheLastWindowAndOfTheStartUp) {
-  MovingAverage avg(4);
-  EXPECT_DOUBLE_EQ(avg.push(4.0), 4.0);
-  EXPECT_DOUBLE_EQ(avg.push(2.0), 3.0);
-  EXPECT_DOUBLE_EQ(avg.push(0.0), 2.0);
-  EXPECT_DOUBLE_EQ(avg.push(2.0), 2.0);
-  EXPECT_DOUBLE_EQ(avg.push(8.0), 3.0);  // 2 0 2 8
+  WrenchFilter avg(1, 4);  // median of 1 passes values through
+  EXPECT_DOUBLE_EQ(avg.push(all(4.0))[0], 4.0);
+  EXPECT_DOUBLE_EQ(avg.push(all(2.0))[1], 3.0);
+  EXPECT_DOUBLE_EQ(avg.push(all(0.0))[2], 2.0);
+  EXPECT_DOUBLE_EQ(avg.push(all(2.0))[3], 2.0);
+  EXPECT_DOUBLE_EQ(avg.push(all(8.0))[5], 3.0);  // 2 0 2 8
 }
 
 TEST(FtFilters, MovingAverageDoesNotDriftOverAnHourAt1kHz) {
-  MovingAverage avg(25);
+  WrenchFilter avg(1, 25);
   std::mt19937 rng(1);
   std::normal_distribution<double> noise(1000.0, 300.0);
-  for (int i = 0; i < 3'600'000; ++i) avg.push(noise(rng));
-  double last = 0.0;
-  for (int i = 0; i < 25; ++i) last = avg.push(0.1);
-  EXPECT_NEAR(last, 0.1, 1e-12);
+  for (int i = 0; i < 3'600'000; ++i) avg.push(all(noise(rng)));
+  Vector6 last{};
+  for (int i = 0; i < 25; ++i) last = avg.push(all(0.1));
+  EXPECT_NEAR(last[0], 0.1, 1e-12);
+}
+
+// Both median paths (sorting network up to 11, sliding sorted window above) against a brute
+// force median + mean, axis by axis, with start-up and duplicates.
+TEST(FtFilters, ChainMatchesBruteForceForShortAndLongWindows) {
+  for (std::size_t mw : {1u, 2u, 4u, 7u, 11u, 12u, 15u}) {
+    const std::size_t aw = 5;
+    WrenchFilter filter(mw, aw);
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> pick(-4, 4);
+    std::vector<Vector6> raw, med;
+    for (int i = 0; i < 300; ++i) {
+      Vector6 x;
+      for (auto& v : x) v = pick(rng) * 0.25;
+      raw.push_back(x);
+      Vector6 m;
+      for (std::size_t a = 0; a < 6; ++a) {
+        std::vector<double> w;
+        for (std::size_t k = raw.size() > mw ? raw.size() - mw : 0; k < raw.size(); ++k) w.push_back(raw[k][a]);
+        m[a] = brute_median(w);
+      }
+      med.push_back(m);
+      const Vector6 y = filter.push(x);
+      for (std::size_t a = 0; a < 6; ++a) {
+        double sum = 0;
+        std::size_t n = 0;
+        for (std::size_t k = med.size() > aw ? med.size() - aw : 0; k < med.size(); ++k, ++n) sum += med[k][a];
+        ASSERT_NEAR(y[a], sum / n, 1e-12) << "median window " << mw << " sample " << i << " axis " << a;
+      }
+    }
+  }
 }
 
 // Step 0 -> 1 at sample k on a settled chain (median 7, average 25): the median passes it 3
@@ -114,7 +151,8 @@ TEST(FtFilters, SettlesAfterMedianPlusAverageMinusOneSamples) {
 
 TEST(FtFilters, ZeroWindowIsRejected) {
   EXPECT_THROW(SlidingMedian(0), std::invalid_argument);
-  EXPECT_THROW(MovingAverage(0), std::invalid_argument);
+  EXPECT_THROW(WrenchFilter(0, 25), std::invalid_argument);
+  EXPECT_THROW(WrenchFilter(7, 0), std::invalid_argument);
 }
 
 }  // namespace

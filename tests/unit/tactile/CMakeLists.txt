@@ -1,4 +1,7 @@
 # Unit tests of ajar_tactile_core (issue 3, seed 000 eq. 1-11): fixed inputs, hand-computed values.
+if(NOT TARGET ajar_tactile_core)  # AJAR_PARTS left the component out
+  return()
+endif()
 ajar_add_gtest(test_tactile_core
   SOURCES
     test_tactile_calibration.cpp

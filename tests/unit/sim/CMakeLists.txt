@@ -1,1 +1,6 @@
-# unit tests of sim
+# unit tests of sim (hw_emulators/sim core: no DDS)
+ajar_add_gtest(test_sim_world_file SOURCES test_world_file.cpp LIBS ajar_sim_core LABELS sim unit)
+ajar_add_gtest(test_sim_door_physics SOURCES test_door_physics.cpp sim_test_util.cpp LIBS ajar_sim_core LABELS sim unit)
+ajar_add_gtest(test_sim_sensors SOURCES test_sensors.cpp sim_test_util.cpp LIBS ajar_sim_core LABELS sim unit)
+ajar_add_gtest(test_sim_models SOURCES test_models.cpp LIBS ajar_sim_core LABELS sim unit)
+ajar_add_gtest(test_sim_kinect_render SOURCES test_kinect_render.cpp sim_test_util.cpp LIBS ajar_sim_core LABELS sim unit)

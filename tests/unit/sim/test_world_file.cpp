@@ -1,0 +1,178 @@
+// World files: every shipped world loads and builds; defaults; errors name file, line, field;
+// random worlds are reproducible, within DoorGym's ranges and the building code's force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "ajar/sim/random_world.hpp"
+#include "ajar/sim/world.hpp"
+#include "ajar/sim/world_file.hpp"
+
+namespace ajar::sim {
+namespace {
+
+std::string source_dir() {
+  const char* root = std::getenv("AJAR_SOURCE_DIR");
+  return root ? root : ".";
+}
+std::string world_path(const std::string& name) { return source_dir() + "/hw_emulators/worlds/" + name + ".pbtxt"; }
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+class ShippedWorld : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedWorld, LoadsBuildsAndStartsLatchedOrFree) {
+  auto w = World::load(world_path(GetParam()), {});
+  ASSERT_NE(w, nullptr);
+  for (int s = 0; s < 100; ++s) {
+    w->set_arm_torque(w->gravity_compensation());
+    w->step();
+  }
+  const Truth t = w->truth();
+  EXPECT_NEAR(t.fixture_position, 0.0, 0.004) << "closed at the start";
+  EXPECT_EQ(t.gripper_contacts, 0u) << "the start pose touches nothing";
+  // The handle is within the arm's reach: grasped along +x of W, the wrist (joint 6, 0.286 m
+  // behind the TCP) must lie between 0.41 m (joint 4 at its 120 deg limit) and 0.82 m (arm
+  // stretched) from the shoulder (joint 2).
+  const Pose h = w->body_pose("handle");
+  const Pose shoulder = w->body_pose("link_2");
+  const double standoff = w->config().has_door() ? w->config().door().handle().standoff() : w->config().drawer().handle().standoff();
+  const double wrist[3] = {h.p[0] - standoff - 0.286, h.p[1], h.p[2]};
+  const double d = std::hypot(wrist[0] - shoulder.p[0], wrist[1] - shoulder.p[1], wrist[2] - shoulder.p[2]);
+  EXPECT_GT(d, 0.42) << GetParam();
+  EXPECT_LT(d, 0.80) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorld,
+                         ::testing::Values("default", "lever_pull", "lever_push", "knob_pull", "drawer", "locked",
+                                           "blocked", "slippery"));
+
+TEST(WorldFile, DefaultsFillAnEmptyWorld) {
+  ajar::config::World w;
+  apply_defaults(w);
+  ASSERT_TRUE(w.has_door());
+  EXPECT_DOUBLE_EQ(w.door().width(), 0.9);
+  EXPECT_DOUBLE_EQ(w.door().damping(), 1.5);
+  EXPECT_DOUBLE_EQ(w.door().handle().latch_angle(), 0.5);
+  EXPECT_DOUBLE_EQ(w.timestep(), 0.001);
+  EXPECT_EQ(w.robot_start().q_size(), 7);
+  EXPECT_NO_THROW(validate(w, "empty"));
+}
+
+TEST(WorldFile, ExplicitZeroIsKeptForOptionalFields) {
+  const auto path = write_temp("zero.pbtxt", "door { friction: 0 spring: 0 }\n");
+  const auto w = load_world(path);
+  EXPECT_EQ(w.door().friction(), 0.0);
+  EXPECT_EQ(w.door().spring(), 0.0);
+  EXPECT_DOUBLE_EQ(w.door().damping(), 1.5);
+}
+
+TEST(WorldFile, SyntaxErrorNamesFileLineAndColumn) {
+  const auto path = write_temp("typo.pbtxt", "name: \"x\"\ndoor {\n  widht: 0.9\n}\n");
+  try {
+    load_world(path);
+    FAIL() << "expected a WorldError";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("typo.pbtxt:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("widht"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorldFile, OutOfRangeValueNamesTheField) {
+  const auto path = write_temp("wide.pbtxt", "door { width: 3.0 }\n");
+  try {
+    load_world(path);
+    FAIL() << "expected a WorldError";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("door.width"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorldFile, MissingFileSaysSo) {
+  EXPECT_THROW(load_world("/nonexistent/world.pbtxt"), WorldError);
+}
+
+TEST(WorldFile, OverridesMakeTheHandleSlipperyAndTheSensorsIdeal) {
+  auto w = load_world(world_path("default"));
+  ajar::config::WorldOverrides o;
+  o.set_handle_friction(0.2);
+  o.set_noise_off(true);
+  apply_overrides(w, o);
+  EXPECT_DOUBLE_EQ(w.door().handle().friction(), 0.2);
+  EXPECT_EQ(w.noise().ft_force_sigma(), 0.0);
+  EXPECT_EQ(w.noise().ft_force_bias(0), 0.0);
+}
+
+TEST(WorldFile, ExternalDoorModelIsSplicedAndDriven) {
+  const auto mjcf = write_temp("ext_door.xml", R"(<mujoco>
+  <body name="my_door" pos="0 -0.8 0">
+    <joint name="my_hinge" type="hinge" axis="0 0 1" range="0 1.5" damping="1"/>
+    <geom type="box" pos="0.02 0.4 1" size="0.02 0.4 1" mass="15" contype="1" conaffinity="2"/>
+    <body name="my_handle" pos="0 0.8 1">
+      <joint name="my_latch" type="hinge" axis="1 0 0" range="-1 1" stiffness="1"/>
+      <geom type="capsule" fromto="-0.06 0 0 -0.06 -0.12 0" size="0.01" mass="0.2" contype="1" conaffinity="2"/>
+    </body>
+  </body>
+</mujoco>
+)");
+  const auto path = write_temp("ext.pbtxt", "robot: \"" + source_dir() + "/deployments/robots/iiwa14.pbtxt\"\n"
+                                           "external { mjcf: \"ext_door.xml\" hinge_joint: \"my_hinge\" latch_joint: \"my_latch\" handle_body: \"my_handle\" latch_angle: 0.5 }\n");
+  auto w = World::load(path, {});
+  EXPECT_TRUE(w->truth().latched);
+  w->set_arm_state({0, 0, 0, 0, 0, 0, 0});
+  w->set_latch_effort(-2.0);  // either way unlatches an external latch
+  w->set_fixture_effort(5.0);
+  for (int s = 0; s < 1000; ++s) {
+    w->set_arm_torque(w->gravity_compensation());
+    w->step();
+  }
+  EXPECT_FALSE(w->truth().latched);
+  EXPECT_GT(w->truth().fixture_position, 0.05);
+}
+
+TEST(RandomWorld, SameSeedSameWorldAndEveryOneLoads) {
+  int doors = 0, drawers = 0;
+  for (uint64_t seed = 1; seed <= 60; ++seed) {
+    const auto a = random_world(seed, "../../deployments/robots/iiwa14.pbtxt");
+    const auto b = random_world(seed, "../../deployments/robots/iiwa14.pbtxt");
+    EXPECT_EQ(a.SerializeAsString(), b.SerializeAsString()) << "seed " << seed;
+    EXPECT_NO_THROW(validate(a, "seed " + std::to_string(seed)));
+    if (a.has_door()) {
+      ++doors;
+      EXPECT_GE(a.door().width(), 0.75);
+      EXPECT_LE(a.door().width(), 1.2);
+      EXPECT_GE(a.door().handle().height(), 0.9);
+      EXPECT_LE(a.door().handle().height(), 1.1);
+      EXPECT_GE(a.door().damping(), 1.0);
+      EXPECT_LE(a.door().damping(), 1.9);
+      EXPECT_LE(opening_force_at_handle(a, 1.5708), 22.0) << "seed " << seed;
+    } else {
+      ++drawers;
+    }
+  }
+  EXPECT_GT(doors, 30);
+  EXPECT_GT(drawers, 0);
+  EXPECT_NE(random_world(1, "r").SerializeAsString(), random_world(2, "r").SerializeAsString());
+}
+
+TEST(RandomWorld, ARandomWorldBuildsAndSteps) {
+  const std::string robot = source_dir() + "/deployments/robots/iiwa14.pbtxt";
+  for (uint64_t seed : {3u, 7u, 11u}) {
+    auto cfg = random_world(seed, robot);
+    World w(cfg, load_robot(robot), world_path("random"), {});
+    for (int s = 0; s < 50; ++s) {
+      w.set_arm_torque(w.gravity_compensation());
+      w.step();
+    }
+    EXPECT_NEAR(w.truth().fixture_position, 0.0, 0.01) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace ajar::sim

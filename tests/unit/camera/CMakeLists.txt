@@ -4,3 +4,8 @@ ajar_add_gtest(test_camera_core
           test_planar_scan.cpp test_rate_divider.cpp
   LIBS ajar_camera_core
   LABELS unit camera)
+# the node's messages and parameters (generated types and protobuf, no participant)
+ajar_add_gtest(test_camera_node_parts
+  SOURCES test_camera_messages.cpp
+  LIBS ajar_camera_node
+  LABELS unit camera)

@@ -1,0 +1,124 @@
+#include "camera_node.hpp"
+
+#include <cstring>
+
+#include <spdlog/spdlog.h>
+
+#include "ajar/camera/camera_model.hpp"
+#include "ajar/runtime/config.hpp"
+#include "camera_messages.hpp"
+
+namespace ajar::camera {
+
+namespace {
+constexpr double kFramePeriodS = 1.0 / 30.0;  // Kinect v1
+constexpr std::size_t kPixels = 640 * 480;
+}  // namespace
+
+CameraNode::CameraNode(runtime::NodeContext& ctx)
+    : runtime::Node(ctx),
+      settings_(settings_from_parameters(ctx.component().camera())),
+      scan_extractor_(settings_.intrinsics, settings_.scan),
+      points_divider_(settings_.points_rate_hz),
+      depth_mm_(kPixels) {
+  const config::CameraParameters& p = ctx.component().camera();
+  if (settings_.fixed_X_WC) {
+    if (!p.robot().empty()) ctx.log().warn("X_WC is given: the robot model '{}' is not used", p.robot());
+  } else if (!p.robot().empty()) {
+    X_BC_ = load_camera_mount(ctx.resolve_path(p.robot()));
+  } else {
+    ctx.log().warn("neither robot nor X_WC given: the camera is taken to be at the world origin");
+  }
+
+  frame_writer_ = ctx.make_writer<ajar::msg::CameraFramePubSubType>("camera/frame", "camera_frame");
+  points_writer_ = ctx.make_writer<sensor_msgs::msg::PointCloud2PubSubType>("camera/points", "state");
+  scan_writer_ = ctx.make_writer<sensor_msgs::msg::LaserScanPubSubType>("camera/scan", "sensor");
+  if (!settings_.fixed_X_WC) {
+    arm_state_reader_ = ctx.make_reader<device::msg::ArmStatePubSubType>(
+        "hw/arm/state", "control", [this](const device::msg::ArmState& s) { on_arm_state(s); });
+  }
+
+  auto on_frame_fn = [this](const device::msg::KinectFrame& f) { on_frame(f); };
+  switch (ctx.component().source()) {
+    case config::SOURCE_BUS:
+    case config::SOURCE_REPLAY:  // a replay emulator publishes hw/kinect/frame
+      source_ = make_bus_source(ctx, on_frame_fn);
+      break;
+    case config::SOURCE_HARDWARE:
+      source_ = make_freenect_source(ctx, on_frame_fn);
+      break;
+    default:
+      throw runtime::ConfigError("camera: unknown source " + std::to_string(ctx.component().source()) +
+                                 "; use source: SOURCE_BUS or SOURCE_HARDWARE");
+  }
+  const auto& k = settings_.intrinsics;
+  ctx.log().info("camera: fx {} fy {} cx {} cy {} px; scan at {} m +- {} m, {} beams; points at {} Hz",
+                 k.fx, k.fy, k.cx, k.cy, settings_.scan.height_W, settings_.scan.band, settings_.scan.beams,
+                 settings_.points_rate_hz);
+}
+
+CameraNode::~CameraNode() { source_.reset(); }
+
+void CameraNode::on_activate() { source_->start(); }
+void CameraNode::on_deactivate() { source_->stop(); }
+
+void CameraNode::on_arm_state(const device::msg::ArmState& s) {
+  const auto& b = s.base_pose();
+  const Eigen::Isometry3d X_WB = s.has_base() ? planar_base_pose(b[0], b[1], b[2]) : Eigen::Isometry3d::Identity();
+  std::lock_guard<std::mutex> lock(base_mutex_);
+  X_WB_ = X_WB;
+}
+
+Eigen::Isometry3d CameraNode::current_X_WC() const {
+  if (settings_.fixed_X_WC) return *settings_.fixed_X_WC;
+  std::lock_guard<std::mutex> lock(base_mutex_);
+  return X_WB_ * X_BC_;
+}
+
+bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eigen::Isometry3d& X_WC) {
+  ajar::msg::CameraFrame* out = frame_writer_->loan();
+  const bool loaned = out != nullptr;
+  if (!loaned) {
+    // The deployment bound camera/frame to a profile without data sharing: still correct, with a copy.
+    if (!unloaned_frame_) {
+      ctx_.log().warn("camera/frame: no loan from the writer (QoS without data sharing?); publishing by copy");
+      unloaned_frame_ = std::make_unique<ajar::msg::CameraFrame>();
+    }
+    out = unloaned_frame_.get();
+  }
+  try {
+    fill_camera_frame(frame, raw_to_mm_, settings_.intrinsics, X_WC, settings_.scan.height_W, *out);
+  } catch (const BadFrame& e) {
+    if (loaned) frame_writer_->discard_loan(out);
+    if (bad_frames_++ % 100 == 0) ctx_.log().error("{} (dropped; {} bad frames so far)", e.what(), bad_frames_);
+    return false;
+  }
+  // The loan belongs to the writer once published: keep the depth for the scan and the cloud.
+  std::memcpy(depth_mm_.data(), out->depth_mm().data(), kPixels * sizeof(std::uint16_t));
+  if (loaned) {
+    frame_writer_->publish_loan(out);
+  } else {
+    frame_writer_->publish(*out);
+  }
+  return true;
+}
+
+void CameraNode::on_frame(const device::msg::KinectFrame& frame) {
+  const Eigen::Isometry3d X_WC = current_X_WC();
+  if (!publish_frame(frame, X_WC)) return;
+  ++frames_;
+  const DepthImageView image{depth_mm_.data(), frame.rgb().data(), settings_.intrinsics.width,
+                             settings_.intrinsics.height};
+  if (scan_writer_->matched() > 0) {
+    const PlanarScan scan = scan_extractor_.extract(image, X_WC);
+    fill_laser_scan(scan, frame.stamp(), kFramePeriodS, scan_);
+    scan_writer_->publish(scan_);
+  }
+  const std::int64_t stamp_ns = static_cast<std::int64_t>(frame.stamp().sec()) * 1'000'000'000 + frame.stamp().nanosec();
+  if (points_writer_->matched() > 0 && points_divider_.take(stamp_ns)) {
+    fill_point_cloud(image, frame.stamp(), settings_.intrinsics, settings_.scan.limits, cloud_);
+    points_writer_->publish(cloud_);
+  }
+}
+
+}  // namespace ajar::camera

@@ -1,0 +1,82 @@
+#pragma once
+// The camera component (binary ajar_camera): Kinect v1 frames in, camera frame, cloud and planar
+// scan out. Parameters: ajar.config.CameraParameters (idl/config/camera.proto).
+//
+// Inputs
+//   hw/kinect/frame  device::msg::KinectFrame, QoS "camera_frame" (source: bus or replay), or the
+//                    Kinect through libfreenect (source: hardware)
+//   hw/arm/state     device::msg::ArmState, QoS "control": base odometry base_pose (x, y, yaw) when
+//                    has_base; absent -> X_WB = identity. Not read when X_WC is fixed.
+// Outputs (every topic remappable, every QoS rebindable in the deployment)
+//   camera/frame     ajar::msg::CameraFrame at the device rate (30 Hz), QoS "camera_frame": data
+//                    sharing, written into a loaned sample (no copy on the way to readers).
+//                    Depth [mm] (0 = invalid), rgb8, intrinsics [px], X_WC, X_WS.
+//   camera/points    sensor_msgs::msg::PointCloud2 at points_rate_hz (default 5), QoS "state"
+//                    (reliable, keep last 1: a 4.9 MB sample, late viewers get the latest one).
+//                    Organised 640 x 480 XYZRGB, NaN = invalid, frame "camera_optical" (= C).
+//   camera/scan      sensor_msgs::msg::LaserScan at the device rate, QoS "sensor". Frame
+//                    "camera_scan" (= S, horizontal at scan_height under the camera; X_WS in the
+//                    camera/frame of the same stamp); +Inf = no return, never 0 m.
+// Frames: W world (robot base at start, floor, z up), X_WC = X_WB(odometry) * X_BC(robot model
+// camera_xyz / camera_rpy), or CameraParameters.X_WC when given.
+// Processing runs on the source's thread (DDS listener or USB loop); camera/frame goes out first,
+// then the scan and the cloud, so the frame's latency does not include them.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ajar/CameraFramePubSubTypes.h"
+#include "ajar/camera/depth_conversion.hpp"
+#include "ajar/camera/planar_scan.hpp"
+#include "ajar/camera/rate_divider.hpp"
+#include "ajar/runtime/node.hpp"
+#include "camera_settings.hpp"
+#include "device/ArmStatePubSubTypes.h"
+#include "kinect_source.hpp"
+#include "sensor_msgs/LaserScanPubSubTypes.h"
+#include "sensor_msgs/PointCloud2PubSubTypes.h"
+
+namespace ajar::camera {
+
+class CameraNode final : public runtime::Node {
+ public:
+  explicit CameraNode(runtime::NodeContext& ctx);
+  ~CameraNode() override;
+  void on_activate() override;
+  void on_deactivate() override;
+
+ private:
+  void on_frame(const device::msg::KinectFrame& frame);
+  void on_arm_state(const device::msg::ArmState& state);
+  Eigen::Isometry3d current_X_WC() const;
+  // Fills and publishes camera/frame; returns false when the frame was rejected.
+  bool publish_frame(const device::msg::KinectFrame& frame, const Eigen::Isometry3d& X_WC);
+
+  CameraSettings settings_;
+  Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();
+  mutable std::mutex base_mutex_;
+  Eigen::Isometry3d X_WB_ = Eigen::Isometry3d::Identity();  // guarded by base_mutex_
+
+  Raw11ToMillimetres raw_to_mm_;
+  PlanarScanExtractor scan_extractor_;
+  RateDivider points_divider_;
+  // Reused between frames (touched by the source thread only).
+  std::vector<std::uint16_t> depth_mm_;
+  std::unique_ptr<ajar::msg::CameraFrame> unloaned_frame_;  // used only if loans are unavailable
+  sensor_msgs::msg::PointCloud2 cloud_;
+  sensor_msgs::msg::LaserScan scan_;
+  std::uint64_t frames_ = 0;
+  std::uint64_t bad_frames_ = 0;
+
+  std::shared_ptr<runtime::Writer<ajar::msg::CameraFramePubSubType>> frame_writer_;
+  std::shared_ptr<runtime::Writer<sensor_msgs::msg::PointCloud2PubSubType>> points_writer_;
+  std::shared_ptr<runtime::Writer<sensor_msgs::msg::LaserScanPubSubType>> scan_writer_;
+  std::shared_ptr<runtime::Reader<device::msg::ArmStatePubSubType>> arm_state_reader_;
+  std::unique_ptr<KinectSource> source_;  // last: destroyed first, so no frame reaches a dead node
+};
+
+}  // namespace ajar::camera

@@ -53,6 +53,8 @@ endmacro()
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(hw_emulators)
+# The `ajar` command last: it links the CLI verbs of every part built above.
+add_subdirectory(components/cli)
 option(AJAR_TESTS "Build the tests and benchmarks" ON)
 if(AJAR_TESTS)
   add_subdirectory(tests)

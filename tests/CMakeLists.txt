@@ -8,9 +8,13 @@ function(ajar_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # Where the tree and the build are, for tests that start binaries or read data files
+  # (tests/support/process.hpp); the environment variables of the same names override them.
+  target_compile_definitions(${name} PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "AJAR_BUILD_DIR=${CMAKE_BINARY_DIR};AJAR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    PROPERTIES LABELS "${ARG_LABELS}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -35,47 +35,47 @@
     </participant>
 
     <data_writer profile_name="sensor">
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="sensor">
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
     </data_reader>
 
     <data_writer profile_name="sensor_1khz">
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="sensor_1khz">
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
     </data_reader>
 
     <data_writer profile_name="control">
-      <qos><reliability><kind>RELIABLE</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="control">
-      <qos><reliability><kind>RELIABLE</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
     <data_writer profile_name="command">
-      <qos><reliability><kind>RELIABLE</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="command">
-      <qos><reliability><kind>RELIABLE</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
@@ -100,33 +100,33 @@
     </data_reader>
 
     <data_writer profile_name="camera_frame">
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="camera_frame">
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_reader>
 
     <data_writer profile_name="clock">
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="clock">
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
     <data_writer profile_name="trigger">
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="trigger">
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
     </data_reader>
   </profiles>

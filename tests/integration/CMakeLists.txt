@@ -1,1 +1,26 @@
-# integration tests
+# Integration tests: components as separate processes over DDS (each test file its own domain
+# ids or deployment files under data/). Append your part's block below.
+
+# --- foundation (runtime, launch, interop) -------------------------------------------------
+ajar_add_gtest(foundation_launch_test SOURCES foundation_launch_test.cpp LABELS integration)
+add_dependencies(foundation_launch_test ajar ajar_talker ajar_listener)
+
+find_package(CycloneDDS REQUIRED)
+idlc_generate(TARGET ajar_cyclone_ros2_types FILES cyclone/ros2_wrench_stamped.idl)
+ajar_add_gtest(cyclone_interop_test SOURCES cyclone_interop_test.cpp
+  LIBS ajar_runtime ajar_cyclone_ros2_types CycloneDDS::ddsc LABELS integration)
+
+# --- arm driver (issue 7) -------------------------------------------------------------------
+# The driver process against this test playing the device and the planner (domain 50).
+if(TARGET ajar_arm)
+  ajar_add_gtest(arm_node_test SOURCES arm_node_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration arm)
+  add_dependencies(arm_node_test ajar_arm)
+endif()
+
+# --- emulated world (issue 6) ----------------------------------------------------------------
+# build/bin/ajar_sim in lockstep against this test playing the arm driver (domain 40).
+if(TARGET ajar_sim)
+  ajar_add_gtest(sim_lockstep_test SOURCES sim_lockstep_test.cpp LIBS ajar_runtime ajar_msgs ajar_sim_core
+    LABELS integration sim)
+  add_dependencies(sim_lockstep_test ajar_sim)
+endif()

@@ -24,6 +24,14 @@ class CollectingErrors final : public google::protobuf::io::ErrorCollector {
 
  private:
   void add(const char* what, int line, int column, const std::string& message) {
+    // protobuf reports an unknown field just past its name: point at the name itself, where the
+    // typo is.
+    const std::string marker = "no field named \"";
+    if (const auto at = message.find(marker); at != std::string::npos) {
+      const auto start = at + marker.size();
+      const auto end = message.find('"', start);
+      if (end != std::string::npos && column >= static_cast<int>(end - start)) column -= static_cast<int>(end - start);
+    }
     // protobuf counts lines and columns from 0; editors and compilers from 1.
     out_ << path_ << ':' << line + 1 << ':' << column + 1 << ": " << what << ": " << message << '\n';
   }

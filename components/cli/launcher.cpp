@@ -1,0 +1,256 @@
+#include "launcher.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include "ajar/runtime/config.hpp"
+
+namespace ajar::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+struct Child {
+  ajar::config::Component config;
+  std::vector<std::string> argv;
+  pid_t pid = -1;
+  int out_fd = -1;
+  std::string pending;       // partial output line
+  uint32_t restarts = 0;
+  bool finished = false;     // exited and will not be restarted
+  Clock::time_point restart_at{};
+  bool restart_pending = false;
+};
+
+std::string self_dir() {
+  std::error_code ec;
+  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : exe.parent_path().string();
+}
+
+void emit_lines(Child& c, bool flush) {
+  size_t start = 0;
+  for (size_t nl; (nl = c.pending.find('\n', start)) != std::string::npos; start = nl + 1) {
+    std::cout << '[' << c.config.name() << "] " << c.pending.substr(start, nl - start) << '\n';
+  }
+  c.pending.erase(0, start);
+  if (flush && !c.pending.empty()) {
+    std::cout << '[' << c.config.name() << "] " << c.pending << '\n';
+    c.pending.clear();
+  }
+  std::cout.flush();
+}
+
+bool spawn(Child& c) {
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) return false;
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    // A child must not outlive its launcher, even when the launcher is killed with SIGKILL.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    std::vector<char*> args;
+    for (auto& a : c.argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    std::fprintf(stderr, "cannot execute %s: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  close(fds[1]);
+  fcntl(fds[0], F_SETFL, O_NONBLOCK);
+  c.pid = pid;
+  c.out_fd = fds[0];
+  return true;
+}
+
+void drain(Child& c) {
+  if (c.out_fd < 0) return;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = read(c.out_fd, buf, sizeof buf);
+    if (n > 0) { c.pending.append(buf, static_cast<size_t>(n)); continue; }
+    if (n == 0) { close(c.out_fd); c.out_fd = -1; }
+    break;
+  }
+  emit_lines(c, c.out_fd < 0);
+}
+
+void stop_all(std::vector<Child>& children, double grace_s) {
+  for (auto& c : children) {
+    if (c.pid > 0) kill(c.pid, SIGTERM);
+  }
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(grace_s));
+  for (;;) {
+    bool any = false;
+    for (auto& c : children) {
+      drain(c);
+      if (c.pid <= 0) continue;
+      int status = 0;
+      if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+        drain(c);
+        c.pid = -1;
+      } else {
+        any = true;
+      }
+    }
+    if (!any) return;
+    if (Clock::now() > deadline) {
+      for (auto& c : children) {
+        if (c.pid > 0) {
+          std::cout << "[launch] " << c.config.name() << " did not stop within " << grace_s << " s: SIGKILL\n";
+          kill(c.pid, SIGKILL);
+          waitpid(c.pid, nullptr, 0);
+          drain(c);
+          c.pid = -1;
+        }
+      }
+      return;
+    }
+    poll(nullptr, 0, 20);
+  }
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
+  return "stopped";
+}
+
+}  // namespace
+
+int launch(const LaunchOptions& options) {
+  ajar::config::Deployment deployment;
+  try {
+    deployment = ajar::runtime::load_deployment(options.deployment);
+  } catch (const ajar::runtime::ConfigError& e) {
+    std::cerr << e.what() << (std::string(e.what()).back() == '\n' ? "" : "\n");
+    return 2;
+  }
+  const std::string deployment_path = std::filesystem::absolute(options.deployment).string();
+  const std::string bin = self_dir();
+  if (!options.host.empty()) {
+    bool known = false;
+    for (const auto& h : deployment.hosts()) known |= h.name() == options.host;
+    if (!known) {
+      std::cerr << options.deployment << ": host '" << options.host << "' is not in the deployment's hosts\n";
+      return 2;
+    }
+  }
+
+  std::vector<Child> children;
+  for (const auto& comp : deployment.components()) {
+    if (!options.host.empty() && !comp.host().empty() && comp.host() != options.host) continue;
+    Child c;
+    c.config = comp;
+    const std::string exe = bin + "/ajar_" + comp.kind();
+    if (access(exe.c_str(), X_OK) != 0) {
+      std::cerr << options.deployment << ": component '" << comp.name() << "' has kind '" << comp.kind()
+                << "' but there is no executable " << exe << " (is the kind spelled right, and built?)\n";
+      return 2;
+    }
+    c.argv = {exe, "--deployment", deployment_path, "--component", comp.name()};
+    if (options.domain >= 0) {
+      c.argv.push_back("--domain");
+      c.argv.push_back(std::to_string(options.domain));
+    }
+    for (const auto& a : comp.args()) c.argv.push_back(a);
+    children.push_back(std::move(c));
+  }
+  if (children.empty()) {
+    std::cerr << options.deployment << ": no component to run" << (options.host.empty() ? "" : " on host " + options.host) << '\n';
+    return 2;
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  for (auto& c : children) {
+    if (!spawn(c)) {
+      std::cerr << "[launch] cannot start " << c.config.name() << ": " << std::strerror(errno) << '\n';
+      stop_all(children, options.grace_s);
+      return 1;
+    }
+    std::cout << "[launch] started " << c.config.name() << " (" << c.config.kind() << ", pid " << c.pid << ")\n";
+  }
+
+  const double duration = options.duration_s > 0 ? options.duration_s : deployment.duration_seconds();
+  const auto end_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration));
+  auto is_terminal = [&](const std::string& name) {
+    for (const auto& u : deployment.until_exit_of()) if (u == name) return true;
+    return false;
+  };
+
+  int result = 0;
+  for (;;) {
+    std::vector<pollfd> fds;
+    for (auto& c : children) if (c.out_fd >= 0) fds.push_back({c.out_fd, POLLIN, 0});
+    poll(fds.data(), fds.size(), 50);
+    for (auto& c : children) drain(c);
+
+    if (g_stop) { std::cout << "[launch] stopping (signal)\n"; break; }
+    if (duration > 0 && Clock::now() >= end_at) { std::cout << "[launch] stopping (duration " << duration << " s)\n"; break; }
+
+    bool failed = false, ended = false;
+    for (auto& c : children) {
+      if (c.restart_pending && Clock::now() >= c.restart_at) {
+        c.restart_pending = false;
+        if (spawn(c)) std::cout << "[launch] restarted " << c.config.name() << " (pid " << c.pid << ", restart " << c.restarts << ")\n";
+      }
+      if (c.pid <= 0) continue;
+      int status = 0;
+      if (waitpid(c.pid, &status, WNOHANG) != c.pid) continue;
+      drain(c);
+      c.pid = -1;
+      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      std::cout << "[launch] " << c.config.name() << " " << describe(status) << '\n';
+      if (is_terminal(c.config.name())) {
+        result = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+        ended = true;
+        break;
+      }
+      const auto& policy = c.config.restart();
+      const bool wants_restart = policy.mode() == ajar::config::RestartPolicy::ALWAYS ||
+                                 (policy.mode() == ajar::config::RestartPolicy::ON_FAILURE && !ok);
+      const bool may_restart = policy.max_restarts() == 0 || c.restarts < policy.max_restarts();
+      if (wants_restart && may_restart) {
+        ++c.restarts;
+        c.restart_pending = true;
+        c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(policy.backoff_seconds()));
+        continue;
+      }
+      c.finished = true;
+      if (!ok && !c.config.optional()) {
+        std::cout << "[launch] required component " << c.config.name() << " failed: stopping all\n";
+        result = 1;
+        failed = true;
+        break;
+      }
+    }
+    if (failed || ended) break;
+    bool all_done = true;
+    for (auto& c : children) all_done &= c.finished;
+    if (all_done) { std::cout << "[launch] every component has ended\n"; break; }
+  }
+  stop_all(children, options.grace_s);
+  return result;
+}
+
+}  // namespace ajar::cli

@@ -1,0 +1,28 @@
+// `ajar launch`: runs one host's share of a deployment as child processes.
+//
+// Each component runs as build/bin/ajar_<kind> --deployment FILE --component NAME. Its stdout and
+// stderr lines are printed prefixed with "[name] ". Children are restarted per their restart
+// policy; all stop (SIGTERM, then SIGKILL after a grace period) on Ctrl-C, SIGTERM, at the end of
+// --duration, when a required component fails for good, or when a component listed in
+// until_exit_of exits.
+//
+// Exit code: 0 clean stop (signal, duration, all components done), the code of the
+// until_exit_of component that ended the run, 1 when a required component failed, 2 for a bad
+// deployment file (its errors name FILE:LINE:COLUMN).
+#pragma once
+
+#include <string>
+
+namespace ajar::cli {
+
+struct LaunchOptions {
+  std::string deployment;
+  std::string host;         // empty = every component
+  double duration_s = 0;    // 0 = the deployment's duration_seconds, else until stopped
+  int domain = -1;          // >= 0 overrides the deployment's domain (tests)
+  double grace_s = 5.0;     // SIGTERM to SIGKILL
+};
+
+int launch(const LaunchOptions& options);
+
+}  // namespace ajar::cli

@@ -1,0 +1,47 @@
+// build/bin/ajar: the one command for running and looking at ajar.
+//   ajar launch FILE      run a deployment        ajar topics / echo TOPIC   look at the bus
+// Verbs of other parts (record, play, trace, world, kb) are added by their libraries when built.
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+
+#include "inspect.hpp"
+#include "launcher.hpp"
+#include "verbs.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ajar: door and drawer opening over Fast DDS.\nVerbs:"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "help of every verb");
+
+  ajar::cli::LaunchOptions launch;
+  auto* l = app.add_subcommand("launch", "run a deployment's components (one host's share with --host)");
+  l->add_option("file", launch.deployment, "deployment file (.pbtxt)")->required();
+  l->add_option("--host", launch.host, "run only the components of this host");
+  l->add_option("--duration", launch.duration_s, "stop after this many seconds");
+  l->add_option("--domain", launch.domain, "DDS domain, overriding the deployment's");
+
+  ajar::cli::BusOptions bus;
+  if (const char* d = std::getenv("AJAR_DOMAIN")) bus.domain = std::atoi(d);
+  auto* t = app.add_subcommand("topics", "list topics on the bus: type, writers, readers, QoS");
+  t->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
+  t->add_option("--wait", bus.wait_s, "seconds to listen for discovery");
+
+  ajar::cli::EchoOptions echo;
+  auto* e = app.add_subcommand("echo", "print the samples of a topic (any type ajar was built with)");
+  e->add_option("topic", echo.topic, "topic, e.g. ft/wrench")->required();
+  e->add_option("--count", echo.count, "exit after N samples");
+  e->add_flag("--hz", echo.hz, "print the rate every second instead of the samples");
+  e->add_option("--duration", echo.duration_s, "stop after this many seconds");
+  e->add_option("--max-items", echo.max_items, "array items to print before eliding");
+  e->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
+  e->add_option("--wait", bus.wait_s, "seconds to wait for a writer");
+
+  ajar::cli::add_part_verbs(app);
+
+  CLI11_PARSE(app, argc, argv);
+  if (l->parsed()) return ajar::cli::launch(launch);
+  if (t->parsed()) return ajar::cli::list_topics(bus);
+  if (e->parsed()) return ajar::cli::echo(bus, echo);
+  return ajar::cli::run_part_verb(app);
+}

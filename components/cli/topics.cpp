@@ -1,0 +1,50 @@
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "ajar/runtime/graph.hpp"
+#include "inspect.hpp"
+
+namespace ajar::cli {
+
+int list_topics(const BusOptions& bus) {
+  runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_topics");
+  // Discovery has no "done" event: listen for a fixed time, as `ros2 topic list` does.
+  std::this_thread::sleep_for(std::chrono::duration<double>(bus.wait_s));
+  struct Row {
+    std::set<std::string> types, writers, readers, qos;
+  };
+  std::map<std::string, Row> rows;
+  for (const auto& e : graph.endpoints()) {
+    if (e.participant == "ajar_topics") continue;
+    auto& r = rows[e.topic];
+    r.types.insert(e.type);
+    (e.is_writer ? r.writers : r.readers).insert(e.participant.empty() ? "?" : e.participant);
+    if (e.is_writer) {
+      std::ostringstream q;
+      q << e.reliability << ' ' << e.durability;
+      if (e.deadline_s >= 0) q << " deadline " << e.deadline_s << "s";
+      if (e.lease_s >= 0) q << " lease " << e.lease_s << "s";
+      if (e.ownership == "EXCLUSIVE") q << " exclusive(" << e.ownership_strength << ")";
+      if (e.data_sharing) q << " data-sharing";
+      r.qos.insert(q.str());
+    }
+  }
+  auto join = [](const std::set<std::string>& s) {
+    std::string out;
+    for (const auto& x : s) out += (out.empty() ? "" : ",") + x;
+    return out.empty() ? std::string("-") : out;
+  };
+  std::cout << std::left << std::setw(32) << "TOPIC" << std::setw(48) << "TYPE" << std::setw(24) << "WRITERS"
+            << std::setw(24) << "READERS" << "QOS (writers)\n";
+  for (const auto& [topic, r] : rows) {
+    std::cout << std::left << std::setw(32) << topic << std::setw(48) << join(r.types) << std::setw(24)
+              << join(r.writers) << std::setw(24) << join(r.readers) << join(r.qos) << '\n';
+  }
+  if (rows.empty()) std::cout << "(nothing discovered on domain " << bus.domain << " within " << bus.wait_s << " s)\n";
+  return 0;
+}
+
+}  // namespace ajar::cli

@@ -1,0 +1,72 @@
+// Foundation: components as separate processes started by `ajar launch`, exchanging samples
+// with QoS from the profile file; QoS mismatches and deployment typos are reported.
+#include <gtest/gtest.h>
+
+#include "../support/process.hpp"
+
+using ajar::test::bin;
+using ajar::test::run_command;
+using ajar::test::source_dir;
+
+TEST(FoundationLaunch, TwoProcessesExchangeSamplesWithProfileQos) {
+  const auto r = run_command(bin("ajar") + " launch " + source_dir() + "/tests/integration/data/foundation_talk.pbtxt", 60);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("[listener]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("received all 20 samples"), std::string::npos) << r.output;
+  // Samples arrive in order: the last one printed carries index 19.
+  EXPECT_NE(r.output.find("received #20 force.x=19"), std::string::npos) << r.output;
+}
+
+TEST(FoundationLaunch, QosMismatchIsReportedNotSilent) {
+  const auto r = run_command(bin("ajar") + " launch " + source_dir() + "/tests/integration/data/foundation_qos_mismatch.pbtxt", 60);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("incompatible QoS on 'demo/wrench'"), std::string::npos) << r.output;
+  EXPECT_TRUE(r.output.find("RELIABILITY") != std::string::npos || r.output.find("DURABILITY") != std::string::npos)
+      << r.output;
+}
+
+TEST(FoundationLaunch, TypoInDeploymentExitsNonZeroWithFileLineColumn) {
+  const std::string file = source_dir() + "/tests/integration/data/foundation_typo.pbtxt";
+  const auto r = run_command(bin("ajar") + " launch " + file, 30);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file + ":5:3:"), std::string::npos) << r.output;  // FILE:LINE:COLUMN
+  EXPECT_NE(r.output.find("kidn"), std::string::npos) << r.output;
+}
+
+TEST(FoundationLaunch, UnknownKindIsReported) {
+  const std::string file = ajar::test::build_dir() + "/foundation_unknown_kind.pbtxt";
+  FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("name: \"x\"\ncomponents { name: \"a\" kind: \"no_such_kind\" }\n", f);
+  std::fclose(f);
+  const auto r = run_command(bin("ajar") + " launch " + file, 30);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no_such_kind"), std::string::npos) << r.output;
+}
+
+TEST(FoundationLaunch, HelpListsTheVerbs) {
+  const auto r = run_command(bin("ajar") + " --help", 10);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* verb : {"launch", "topics", "echo"}) {
+    EXPECT_NE(r.output.find(verb), std::string::npos) << verb << "\n" << r.output;
+  }
+  for (const char* verb : {"launch", "topics", "echo"}) {
+    const auto h = run_command(bin("ajar") + " " + verb + " --help", 10);
+    EXPECT_EQ(h.exit_code, 0) << verb << "\n" << h.output;
+  }
+}
+
+TEST(FoundationLaunch, ComponentStopsCleanlyOnDuration) {
+  // The talker alone never ends by itself: the launch's --duration stops it with SIGTERM, and a
+  // clean stop is exit 0.
+  const std::string file = ajar::test::build_dir() + "/foundation_duration.pbtxt";
+  FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs(("name: \"d\"\ndomain_id: 4\nqos_file: \"" + source_dir() +
+              "/deployments/qos/ajar_qos.xml\"\ncomponents { name: \"talker\" kind: \"talker\" }\n").c_str(), f);
+  std::fclose(f);
+  const auto r = run_command(bin("ajar") + " launch " + file + " --duration 1", 30);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("[talker]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("finalized (exit 0)"), std::string::npos) << r.output;
+}

@@ -12,10 +12,14 @@ function(ajar_generate_idl)
   cmake_parse_arguments(ARG "" "TARGET;ROOT" "PACKAGES" ${ARGN})
   set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/gen)
   set(all_sources)
-  set(all_idl)
+  # A package is regenerated when its own IDL or the IDL of a package it may include changes
+  # (<pkg>_DEPENDS), not on every change anywhere: on 2 cores a full regeneration is minutes.
   foreach(pkg IN LISTS ARG_PACKAGES)
-    foreach(type IN LISTS ${pkg}_IDL)
-      list(APPEND all_idl ${ARG_ROOT}/${pkg}/${type}.idl)
+    set(${pkg}_idl_deps)
+    foreach(dep IN LISTS ${pkg}_DEPENDS pkg)
+      foreach(type IN LISTS ${dep}_IDL)
+        list(APPEND ${pkg}_idl_deps ${ARG_ROOT}/${dep}/${type}.idl)
+      endforeach()
     endforeach()
   endforeach()
   foreach(pkg IN LISTS ARG_PACKAGES)
@@ -40,7 +44,7 @@ function(ajar_generate_idl)
       OUTPUT ${outputs}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_root}/${pkg}
       COMMAND ${FASTDDSGEN} -typeros2 -typeobject -replace -I ${ARG_ROOT} -d ${gen_root}/${pkg} ${umbrella} > ${gen_root}/${pkg}.log
-      DEPENDS ${all_idl} ${umbrella}
+      DEPENDS ${${pkg}_idl_deps} ${umbrella}
       COMMENT "fastddsgen: ${pkg}"
       VERBATIM)
     list(FILTER outputs INCLUDE REGEX "\\.cxx$")
@@ -91,6 +95,14 @@ set(device_IDL KinectFrame TactileRaw RawWrench ArmState ArmTorqueCommand Grippe
   GripperCommand BaseVelocity)
 set(ajar_IDL CameraFrame TactileFrame TactileFeatures DoorObservation DoorMotion EquilibriumPoint
   GripperPose TaskGoal TaskStatus SemanticEvent Trigger SimTruth WrenchStatus)
+
+# Which packages each package's IDL may include.
+set(rosgraph_msgs_DEPENDS builtin_interfaces)
+set(std_msgs_DEPENDS builtin_interfaces)
+set(geometry_msgs_DEPENDS builtin_interfaces std_msgs)
+set(sensor_msgs_DEPENDS builtin_interfaces std_msgs geometry_msgs)
+set(device_DEPENDS builtin_interfaces std_msgs geometry_msgs)
+set(ajar_DEPENDS builtin_interfaces std_msgs geometry_msgs sensor_msgs device)
 
 ajar_generate_idl(TARGET ajar_msgs ROOT ${CMAKE_CURRENT_SOURCE_DIR}/msg
   PACKAGES builtin_interfaces rosgraph_msgs std_msgs geometry_msgs sensor_msgs device ajar)

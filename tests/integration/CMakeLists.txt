@@ -24,3 +24,12 @@ if(TARGET ajar_sim)
     LABELS integration sim)
   add_dependencies(sim_lockstep_test ajar_sim)
 endif()
+
+# --- camera (sensor-drivers issue 3): domains 20-29 -------------------------------------------
+if(TARGET ajar_camera)
+  ajar_add_gtest(camera_pipeline_test SOURCES camera_pipeline_test.cpp
+    LIBS ajar_camera_core ajar_runtime LABELS integration camera)
+  add_dependencies(camera_pipeline_test ajar_camera)
+  ajar_add_gtest(camera_hardware_test SOURCES camera_hardware_test.cpp LABELS integration camera)
+  add_dependencies(camera_hardware_test ajar_camera)
+endif()

@@ -11,3 +11,10 @@ if(TARGET ajar_tactile_core)
   add_executable(bench_tactile_features bench_tactile_features.cpp)
   target_link_libraries(bench_tactile_features PRIVATE ajar_tactile_core)
 endif()
+
+# --- arm driver (issue 7) ------------------------------------------------------------------
+# build/bin/bench_arm_control [robot.pbtxt]: control step (gravity + EPC) and IK times.
+if(TARGET ajar_arm_core)
+  add_executable(bench_arm_control bench_arm_control.cpp)
+  target_link_libraries(bench_arm_control PRIVATE ajar_arm_core)
+endif()

@@ -1,0 +1,184 @@
+// The arm driver as a separate process (build/bin/ajar_arm): this test plays the arm device and
+// the planner over DDS (domain 50). Checks the lockstep protocol (every ArmState answered with a
+// torque command of the same step), that an equilibrium point moves q_eq (seen in
+// arm/gripper_pose's X_WG_eq), that stopping the EPs makes the driver hold (X_WG_eq returns to
+// the measured X_WG), and that joint states carry the model's joint names.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "../support/process.hpp"
+#include "ajar/EquilibriumPointPubSubTypes.h"
+#include "ajar/GripperPosePubSubTypes.h"
+#include "ajar/runtime/participant.hpp"
+#include "device/ArmStatePubSubTypes.h"
+#include "device/ArmTorqueCommandPubSubTypes.h"
+#include "sensor_msgs/JointStatePubSubTypes.h"
+
+extern char** environ;
+
+namespace {
+
+using namespace std::chrono_literals;
+using ajar::test::bin;
+using ajar::test::source_dir;
+
+constexpr int kDomain = 50;
+
+/// The driver process; SIGTERM (a clean stop) and reaped on destruction.
+class ChildProcess {
+ public:
+  explicit ChildProcess(std::vector<std::string> args) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  }
+  ~ChildProcess() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  bool running() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+struct Pose {
+  double x = 0, y = 0, z = 0;
+};
+
+class ArmNodeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ajar::runtime::ParticipantOptions o;
+    o.domain_id = kDomain;
+    o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
+    o.name = "arm_node_test";
+    participant_ = std::make_unique<ajar::runtime::Participant>(o);
+    state_writer_ = participant_->make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control");
+    ep_writer_ = participant_->make_writer<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
+    torque_reader_ = participant_->make_reader<device::msg::ArmTorqueCommandPubSubType>(
+        "hw/arm/torque_cmd", "control", [this](const device::msg::ArmTorqueCommand& c) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          last_answer_ = c.step();
+          tau_ = c.tau();
+          cv_.notify_all();
+        });
+    pose_reader_ = participant_->make_reader<ajar::msg::GripperPosePubSubType>(
+        "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& p) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          X_WG_ = {p.X_WG().position().x(), p.X_WG().position().y(), p.X_WG().position().z()};
+          X_WG_eq_ = {p.X_WG_eq().position().x(), p.X_WG_eq().position().y(), p.X_WG_eq().position().z()};
+          ++poses_;
+        });
+    joints_reader_ = participant_->make_reader<sensor_msgs::msg::JointStatePubSubType>(
+        "arm/joint_states", "state", [this](const sensor_msgs::msg::JointState& j) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          joint_names_ = j.name();
+        });
+    arm_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+        bin("ajar_arm"), "--deployment", source_dir() + "/tests/integration/data/arm_node.pbtxt", "--component",
+        "arm", "--domain", std::to_string(kDomain)});
+    ASSERT_TRUE(arm_->running());
+    ASSERT_TRUE(state_writer_->wait_for_matched(1, 30s)) << "ajar_arm did not subscribe hw/arm/state";
+    ASSERT_TRUE(torque_reader_->wait_for_matched(1, 30s)) << "ajar_arm did not offer hw/arm/torque_cmd";
+    ASSERT_TRUE(ep_writer_->wait_for_matched(1, 30s));
+    ASSERT_TRUE(pose_reader_->wait_for_matched(1, 30s));
+  }
+
+  /// Publishes the state of `step` (stamp = step ms, the arm standing at the ready pose) and waits
+  /// for its answer. The driver may still be activating: the first state is re-sent until answered.
+  bool lockstep(uint64_t step) {
+    device::msg::ArmState s;
+    s.step(step);
+    s.stamp().sec(static_cast<int32_t>(step / 1000));
+    s.stamp().nanosec(static_cast<uint32_t>((step % 1000) * 1000000));
+    s.q() = {0.0, 0.7, 0.0, -1.6, 0.0, -0.8, 0.0};  // ready pose in front of the robot
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      state_writer_->publish(s);
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (cv_.wait_for(lock, 200ms, [&] { return last_answer_ == step; })) return true;
+    }
+    return false;
+  }
+
+  void send_ep(const Pose& p, uint8_t mode = ajar::msg::EquilibriumPoint_Constants::TRACK) {
+    ajar::msg::EquilibriumPoint ep;
+    ep.header().frame_id("world");
+    ep.mode(mode);
+    // Gripper pointing +x: a rotation of 90 deg about y.
+    ep.X_WG().orientation().y(std::sqrt(0.5));
+    ep.X_WG().orientation().w(std::sqrt(0.5));
+    ep.X_WG().position().x(p.x);
+    ep.X_WG().position().y(p.y);
+    ep.X_WG().position().z(p.z);
+    ep.stiffness_scale(1.0);
+    ep_writer_->publish(ep);
+  }
+
+  Pose measured() { std::lock_guard<std::mutex> l(mutex_); return X_WG_; }
+  Pose equilibrium() { std::lock_guard<std::mutex> l(mutex_); return X_WG_eq_; }
+  static double dist(const Pose& a, const Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+  }
+
+  std::unique_ptr<ajar::runtime::Participant> participant_;
+  std::shared_ptr<ajar::runtime::Writer<device::msg::ArmStatePubSubType>> state_writer_;
+  std::shared_ptr<ajar::runtime::Writer<ajar::msg::EquilibriumPointPubSubType>> ep_writer_;
+  std::shared_ptr<ajar::runtime::ReaderBase> torque_reader_, pose_reader_, joints_reader_;
+  std::unique_ptr<ChildProcess> arm_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  uint64_t last_answer_ = ~0ull;
+  std::array<double, 7> tau_{};
+  Pose X_WG_, X_WG_eq_;
+  int poses_ = 0;
+  std::vector<std::string> joint_names_;
+};
+
+TEST_F(ArmNodeTest, AnswersEveryStateTracksAnEquilibriumPointAndHoldsWhenTheyStop) {
+  uint64_t step = 1;
+  // Lockstep: every state gets the torque command of its own step.
+  for (; step <= 100; ++step) ASSERT_TRUE(lockstep(step)) << "no answer to step " << step;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_GT(std::abs(tau_[1]), 5.0) << "joint 2 carries the arm out front: gravity compensation expected";
+    ASSERT_GT(poses_, 0);
+    EXPECT_EQ(joint_names_.size(), 7u);
+    if (!joint_names_.empty()) EXPECT_EQ(joint_names_[0], "joint_1");
+  }
+  const Pose start = measured();
+  EXPECT_LT(dist(start, equilibrium()), 1e-6) << "at start the driver holds the measured pose";
+
+  // Equilibrium points 3 cm to the left, at 50 Hz of device time, for 0.6 s.
+  const Pose goal{start.x, start.y + 0.03, start.z};
+  for (; step <= 700; ++step) {
+    if (step % 20 == 0) send_ep(goal);
+    ASSERT_TRUE(lockstep(step));
+  }
+  EXPECT_LT(dist(equilibrium(), goal), 0.002) << "q_eq should have reached the IK solution of the EP";
+  EXPECT_LT(dist(measured(), start), 1e-6);  // the test's arm does not move: only q_eq does
+
+  // EPs stop: after command_timeout (0.5 s of device time) the driver holds where the arm is.
+  bool held = false;
+  for (; step <= 2500 && !held; ++step) {
+    ASSERT_TRUE(lockstep(step));
+    held = dist(equilibrium(), measured()) < 1e-4;
+  }
+  EXPECT_TRUE(held) << "X_WG_eq did not return to the measured pose after the EPs stopped";
+  // Held only after the EPs stopped (at step 700): by command_timeout in device time, or earlier
+  // by the EP topic's 500 ms DDS deadline in wall time when this machine runs the loop slowly.
+  EXPECT_GT(step, 701u);
+}
+
+}  // namespace

@@ -10,7 +10,7 @@ idlc_generate(TARGET ajar_cyclone_ros2_types FILES cyclone/ros2_wrench_stamped.i
 ajar_add_gtest(cyclone_interop_test SOURCES cyclone_interop_test.cpp
   LIBS ajar_runtime ajar_cyclone_ros2_types CycloneDDS::ddsc LABELS integration)
 
-# --- arm driver (issue 7) -------------------------------------------------------------------
+# --- arm driver (issue 7): domains 50-59 ----------------------------------------------------
 # The driver process against this test playing the device and the planner (domain 50).
 if(TARGET ajar_arm)
   ajar_add_gtest(arm_node_test SOURCES arm_node_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration arm)
@@ -32,11 +32,4 @@ if(TARGET ajar_camera)
   add_dependencies(camera_pipeline_test ajar_camera)
   ajar_add_gtest(camera_hardware_test SOURCES camera_hardware_test.cpp LABELS integration camera)
   add_dependencies(camera_hardware_test ajar_camera)
-endif()
-
-# --- arm driver (issue 7): domains 50-59 ----------------------------------------------------
-# The driver process against this test playing the device and the planner (domain 50).
-if(TARGET ajar_arm)
-  ajar_add_gtest(arm_node_test SOURCES arm_node_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration arm)
-  add_dependencies(arm_node_test ajar_arm)
 endif()

@@ -73,8 +73,8 @@ ArmNode::ArmNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   torque_writer_ = ctx.make_writer<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control");
   joint_state_writer_ = ctx.make_writer<sensor_msgs::msg::JointStatePubSubType>("arm/joint_states", "state");
   gripper_pose_writer_ = ctx.make_writer<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state");
-  gripper_writer_ = ctx.make_writer<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "control");
-  if (has_base_) base_writer_ = ctx.make_writer<device::msg::BaseVelocityPubSubType>("hw/base/cmd_vel", "control");
+  gripper_writer_ = ctx.make_writer<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command");
+  if (has_base_) base_writer_ = ctx.make_writer<device::msg::BaseVelocityPubSubType>("hw/base/cmd_vel", "command");
 
   ep_reader_ = ctx.make_reader<ajar::msg::EquilibriumPointPubSubType>(
       "arm/equilibrium_point", "command", [this](const ajar::msg::EquilibriumPoint& ep) { on_equilibrium_point(ep); });

@@ -1,14 +1,14 @@
 // The arm driver node: binds ArmController (the EPC core) to the bus.
 //
-// Device side (QoS "control": reliable, keep last 1):
-//   in  hw/arm/state        device::msg::ArmState, 1 kHz; each sample is answered at once with
-//   out hw/arm/torque_cmd   device::msg::ArmTorqueCommand carrying the same `step` (lockstep
-//                           protocol of the emulated world; the world advances on the answer).
+// Device side:
+//   in  hw/arm/state        device::msg::ArmState, 1 kHz ["control"]; each sample is answered at
+//   out hw/arm/torque_cmd   once with device::msg::ArmTorqueCommand carrying the same `step`
+//                           ["control"] (lockstep protocol: the world advances on the answer).
 //                           tau [N m] to APPLY = G(q) + alpha (-Kp (q - q_eq) - Kd qdot).
-//   out hw/gripper/cmd      device::msg::GripperCommand, limited; sent on each planner command
-//                           and repeated at 50 Hz (a device can tell a dead driver).
-//   in  hw/gripper/state    device::msg::GripperState (QoS "sensor").
-//   out hw/base/cmd_vel     device::msg::BaseVelocity at 50 Hz, only when the robot has a base.
+//   out hw/gripper/cmd      device::msg::GripperCommand, limited ["command"]; sent on each planner
+//                           command and repeated at 50 Hz (a device can tell a dead driver).
+//   in  hw/gripper/state    device::msg::GripperState ["sensor"].
+//   out hw/base/cmd_vel     device::msg::BaseVelocity at 50 Hz ["command"], with a base only.
 // Planner side (QoS "command": reliable, deadline 500 ms, liveliness):
 //   in  arm/equilibrium_point  ajar::msg::EquilibriumPoint, X_WG in W, TRACK / HOLD, 10-100 Hz.
 //                              Lost liveliness holds; a missed DDS deadline holds on wall time

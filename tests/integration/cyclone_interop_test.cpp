@@ -32,11 +32,9 @@ geometry_msgs::msg::WrenchStamped make_sample(uint32_t i) {
 }  // namespace
 
 TEST(CycloneInterop, CycloneReaderReceivesAjarWrenchStamped) {
-  // Cyclone on loopback with unicast discovery, so the test needs no multicast-capable network.
-  setenv("CYCLONEDDS_URI",
-         "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
-         "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
-         "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>", 0);
+  // Both vendors with their default discovery (SPDP multicast on the host's interface, looped
+  // back locally): what two unconfigured ROS 2 nodes of different vendors would do. Restricting
+  // Cyclone to `lo` does not work, as Fast DDS announces only non-loopback unicast locators.
   const dds_entity_t participant = dds_create_participant(kDomain, nullptr, nullptr);
   ASSERT_GT(participant, 0) << dds_strretcode(participant);
   const dds_entity_t topic = dds_create_topic(participant, &geometry_msgs_msg_dds__WrenchStamped__desc,

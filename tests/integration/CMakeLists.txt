@@ -33,3 +33,6 @@ if(TARGET ajar_camera)
   ajar_add_gtest(camera_hardware_test SOURCES camera_hardware_test.cpp LABELS integration camera)
   add_dependencies(camera_hardware_test ajar_camera)
 endif()
+
+# --- traces (issue 5): see trace_tests.cmake ---
+include(${CMAKE_CURRENT_SOURCE_DIR}/trace_tests.cmake)

@@ -1,4 +1,7 @@
-# unit tests of trace (hw_emulators/trace): MCAP writer/reader, recovery, hostile input.
+# unit tests of trace (hw_emulators/trace): MCAP writer/reader, recovery, hostile input, IDL/CDR, QoS.
+if(NOT TARGET ajar_mcap)  # AJAR_PARTS leaves trace out
+  return()
+endif()
 ajar_add_gtest(test_trace_mcap
   SOURCES test_crc32.cpp test_mcap_roundtrip.cpp test_mcap_recovery.cpp
   LIBS ajar_mcap
@@ -7,3 +10,10 @@ ajar_add_gtest(test_trace_mcap
 # The trace reader's fuzz target lives in tests/fuzz; add it here too until tests/CMakeLists.txt
 # adds that folder (its CMakeLists guards against being added twice).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+
+ajar_add_gtest(test_trace_idl_cdr
+  SOURCES test_idl_cdr.cpp
+  LIBS ajar_trace_idl ajar_trace_schemas ajar_msgs
+  LABELS unit trace)
+
+ajar_add_gtest(test_trace_qos_yaml SOURCES test_qos_yaml.cpp LIBS ajar_trace_qos LABELS unit trace)

@@ -1,0 +1,17 @@
+# --- traces (issue 5): domains 30-39 ---------------------------------------------------------
+# Included from tests/integration/CMakeLists.txt.
+if(TARGET ajar_trace_cli)
+  add_executable(ajar_trace_cli_bin trace_cli_main.cpp)
+  target_link_libraries(ajar_trace_cli_bin PRIVATE ajar_trace_cli)
+  set_target_properties(ajar_trace_cli_bin PROPERTIES OUTPUT_NAME ajar_trace_cli RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+  # Record-then-replay round trip (domain 31): samples, order, QoS, --rate 1 timing.
+  ajar_add_gtest(trace_round_trip_test SOURCES trace_round_trip_test.cpp
+    LIBS ajar_trace_dds ajar_trace_synth_lib LABELS integration trace)
+  add_dependencies(trace_round_trip_test ajar_trace_cli_bin ajar_play)
+
+  # An independent reader (npm @mcap/core) finds every channel, schema and message.
+  add_test(NAME trace_npm_mcap_core_test
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trace_npm/run.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(trace_npm_mcap_core_test PROPERTIES LABELS "integration;trace" TIMEOUT 600)
+endif()

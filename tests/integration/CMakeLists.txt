@@ -16,6 +16,12 @@ if(TARGET ajar_arm)
   ajar_add_gtest(arm_node_test SOURCES arm_node_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration arm)
   add_dependencies(arm_node_test ajar_arm)
 endif()
+if(TARGET ajar_arm AND TARGET ajar_sim)
+  # Closed loop with the MuJoCo world in lockstep (domain 51).
+  ajar_add_gtest(arm_sim_closed_loop_test SOURCES arm_sim_closed_loop_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration arm sim)
+  add_dependencies(arm_sim_closed_loop_test ajar_arm ajar_sim)
+endif()
 
 # --- emulated world (issue 6) ----------------------------------------------------------------
 # build/bin/ajar_sim in lockstep against this test playing the arm driver (domain 40).

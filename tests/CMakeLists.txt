@@ -12,9 +12,11 @@ function(ajar_add_gtest name)
   # (tests/support/process.hpp); the environment variables of the same names override them.
   target_compile_definitions(${name} PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  # A list inside PROPERTIES must keep its semicolons escaped, or only the first label survives.
+  string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}"
+    PROPERTIES LABELS "${labels}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -28,7 +28,7 @@ add_library(ajar_sim_cli STATIC src/cli.cpp)
 target_include_directories(ajar_sim_cli PUBLIC include)
 target_link_libraries(ajar_sim_cli PUBLIC CLI11::CLI11 PRIVATE ajar_sim_core)
 
-if(TARGET ajar_runtime AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node/main.cpp)
+if(TARGET ajar_runtime)
   add_library(ajar_sim_node STATIC node/sim_node.cpp node/kinect_publisher.cpp)
   target_include_directories(ajar_sim_node PUBLIC node)
   target_link_libraries(ajar_sim_node PUBLIC ajar_runtime ajar_msgs ajar_sim_core)

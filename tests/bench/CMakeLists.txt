@@ -18,3 +18,12 @@ if(TARGET ajar_arm_core)
   add_executable(bench_arm_control bench_arm_control.cpp)
   target_link_libraries(bench_arm_control PRIVATE ajar_arm_core)
 endif()
+
+# --- emulated world (issue 6) ----------------------------------------------------------------
+# build/bin/bench_sim [--seconds S]: real-time factor of the world alone and of lockstep with a
+# gravity-compensating answerer in its own process (run from the source root).
+if(TARGET ajar_sim)
+  add_executable(bench_sim bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE ajar_sim_core ajar_runtime ajar_msgs)
+  add_dependencies(bench_sim ajar_sim)
+endif()

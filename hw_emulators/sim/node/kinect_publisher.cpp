@@ -1,0 +1,109 @@
+#include "kinect_publisher.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include <spdlog/spdlog.h>
+
+#include "ajar/sim/kinect_model.hpp"
+#include "ajar/sim/kinect_renderer.hpp"
+
+namespace ajar::sim {
+
+KinectPublisher::KinectPublisher(ajar::runtime::NodeContext& ctx, const World& world, bool lockstep, uint64_t seed)
+    : ctx_(ctx), lockstep_(lockstep), seed_(seed), noise_(!world.config().noise().kinect_noise_off()) {
+  writer_ = ctx.make_writer<device::msg::KinectFramePubSubType>("hw/kinect/frame", "camera_frame");
+  thread_ = std::thread([this, &world] { render_loop(world); });
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait(lock, [this] { return ready_; });
+}
+
+KinectPublisher::~KinectPublisher() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void KinectPublisher::expose(std::vector<double> qpos, ajar::runtime::Time stamp) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (backend_.empty()) return;  // renderer failed to start: logged once
+    todo_ = Job{std::move(qpos), stamp, sequence_++};
+  }
+  cv_.notify_all();
+}
+
+void KinectPublisher::publish_pending() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait(lock, [this] { return stop_ || done_ || (!todo_ && !rendering_); });
+  if (!done_) return;
+  publish(*rendering_);
+  rendering_.reset();
+  done_ = false;
+  lock.unlock();
+  cv_.notify_all();
+}
+
+void KinectPublisher::publish(const Job& job) {
+  device::msg::KinectFrame* frame = writer_->loan();
+  const bool loaned = frame != nullptr;
+  if (!loaned) {
+    if (!fallback_) fallback_ = std::make_unique<device::msg::KinectFrame>();
+    frame = fallback_.get();
+  }
+  frame->stamp(ajar::runtime::to_msg(job.stamp));
+  frame->sequence_number(job.sequence);
+  frame->depth_encoding(device::msg::KinectFrame_Constants::DEPTH_MILLIMETRES);
+  std::copy_n(depth_mm_.data(), std::min(depth_mm_.size(), frame->depth().size()), frame->depth().data());
+  std::copy_n(rgb_.data(), std::min(rgb_.size(), frame->rgb().size()), frame->rgb().data());
+  if (loaned) writer_->publish_loan(frame);
+  else writer_->publish(*frame);
+}
+
+void KinectPublisher::render_loop(const World& world) {
+  std::unique_ptr<KinectRenderer> renderer;
+  try {
+    renderer = std::make_unique<KinectRenderer>(world, world.config().kinect().renderer());
+    ctx_.log().info("Kinect: {} ({}), {} Hz", renderer->backend_name(), renderer->note(), world.config().kinect().rate_hz());
+  } catch (const std::exception& e) {
+    ctx_.log().error("Kinect renderer unavailable, no hw/kinect/frame: {}", e.what());
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    backend_ = renderer ? renderer->backend_name() : "";
+    ready_ = true;
+  }
+  cv_.notify_all();
+  if (!renderer) return;
+  std::vector<float> depth_m;
+  const KinectNoiseModel model = [&] {
+    KinectNoiseModel m;
+    m.noise = noise_;
+    return m;
+  }();
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    // Lockstep renders the next job only once the previous one was published.
+    cv_.wait(lock, [this] { return stop_ || (todo_ && !(lockstep_ && rendering_)); });
+    if (stop_) return;
+    rendering_ = std::move(todo_);
+    todo_.reset();
+    Job& job = *rendering_;
+    lock.unlock();
+    renderer->render(job.qpos, depth_m, rgb_);
+    model.apply(depth_m, depth_mm_, seed_ * 0x9E3779B97F4A7C15ull + job.sequence);
+    if (!lockstep_) publish(job);
+    lock.lock();
+    if (lockstep_) {
+      done_ = true;
+    } else {
+      rendering_.reset();
+    }
+    cv_.notify_all();
+  }
+}
+
+}  // namespace ajar::sim

@@ -1,0 +1,254 @@
+#include "sim_node.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "ajar/sim/world_file.hpp"
+#include "kinect_publisher.hpp"
+
+namespace ajar::sim {
+namespace {
+
+uint64_t every(double rate_hz, double dt) {
+  return std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(1.0 / (rate_hz * dt))));
+}
+
+}  // namespace
+
+SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
+  const auto& c = ctx.component();
+  if (!c.has_sim()) throw ajar::runtime::ConfigError(ctx.name() + ": kind 'sim' needs a `sim { world: ... }` block");
+  params_ = c.sim();
+  if (params_.world().empty()) {
+    throw ajar::runtime::ConfigError(ctx.name() + ": sim.world: empty (name a world file, e.g. ../hw_emulators/worlds/default.pbtxt)");
+  }
+  World::Options options;
+  options.seed = params_.seed() == 0 ? 1 : params_.seed();
+  try {
+    world_ = World::load(ctx.resolve_path(params_.world()), options, params_.overrides());
+  } catch (const WorldError& e) {
+    throw ajar::runtime::ConfigError(ctx.name() + ": " + e.what());
+  }
+  const auto& w = world_->config();
+  const double dt = world_->timestep();
+  tactile_every_ = every(w.tactile_rate_hz(), dt);
+  gripper_every_ = every(w.gripper_rate_hz(), dt);
+  truth_every_ = every(w.truth_rate_hz(), dt);
+  kinect_every_ = every(w.kinect().rate_hz(), dt);
+
+  arm_state_ = ctx.make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control");
+  ft_ = ctx.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
+  tactile_ = ctx.make_writer<device::msg::TactileRawPubSubType>("hw/tactile/raw", "sensor");
+  gripper_state_ = ctx.make_writer<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor");
+  truth_ = ctx.make_writer<ajar::msg::SimTruthPubSubType>("sim/truth", "sensor");
+  if (params_.lockstep()) clock_ = ctx.make_writer<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock");
+
+  torque_cmd_ = ctx.make_reader<device::msg::ArmTorqueCommandPubSubType>(
+      "hw/arm/torque_cmd", "control", [this](const device::msg::ArmTorqueCommand& m) {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          torque_ = m;
+          torque_received_ = std::chrono::steady_clock::now();
+        }
+        cv_.notify_all();
+      });
+  gripper_cmd_ = ctx.make_reader<device::msg::GripperCommandPubSubType>(
+      "hw/gripper/cmd", "command", [this](const device::msg::GripperCommand& m) {
+        GripperCommandSpec g;
+        g.mode = m.mode() == device::msg::GripperCommand_Constants::FORCE ? GripperCommandSpec::kForce
+                                                                          : GripperCommandSpec::kPosition;
+        g.width = m.width();
+        g.speed = m.speed();
+        g.max_force = m.max_force();
+        std::lock_guard<std::mutex> lock(mutex_);
+        gripper_pending_ = g;
+      });
+  if (world_->robot().has_base()) {
+    base_cmd_ = ctx.make_reader<device::msg::BaseVelocityPubSubType>(
+        "hw/base/cmd_vel", "command", [this](const device::msg::BaseVelocity& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          base_pending_ = std::array<double, 3>{m.vx(), m.vy(), m.wz()};
+        });
+  }
+  if (w.kinect().renderer() != ajar::config::RENDER_OFF) {
+    kinect_ = std::make_unique<KinectPublisher>(ctx, *world_, params_.lockstep(), options.seed);
+  }
+  ctx.log().info("world '{}' ({}), {} mode, step {} ms, Kinect {}", w.name(), params_.world(),
+                 params_.lockstep() ? "lockstep" : "real-time", dt * 1e3, kinect_ ? kinect_->backend() : "off");
+}
+
+SimNode::~SimNode() { on_deactivate(); }
+
+void SimNode::on_activate() {
+  stop_ = false;
+  if (!physics_.joinable()) physics_ = std::thread([this] { run(); });
+}
+
+void SimNode::on_deactivate() {
+  stop_ = true;
+  cv_.notify_all();
+  if (physics_.joinable()) physics_.join();
+}
+
+ajar::runtime::Time SimNode::sim_stamp() const {
+  return ajar::runtime::Time(ajar::runtime::Duration(static_cast<int64_t>(world_->step_count()) *
+                                                     std::llround(world_->timestep() * 1e9)));
+}
+
+void SimNode::apply_pending_commands() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (gripper_pending_) world_->set_gripper_command(*gripper_pending_);
+  if (base_pending_) world_->set_base_velocity((*base_pending_)[0], (*base_pending_)[1], (*base_pending_)[2]);
+  gripper_pending_.reset();
+  base_pending_.reset();
+}
+
+void SimNode::publish_samples(ajar::runtime::Time stamp) {
+  const uint64_t k = world_->step_count();
+  const auto t = ajar::runtime::to_msg(stamp);
+  {
+    const ArmReading a = world_->arm();
+    device::msg::ArmState s;
+    s.stamp(t);
+    s.step(k);
+    for (int i = 0; i < 7; ++i) {
+      s.q()[i] = a.q[i];
+      s.qdot()[i] = a.qdot[i];
+      s.tau()[i] = a.tau[i];
+    }
+    for (int i = 0; i < 3; ++i) s.base_pose()[i] = a.base[i];
+    s.has_base(world_->robot().has_base());
+    arm_state_->publish(s);
+  }
+  {
+    const Wrench f = world_->ft();
+    device::msg::RawWrench r;
+    r.stamp(t);
+    r.sequence_number(ft_seq_++);
+    for (int i = 0; i < 3; ++i) {
+      r.force_S()[i] = f.force[i];
+      r.torque_S()[i] = f.torque[i];
+    }
+    ft_->publish(r);
+  }
+  if (k % tactile_every_ == 0) {
+    device::msg::TactileRaw r;
+    r.stamp(t);
+    r.sequence_number(tactile_seq_++);
+    r.counts() = world_->tactile();
+    tactile_->publish(r);
+  }
+  if (k % gripper_every_ == 0) {
+    const GripperReading g = world_->gripper();
+    device::msg::GripperState s;
+    s.stamp(t);
+    s.width(g.width);
+    s.velocity(g.velocity);
+    s.force(g.force);
+    gripper_state_->publish(s);
+  }
+  if (k % truth_every_ == 0) {
+    const Truth tr = world_->truth();
+    ajar::msg::SimTruth s;
+    s.header().stamp(t);
+    s.header().frame_id("world");
+    s.step(k);
+    s.door_angle(tr.is_drawer ? 0.0 : tr.fixture_position);
+    s.drawer_travel(tr.is_drawer ? tr.fixture_position : 0.0);
+    s.latch_angle(tr.latch_angle);
+    s.latched(tr.latched);
+    s.gripper_contacts(tr.gripper_contacts);
+    s.handle_contact_force(tr.handle_contact_force);
+    truth_->publish(s);
+  }
+  if (kinect_ && k % kinect_every_ == 0) {
+    if (params_.lockstep()) kinect_->publish_pending();  // the frame exposed one period ago
+    kinect_->expose(world_->qpos(), stamp);
+  }
+}
+
+// Lockstep: the state of step k is answered by the arm driver's command with step == k. A state
+// not answered within resend_after_ms is published again (the driver may not be matched yet).
+bool SimNode::wait_for_command(uint64_t step, ajar::runtime::Time stamp) {
+  const auto resend = std::chrono::duration<double, std::milli>(params_.resend_after_ms() > 0 ? params_.resend_after_ms() : 100.0);
+  auto last_log = std::chrono::steady_clock::now();
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    if (cv_.wait_for(lock, resend, [&] { return stop_ || (torque_ && torque_->step() == step); })) {
+      if (stop_) return false;
+      std::array<double, 7> tau;
+      for (int i = 0; i < 7; ++i) tau[i] = torque_->tau()[i];
+      world_->set_arm_torque(tau);
+      return true;
+    }
+    lock.unlock();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_log > std::chrono::seconds(5)) {
+      ctx_.log().info("lockstep: waiting for hw/arm/torque_cmd with step {} ({} writer(s) matched)", step,
+                      torque_cmd_->matched());
+      last_log = now;
+    }
+    // Only the state goes again: the clock sample of this step was sent reliably already, and
+    // sending it twice could let a reader see time stand still or step back.
+    const ArmReading a = world_->arm();
+    device::msg::ArmState s;
+    s.stamp(ajar::runtime::to_msg(stamp));
+    s.step(step);
+    for (int i = 0; i < 7; ++i) {
+      s.q()[i] = a.q[i];
+      s.qdot()[i] = a.qdot[i];
+      s.tau()[i] = a.tau[i];
+    }
+    for (int i = 0; i < 3; ++i) s.base_pose()[i] = a.base[i];
+    s.has_base(world_->robot().has_base());
+    arm_state_->publish(s);
+    lock.lock();
+  }
+  return false;
+}
+
+void SimNode::run() {
+  using clock = std::chrono::steady_clock;
+  const double dt = world_->timestep();
+  const double rtf = params_.real_time_factor() > 0 ? params_.real_time_factor() : 1.0;
+  const auto timeout = std::chrono::duration<double, std::milli>(params_.command_timeout_ms() > 0 ? params_.command_timeout_ms() : 100.0);
+  const auto start = clock::now();
+  const uint64_t first = world_->step_count();
+  while (!stop_) {
+    const uint64_t k = world_->step_count();
+    if (params_.lockstep()) {
+      const auto stamp = sim_stamp();
+      rosgraph_msgs::msg::Clock c;
+      c.clock(ajar::runtime::to_msg(stamp));
+      clock_->publish(c);
+      publish_samples(stamp);
+      if (!wait_for_command(k, stamp)) break;
+    } else {
+      // Real time: pace by the wall clock; stamps from the deployment's clock (wall).
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(
+                                                std::chrono::duration<double>((k - first) * dt / rtf)));
+      publish_samples(ctx_.clock().now());
+      std::lock_guard<std::mutex> lock(mutex_);
+      const bool fresh = torque_ && clock::now() - torque_received_ < timeout;
+      if (fresh) {
+        std::array<double, 7> tau;
+        for (int i = 0; i < 7; ++i) tau[i] = torque_->tau()[i];
+        world_->set_arm_torque(tau);
+        warned_stale_ = false;
+      } else {
+        // No (recent) command: zero torque would drop the arm, so hold it with gravity
+        // compensation from MuJoCo's qfrc_bias, as a driver-less arm on its brakes.
+        world_->set_arm_torque(world_->gravity_compensation());
+        if (torque_ && !warned_stale_) {
+          ctx_.log().warn("hw/arm/torque_cmd silent for {} ms: holding the arm by gravity compensation", timeout.count());
+          warned_stale_ = true;
+        }
+      }
+    }
+    apply_pending_commands();
+    world_->step();
+  }
+}
+
+}  // namespace ajar::sim

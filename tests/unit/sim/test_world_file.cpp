@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "ajar/sim/random_world.hpp"
@@ -14,8 +15,9 @@ namespace ajar::sim {
 namespace {
 
 std::string source_dir() {
+  // Absolute: the path is written into temporary world files elsewhere.
   const char* root = std::getenv("AJAR_SOURCE_DIR");
-  return root ? root : ".";
+  return std::filesystem::absolute(root ? root : ".").string();
 }
 std::string world_path(const std::string& name) { return source_dir() + "/hw_emulators/worlds/" + name + ".pbtxt"; }
 

@@ -8,3 +8,12 @@ add_library(ajar_planner_core STATIC
   src/planner_ops.cpp)
 target_include_directories(ajar_planner_core PUBLIC include)
 target_link_libraries(ajar_planner_core PUBLIC ajar_config Eigen3::Eigen)
+
+# The node: the core bound to DDS (node/planner_node.hpp states topics and QoS).
+if(TARGET ajar_runtime)
+  add_library(ajar_planner_node STATIC node/convert.cpp node/planner_node.cpp)
+  target_include_directories(ajar_planner_node PUBLIC node)
+  target_link_libraries(ajar_planner_node PUBLIC ajar_planner_core ajar_runtime ajar_msgs)
+  add_executable(ajar_planner node/main.cpp)
+  target_link_libraries(ajar_planner PRIVATE ajar_planner_node)
+endif()

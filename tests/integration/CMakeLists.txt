@@ -50,3 +50,16 @@ if(TARGET ajar_sim)
     LABELS integration sim)
   add_dependencies(sim_lockstep_test ajar_sim)
 endif()
+
+# --- planner, monitor, end to end (issue 7): domains 70-79 ----------------------------------
+# Node tests: the node binary as a separate process, this test playing its peers.
+if(TARGET ajar_planner)
+  ajar_add_gtest(planner_node_test SOURCES planner_node_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration planner)
+  add_dependencies(planner_node_test ajar_planner)
+endif()
+if(TARGET ajar_monitor)
+  ajar_add_gtest(monitor_node_test SOURCES monitor_node_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration monitor)
+  add_dependencies(monitor_node_test ajar_monitor)
+endif()

@@ -1,0 +1,149 @@
+#include "monitor_node.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+namespace ajar::monitor {
+namespace {
+
+TaskView view(const ajar::msg::TaskStatus& s) {
+  TaskView t;
+  t.task_id = s.task_id();
+  t.phase = static_cast<Phase>(s.phase());
+  t.sub_operation = s.sub_operation();
+  t.variant = s.variant();
+  t.variants_total = s.variants_total();
+  t.object_kind = s.object_kind();
+  t.angle = s.angle();
+  t.travel = s.travel();
+  t.attempt = s.attempt();
+  t.grasped = s.grasped();
+  t.outcome = s.outcome();
+  return t;
+}
+
+bool active(Phase p) { return p != Phase::kIdle && p != Phase::kDone && p != Phase::kFailed; }
+
+}  // namespace
+
+MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
+  MonitorSettings s;
+  std::string error;
+  if (!resolve_settings(ctx.component().monitor(), s, error))
+    throw runtime::ConfigError(ctx.deployment_path() + ": component '" + ctx.name() + "': " + error);
+  monitor_ = std::make_unique<Monitor>(s);
+
+  event_writer_ = ctx.make_writer<ajar::msg::SemanticEventPubSubType>("task/event", "event");
+  status_reader_ = ctx.make_reader<ajar::msg::TaskStatusPubSubType>(
+      "task/status", "state", [this](const ajar::msg::TaskStatus& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        status_ = view(m);
+      });
+  tactile_reader_ = ctx.make_reader<ajar::msg::TactileFeaturesPubSubType>(
+      "tactile/features", "sensor", [this](const ajar::msg::TactileFeatures& f) {
+        const double t = now_s();
+        std::lock_guard<std::mutex> lock(mutex_);
+        force_a_ = f.total_force_a();
+        force_b_ = f.total_force_b();
+        last_tactile_ = t;
+        tactile_missed_ = false;
+      });
+  wrench_reader_ = ctx.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+      "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+        const double t = now_s();
+        const auto& f = w.wrench().force();
+        const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
+        std::lock_guard<std::mutex> lock(mutex_);
+        force_ = n;
+        force_peak_ = std::max(force_peak_, n);
+        last_wrench_ = t;
+        wrench_missed_ = false;
+      });
+  motion_reader_ = ctx.make_reader<ajar::msg::DoorMotionPubSubType>(
+      "door/motion", "sensor", [this](const ajar::msg::DoorMotion& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        motion_valid_ = m.reference_valid();
+        moved_points_ = m.moved_points();
+      });
+  gripper_reader_ = ctx.make_reader<ajar::msg::GripperPosePubSubType>(
+      "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose&) {
+        const double t = now_s();
+        std::lock_guard<std::mutex> lock(mutex_);
+        last_gripper_ = t;
+      });
+  // Only for the planner's liveliness (command QoS: automatic, 1 s lease); the samples are unused.
+  ep_reader_ = ctx.make_reader<ajar::msg::EquilibriumPointPubSubType>(
+      "arm/equilibrium_point", "command", [](const ajar::msg::EquilibriumPoint&) {});
+  ctx.on_liveliness_lost(ep_reader_, [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    liveliness_lost_.push_back("arm/equilibrium_point (planner)");
+  });
+  // Logged once per silence (until the next sample), so the log shows when a stream stopped.
+  ctx.on_deadline_missed(tactile_reader_, [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (task_active_ && !tactile_missed_) ctx_.log().warn("DDS deadline missed on tactile/features during the task");
+    tactile_missed_ = true;
+  });
+  ctx.on_deadline_missed(wrench_reader_, [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (task_active_ && !wrench_missed_) ctx_.log().warn("DDS deadline missed on ft/wrench_world during the task");
+    wrench_missed_ = true;
+  });
+  watched_ = {{"task/status (planner)", status_reader_, 0},
+              {"arm/gripper_pose (arm)", gripper_reader_, 0},
+              {"tactile/features (tactile)", tactile_reader_, 0},
+              {"ft/wrench_world (ft_sensor)", wrench_reader_, 0},
+              {"arm/equilibrium_point (planner)", ep_reader_, 0}};
+  ctx.add_periodic("monitor", std::chrono::milliseconds(10),
+                   [this](runtime::Time now, runtime::Duration) { step(now); });
+}
+
+void MonitorNode::step(runtime::Time now) {
+  Inputs in;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    in.status = status_;
+    in.force_a = force_a_;
+    in.force_b = force_b_;
+    in.force = force_;
+    in.force_peak = force_peak_;
+    force_peak_ = 0.0;
+    in.motion_valid = motion_valid_;
+    in.moved_points = moved_points_;
+    in.last_tactile = last_tactile_;
+    in.last_wrench = last_wrench_;
+    in.last_gripper = last_gripper_;
+    in.liveliness_lost.swap(liveliness_lost_);
+    task_active_ = status_ && active(status_->phase);
+  }
+  // A writer that was matched and is gone during a task: its component stopped or died.
+  for (Watched& w : watched_) {
+    const size_t m = w.reader->matched();
+    if (m < w.peak_matched && m == 0 && in.status && active(in.status->phase))
+      in.liveliness_lost.push_back(w.label + " writer gone");
+    w.peak_matched = m == 0 ? 0 : std::max(w.peak_matched, m);
+  }
+  for (const Event& e : monitor_->step(in, runtime::to_seconds(now))) publish(e, now);
+}
+
+void MonitorNode::publish(const Event& e, runtime::Time now) {
+  ajar::msg::SemanticEvent m;
+  m.header().stamp(runtime::to_msg(now));
+  m.header().frame_id("world");
+  m.task_id(e.task_id);
+  m.kind(static_cast<uint8_t>(e.kind));
+  m.kind_name(to_string(e.kind));
+  m.final(e.final);
+  m.source(e.source);
+  m.evidence(e.evidence);
+  m.opening_angle(e.opening_angle);
+  m.travel(e.travel);
+  m.max_force(e.max_force);
+  event_writer_->publish(m);
+  const bool verdict = e.kind == EventKind::kSuccess;
+  ctx_.log().log(verdict ? spdlog::level::info : spdlog::level::warn, "task '{}': {}{} from {}: {}",
+                 e.task_id, to_string(e.kind), e.final ? " (final)" : "", e.source, e.evidence);
+}
+
+}  // namespace ajar::monitor

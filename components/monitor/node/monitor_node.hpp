@@ -1,0 +1,71 @@
+// The monitor node: binds the semantic monitor core (ajar/monitor/monitor.hpp) to the bus. Its
+// step runs in a periodic loop at 100 Hz on the deployment's Clock (wall or sim).
+//
+// Subscribes (default QoS profile in brackets; the deployment may rebind):
+//   task/status            ajar::msg::TaskStatus        [state]       the planner's phase, variant, travel
+//   tactile/features       ajar::msg::TactileFeatures   [sensor]      finger totals [N] (SLIP)
+//   ft/wrench_world        geometry_msgs::WrenchStamped [sensor_1khz] |F| [N], the peak between steps
+//   door/motion            ajar::msg::DoorMotion        [sensor]      moved scan points
+//   arm/gripper_pose       ajar::msg::GripperPose       [state]       arrival only (the arm is alive)
+//   arm/equilibrium_point  ajar::msg::EquilibriumPoint  [command]     liveliness of the planner only
+// Publishes:
+//   task/event             ajar::msg::SemanticEvent     [event]       exceptions and the verdict, each
+//                          with its evidence (thresholds and the values that crossed them)
+// SENSOR_LOST: a sensor stream silent for sensor_deadline on the node's clock while a task runs;
+// the readers' DDS deadline misses are logged with the stream so the cause is visible.
+// COMPONENT_LOST: the planner's arm/equilibrium_point writer lost its liveliness, or a writer the
+// task depends on (task/status, arm/gripper_pose, sensors) disappeared during a task.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ajar/DoorMotionPubSubTypes.h"
+#include "ajar/EquilibriumPointPubSubTypes.h"
+#include "ajar/GripperPosePubSubTypes.h"
+#include "ajar/SemanticEventPubSubTypes.h"
+#include "ajar/TactileFeaturesPubSubTypes.h"
+#include "ajar/TaskStatusPubSubTypes.h"
+#include "ajar/monitor/monitor.hpp"
+#include "ajar/runtime/node.hpp"
+#include "geometry_msgs/WrenchStampedPubSubTypes.h"
+
+namespace ajar::monitor {
+
+class MonitorNode final : public runtime::Node {
+ public:
+  explicit MonitorNode(runtime::NodeContext& ctx);
+
+ private:
+  struct Watched {
+    std::string label;  // "task/status (planner)"
+    std::shared_ptr<runtime::ReaderBase> reader;
+    size_t peak_matched = 0;
+  };
+  void step(runtime::Time now);
+  void publish(const Event& e, runtime::Time now);
+  double now_s() { return runtime::to_seconds(ctx_.clock().now()); }
+
+  std::unique_ptr<Monitor> monitor_;
+  std::shared_ptr<runtime::Writer<ajar::msg::SemanticEventPubSubType>> event_writer_;
+  std::shared_ptr<runtime::ReaderBase> status_reader_, tactile_reader_, wrench_reader_, motion_reader_,
+      gripper_reader_, ep_reader_;
+  std::vector<Watched> watched_;
+
+  std::mutex mutex_;
+  std::optional<TaskView> status_;
+  std::optional<double> force_a_, force_b_, force_;
+  double force_peak_ = 0.0;
+  bool motion_valid_ = false;
+  uint32_t moved_points_ = 0;
+  double last_tactile_ = -1.0, last_wrench_ = -1.0, last_gripper_ = -1.0;
+  std::vector<std::string> liveliness_lost_;
+  bool task_active_ = false;
+  bool tactile_missed_ = false, wrench_missed_ = false;
+};
+
+}  // namespace ajar::monitor

@@ -1,0 +1,155 @@
+#include "convert.hpp"
+
+#include <cmath>
+
+namespace ajar::planner {
+namespace {
+
+Eigen::Vector3d vec(const geometry_msgs::msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d vec(const geometry_msgs::msg::Point& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+Pose from_msg(const geometry_msgs::msg::Pose& p) {
+  Eigen::Quaterniond q(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z());
+  // An all-zero quaternion (an unset field) means identity rather than a degenerate rotation.
+  if (q.norm() < 1e-9) q = Eigen::Quaterniond::Identity();
+  q.normalize();
+  Pose X = Pose::Identity();
+  X.linear() = q.toRotationMatrix();
+  X.translation() = vec(p.position());
+  return X;
+}
+
+geometry_msgs::msg::Pose to_msg(const Pose& X) {
+  geometry_msgs::msg::Pose p;
+  const Eigen::Quaterniond q(X.linear());
+  p.position().x(X.translation().x());
+  p.position().y(X.translation().y());
+  p.position().z(X.translation().z());
+  p.orientation().x(q.x());
+  p.orientation().y(q.y());
+  p.orientation().z(q.z());
+  p.orientation().w(q.w());
+  return p;
+}
+
+DoorView from_msg(const ajar::msg::DoorObservation& o) {
+  DoorView d;
+  d.task_id = o.task_id();
+  d.stamp = o.header().stamp().sec() + 1e-9 * o.header().stamp().nanosec();
+  d.found = o.status() == ajar::msg::DoorObservation_Constants::FOUND;
+  d.reason = o.reason();
+  const Eigen::Vector3d n = vec(o.door_normal_W());
+  if (n.norm() > 1e-6) d.normal_W = n.normalized();
+  d.hinge_side = o.hinge_side();
+  d.X_WH = from_msg(o.X_WH());
+  d.tip_left_W = vec(o.tip_left_W());
+  d.tip_right_W = vec(o.tip_right_W());
+  d.type = parse_handle_type(o.handle_type());
+  d.grasp_point_W = vec(o.grasp_point_W());
+  const Eigen::Vector3d a = vec(o.approach_W());
+  d.approach_W = a.norm() > 1e-6 ? a.normalized() : Eigen::Vector3d(-d.normal_W);
+  d.knob_center_W = vec(o.knob_center_W());
+  return d;
+}
+
+TactileView from_msg(const ajar::msg::TactileFeatures& f, double min_eccentricity) {
+  TactileView t;
+  t.force_a = f.total_force_a();
+  t.force_b = f.total_force_b();
+  double theta = 0.0;
+  int n_theta = 0;
+  for (const auto& m : f.modules()) {
+    if (m.shape_valid() && m.eccentricity() >= min_eccentricity) {
+      theta += m.theta();
+      ++n_theta;
+    }
+  }
+  t.theta_valid = n_theta > 0;
+  t.theta = n_theta > 0 ? theta / n_theta : 0.0;
+  double phi = 0.0, rho = 0.0;
+  int n_pairs = 0;
+  for (const auto& p : f.pairs()) {
+    t.force_difference += p.force_difference();
+    if (p.valid()) {
+      phi += p.phi();
+      rho += p.rho();
+      ++n_pairs;
+    }
+  }
+  t.pair_valid = n_pairs > 0;
+  if (n_pairs > 0) {
+    t.phi = phi / n_pairs;
+    t.rho = rho / n_pairs;
+  }
+  return t;
+}
+
+WrenchView from_msg(const geometry_msgs::msg::WrenchStamped& w) {
+  WrenchView v;
+  v.force_W = vec(w.wrench().force());
+  v.torque_W = vec(w.wrench().torque());
+  return v;
+}
+
+GripperView from_msg(const ajar::msg::GripperPose& g) {
+  GripperView v;
+  v.X_WG = from_msg(g.X_WG());
+  v.X_WG_eq = from_msg(g.X_WG_eq());
+  v.width = g.gripper_width();
+  v.force = g.gripper_force();
+  return v;
+}
+
+MotionView from_msg(const ajar::msg::DoorMotion& m) {
+  MotionView v;
+  v.reference_valid = m.reference_valid();
+  v.moved_points = m.moved_points();
+  v.compared_points = m.compared_points();
+  return v;
+}
+
+bool from_msg(const ajar::msg::TaskGoal& g, Strategy default_strategy, Goal& out, std::string& error) {
+  out = Goal{};
+  out.task_id = g.task_id();
+  out.designated_point_W = vec(g.designated_point_W());
+  if (!out.designated_point_W.allFinite()) {
+    error = "task/goal '" + g.task_id() + "': designated_point_W is not finite";
+    return false;
+  }
+  if (!parse_strategy(g.strategy(), default_strategy, out.strategy)) {
+    error = "task/goal '" + g.task_id() + "': strategy \"" + g.strategy() +
+            "\" is unknown: use fused, ft_only or tactile_only";
+    return false;
+  }
+  if (!parse_direction(g.direction(), out.direction)) {
+    error = "task/goal '" + g.task_id() + "': direction \"" + g.direction() +
+            "\" is unknown: use auto, push or pull";
+    return false;
+  }
+  out.max_attempts = g.max_attempts();
+  return true;
+}
+
+ajar::msg::TaskStatus to_msg(const Status& s) {
+  ajar::msg::TaskStatus m;
+  m.task_id(s.task_id);
+  m.phase(static_cast<uint8_t>(s.phase));
+  m.phase_name(to_string(s.phase));
+  m.sub_operation(s.sub_operation);
+  m.progress(s.progress);
+  m.object_kind(static_cast<uint8_t>(s.object_kind));
+  m.angle(s.angle);
+  m.travel(s.travel);
+  m.attempt(s.attempt);
+  m.max_force(s.max_force);
+  m.variant(s.variant);
+  m.variants_total(s.variants_total);
+  m.grasped(s.grasped);
+  m.outcome(s.outcome);
+  m.reason(s.reason);
+  return m;
+}
+
+}  // namespace ajar::planner

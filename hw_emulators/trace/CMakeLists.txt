@@ -3,6 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)
 
 add_library(ajar_mcap STATIC
   src/crc32.cpp
@@ -16,7 +17,7 @@ add_library(ajar_mcap STATIC
   src/message_cursor.cpp
   src/mcap_check.cpp)
 target_include_directories(ajar_mcap PUBLIC include)
-target_link_libraries(ajar_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+target_link_libraries(ajar_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
 
 #   ajar_trace_idl     IDL parser and CDR decoder (no DDS): decode samples from a trace's schema
 add_library(ajar_trace_idl STATIC src/idl_parser.cpp src/cdr_decoder.cpp)

@@ -27,3 +27,11 @@ if(TARGET ajar_sim)
   target_link_libraries(bench_sim PRIVATE ajar_sim_core ajar_runtime ajar_msgs)
   add_dependencies(bench_sim ajar_sim)
 endif()
+
+# --- traces (issue 5) ------------------------------------------------------------------------
+# build/bin/bench_trace [--seconds S]: record (McapWriter) and replay (Player at --rate 0 onto
+# DDS, a reader on every topic) throughput, MB/s and msg/s, for compression none, lz4, zstd.
+if(TARGET ajar_trace_dds)
+  add_executable(bench_trace bench_trace.cpp)
+  target_link_libraries(bench_trace PRIVATE ajar_trace_dds ajar_msgs)
+endif()

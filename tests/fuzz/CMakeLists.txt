@@ -34,7 +34,7 @@ if(AJAR_HAVE_LIBFUZZER)
   target_include_directories(fuzz_trace_reader PRIVATE ${_mcap_dir}/include ${_mcap_dir}/src)
   target_compile_options(fuzz_trace_reader PRIVATE ${_fuzz_flags})
   target_link_options(fuzz_trace_reader PRIVATE ${_fuzz_flags})
-  target_link_libraries(fuzz_trace_reader PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+  target_link_libraries(fuzz_trace_reader PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
   set_target_properties(fuzz_trace_reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 else()
   find_program(AJAR_CLANGXX NAMES clang++ clang++-14)
@@ -42,7 +42,7 @@ else()
     set(_out ${CMAKE_BINARY_DIR}/tests/fuzz_trace_reader)
     add_custom_command(OUTPUT ${_out}
       COMMAND ${AJAR_CLANGXX} ${_fuzz_flags} -I${_mcap_dir}/include -I${_mcap_dir}/src
-              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_trace_reader.cpp ${_mcap_sources} -lzstd -llz4 -o ${_out}
+              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_trace_reader.cpp ${_mcap_sources} -lzstd -llz4 -lz -o ${_out}
       DEPENDS fuzz_trace_reader.cpp ${_mcap_sources}
       COMMENT "clang++ -fsanitize=fuzzer: fuzz_trace_reader"
       VERBATIM)

@@ -169,10 +169,14 @@ Player::Player(runtime::Participant& participant, const McapReader& trace, PlayO
     wq.ownership_strength().value = static_cast<uint32_t>(q.strength);
     if (q.data_sharing) wq.data_sharing().automatic(); else wq.data_sharing().off();
     if (options_.rate == 0 && q.reliable) {
-      wq.history().kind = dds::KEEP_ALL_HISTORY_QOS;  // flow control: write() blocks on slow readers
-      wq.resource_limits().max_samples = 256;
-      wq.resource_limits().max_samples_per_instance = 256;
-      wq.resource_limits().allocated_samples = 16;
+      // Flow control: write() blocks while readers have not acknowledged `window` samples; a
+      // short heartbeat period makes them acknowledge quickly (the default is 3 s).
+      const int window = max_size > 256 * 1024 ? 8 : 1000;
+      wq.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      wq.resource_limits().max_samples = window;
+      wq.resource_limits().max_samples_per_instance = window;
+      wq.resource_limits().allocated_samples = std::min(window, 64);
+      wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 2000000);
     } else {
       wq.history().kind = q.history == OfferedQos::History::kKeepAll ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
       wq.history().depth = q.history == OfferedQos::History::kKeepLast && q.depth > 0 ? q.depth : (q.reliable ? 100 : 10);

@@ -75,7 +75,8 @@ class Recorder::Subscription : public dds::DataReaderListener {
     reader_ = nullptr;
   }
   void on_data_available(dds::DataReader* reader) override {
-    RawSample sample;
+    // One sample buffer per reader, reused: a fresh 1.5 MB Kinect frame per call would page-fault.
+    RawSample& sample = sample_;
     dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
@@ -91,6 +92,7 @@ class Recorder::Subscription : public dds::DataReaderListener {
   dds::DataReader* reader_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
   std::atomic<size_t> matched_{0};
+  RawSample sample_;
 };
 
 Recorder::Recorder(runtime::Participant& participant, const runtime::GraphMonitor& graph, RecordOptions options)

@@ -42,7 +42,7 @@ void McapWriter::put(const void* data, size_t n) {
   if (std::fwrite(data, 1, n, file_) != n) {
     throw TraceError(offset_, "cannot write trace file '" + path_ + "': " + std::strerror(errno));
   }
-  data_crc_ = crc32_update(data_crc_, data, n);
+  if (options_.data_section_crc) data_crc_ = crc32_update(data_crc_, data, n);
   offset_ += n;
 }
 
@@ -170,7 +170,7 @@ void McapWriter::close() {
   scratch_.clear();
   {
     ByteWriter w(scratch_);
-    detail::write_data_end(w, data_crc_);  // CRC of magic, header and all data records
+    detail::write_data_end(w, options_.data_section_crc ? data_crc_ : 0);  // CRC of magic, header, data records
   }
   put(scratch_.data(), scratch_.size());
 

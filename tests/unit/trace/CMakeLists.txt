@@ -17,3 +17,8 @@ ajar_add_gtest(test_trace_idl_cdr
   LABELS unit trace)
 
 ajar_add_gtest(test_trace_qos_yaml SOURCES test_qos_yaml.cpp LIBS ajar_trace_qos LABELS unit trace)
+
+if(TARGET ajar_trace_synth_lib)
+  ajar_add_gtest(test_trace_golden SOURCES test_golden_traces.cpp
+    LIBS ajar_trace_synth_lib ajar_trace_idl LABELS unit trace golden)
+endif()

@@ -32,6 +32,9 @@ struct WriterOptions {
   std::string profile = "ros2";        // header profile; ajar traces follow the ros2 conventions
   std::string library = "ajar_mcap 0.1";
   bool flush_each_chunk = true;        // fflush after each chunk (crash safety)
+  // CRC of the whole data section in DataEnd: a second pass over every byte, while each chunk has
+  // its own CRC already; off by default (0 = "not available", as the specification allows).
+  bool data_section_crc = false;
 };
 
 struct WriterStats {

@@ -63,3 +63,16 @@ if(TARGET ajar_monitor)
     LABELS integration monitor)
   add_dependencies(monitor_node_test ajar_monitor)
 endif()
+
+# --- tactile and ft_sensor drivers (sensor-drivers issue 3): domains 10-19 ---------------------
+# Each test starts the driver binary as a separate process with a deployment under data/.
+if(TARGET ajar_tactile)
+  ajar_add_gtest(tactile_driver_test SOURCES tactile_driver_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration tactile)
+  add_dependencies(tactile_driver_test ajar_tactile)
+endif()
+if(TARGET ajar_ft_sensor)
+  ajar_add_gtest(ft_sensor_driver_test SOURCES ft_sensor_driver_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration ft_sensor)
+  add_dependencies(ft_sensor_driver_test ajar_ft_sensor)
+endif()

@@ -1,0 +1,167 @@
+#include "ft_sensor_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <stdexcept>
+
+#include "ajar/ft_sensor/config.hpp"
+#include "ajar/runtime/config.hpp"
+
+namespace ajar::ft_sensor {
+
+namespace {
+
+FtConfig config_of(const runtime::NodeContext& ctx) {
+  try {
+    return ft_config_from_parameters(ctx.component().ft_sensor());
+  } catch (const std::invalid_argument& e) {
+    throw runtime::ConfigError(ctx.deployment_path() + ": component '" + ctx.name() + "': " + e.what());
+  }
+}
+
+double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + 1e-9 * t.nanosec(); }
+
+void fill(geometry_msgs::msg::Wrench& w, const Vector6& v) {
+  w.force().x(v[0]);
+  w.force().y(v[1]);
+  w.force().z(v[2]);
+  w.torque().x(v[3]);
+  w.torque().y(v[4]);
+  w.torque().z(v[5]);
+}
+
+}  // namespace
+
+FtSensorNode::FtSensorNode(runtime::NodeContext& ctx) : runtime::Node(ctx), processor_(config_of(ctx)) {
+  const auto& params = ctx.component().ft_sensor();
+  wrench_msg_.header().frame_id("ft_sensor");
+  world_msg_.header().frame_id("world");
+  status_msg_.header().frame_id("ft_sensor");
+
+  wrench_writer_ = ctx.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench", "sensor_1khz");
+  world_writer_ = ctx.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz");
+  status_writer_ = ctx.make_writer<ajar::msg::WrenchStatusPubSubType>("ft/status", "sensor_1khz");
+  pose_reader_ = ctx.make_reader<ajar::msg::GripperPosePubSubType>(
+      "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& p) { on_pose(p); });
+  tare_reader_ = ctx.make_reader<ajar::msg::TriggerPubSubType>(
+      "ft/tare", "trigger", [this](const ajar::msg::Trigger& t) { on_tare(t); });
+
+  switch (ctx.component().source()) {
+    case ajar::config::SOURCE_BUS:
+    case ajar::config::SOURCE_REPLAY:  // the player publishes hw/* as the device would
+      raw_reader_ = ctx.make_reader<device::msg::RawWrenchPubSubType>(
+          "hw/ft/raw", "sensor_1khz", [this](const device::msg::RawWrench& raw) {
+            const auto& f = raw.force_S();
+            const auto& t = raw.torque_S();
+            on_raw(raw.stamp(), {f[0], f[1], f[2], t[0], t[1], t[2]});
+          });
+      ctx.on_deadline_missed(raw_reader_, [this] {
+        if (!deadline_reported_.exchange(true)) {
+          ctx_.log().warn("no {} sample within its QoS deadline: F/T outputs paused", raw_reader_->topic());
+        }
+      });
+      ctx.log().info("source bus: {} -> {}, {}, {} (pose from {}, tare on {})", raw_reader_->topic(),
+                     wrench_writer_->topic(), world_writer_->topic(), status_writer_->topic(),
+                     pose_reader_->topic(), tare_reader_->topic());
+      break;
+    case ajar::config::SOURCE_HARDWARE: {
+      device_ = make_wrench_device(params);
+      std::string error;
+      if (!device_->open(error)) throw std::runtime_error(error);
+      const double rate = params.rate_hz() > 0 ? params.rate_hz() : 1000.0;
+      ctx.add_periodic("poll", runtime::from_seconds(1.0 / rate), [this](runtime::Time now, runtime::Duration) {
+        WrenchReading reading;
+        std::string err;
+        if (!device_->read(reading, err)) {
+          ctx_.log().error("{}", err);
+          return;
+        }
+        on_raw(runtime::to_msg(now), reading.wrench_S);
+      });
+      ctx.log().info("source hardware: device {} at {} Hz", device_->name(), rate);
+      break;
+    }
+    default:
+      throw runtime::ConfigError(ctx.deployment_path() + ": component '" + ctx.name() +
+                                 "': unknown source " + std::to_string(ctx.component().source()) +
+                                 "; expected SOURCE_BUS, SOURCE_REPLAY or SOURCE_HARDWARE");
+  }
+}
+
+void FtSensorNode::on_pose(const ajar::msg::GripperPose& pose) {
+  const auto& q = pose.X_WG().orientation();
+  const Eigen::Quaterniond q_WG(q.w(), q.x(), q.y(), q.z());
+  const double n = q_WG.norm();
+  if (!(n > 0.5 && n < 1.5)) {  // also rejects NaN
+    ctx_.log().warn("ignoring {} with a non-unit orientation (norm {})", pose_reader_->topic(), n);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  processor_.set_gripper_orientation(seconds(pose.header().stamp()), q_WG);
+}
+
+void FtSensorNode::on_tare(const ajar::msg::Trigger& trigger) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (trigger.request().empty() || trigger.request() == "tare") {
+    processor_.request_tare();
+    ctx_.log().info("tare requested: the bias is taken once the filters have settled");
+  } else if (trigger.request() == "clear") {
+    processor_.clear_tare();
+    ctx_.log().info("bias cleared");
+  } else {
+    ctx_.log().warn("{}: unknown request '{}'; expected \"\", \"tare\" or \"clear\"", tare_reader_->topic(),
+                    trigger.request());
+  }
+}
+
+void FtSensorNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, const Vector6& raw_S) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (deadline_reported_.exchange(false)) ctx_.log().info("F/T samples again");
+  // A device without timestamps (stamp 0) gets the node's Clock, so stamps stay monotonic.
+  const builtin_interfaces::msg::Time stamp =
+      (raw_stamp.sec() == 0 && raw_stamp.nanosec() == 0) ? runtime::to_msg(ctx_.clock().now()) : raw_stamp;
+  const std::uint32_t rejected_before = out_.rejected_samples;
+  if (!processor_.process(seconds(stamp), raw_S, out_)) {
+    if (rejected_before % 1000 == 0) {  // first, then every 1000th: a broken bus must not flood the log
+      ctx_.log().warn("dropped a raw wrench with a non-finite value (NaN or inf) from the device");
+    }
+    ++out_.rejected_samples;  // keeps the count for the throttle until the next good sample
+    return;
+  }
+
+  wrench_msg_.header().stamp(stamp);
+  fill(wrench_msg_.wrench(), out_.wrench_S);
+  wrench_writer_->publish(wrench_msg_);
+  if (out_.world_valid) {
+    world_msg_.header().stamp(stamp);
+    fill(world_msg_.wrench(), out_.wrench_W);
+    world_writer_->publish(world_msg_);
+  }
+  status_msg_.header().stamp(stamp);
+  status_msg_.saturated() = out_.saturated;
+  status_msg_.any_saturated(out_.any_saturated);
+  status_msg_.settled(out_.settled);
+  status_msg_.gravity_compensated(out_.gravity_compensated);
+  status_msg_.tared(out_.tared);
+  status_msg_.tare_pending(out_.tare_pending);
+  status_msg_.bias_S() = out_.bias_S;
+  status_msg_.pose_age(out_.pose_age);
+  status_msg_.rejected_samples(out_.rejected_samples);
+  status_writer_->publish(status_msg_);
+
+  if (out_.any_saturated && !was_saturated_) {
+    ctx_.log().warn("F/T saturated (Fx Fy Fz Tx Ty Tz: {} {} {} {} {} {}): readings are clipped",
+                    out_.saturated[0], out_.saturated[1], out_.saturated[2], out_.saturated[3],
+                    out_.saturated[4], out_.saturated[5]);
+  }
+  was_saturated_ = out_.any_saturated;
+  if (out_.settled && !was_settled_) ctx_.log().info("filters settled");
+  was_settled_ = out_.settled;
+  if (!out_.world_valid && processor_.config().gravity_compensation && !warned_no_pose_) {
+    warned_no_pose_ = true;
+    ctx_.log().warn("no {} yet: ft/wrench still carries the gripper weight, ft/wrench_world waits",
+                    pose_reader_->topic());
+  }
+}
+
+}  // namespace ajar::ft_sensor

@@ -1,0 +1,68 @@
+// The F/T driver node: binds FtProcessor (processor.hpp) to the bus.
+//
+// Device side (deployment `source`):
+//   SOURCE_BUS / SOURCE_REPLAY
+//     in  hw/ft/raw       device::msg::RawWrench in S, uncompensated, 1 kHz, QoS "sensor_1khz"
+//   SOURCE_HARDWARE
+//     WrenchDevice (device.hpp) polled at rate_hz; this build has no backend, so the node stops
+//     at start with the device's message (exit 1).
+//   in  arm/gripper_pose  ajar::msg::GripperPose, X_WG of the TCP; R_WS = R_WG R_GS for the
+//                         gravity compensation and the world frame; QoS "state"
+//   in  ft/tare           ajar::msg::Trigger: request "" or "tare" takes the bias (once the
+//                         filters settle), "clear" drops it; QoS "trigger"
+// Outputs, one per raw sample (1 kHz), stamped with the raw sample's stamp (the device clock:
+// sim time in emulation; the node's Clock when a sample carries no stamp), QoS "sensor_1khz":
+//   out ft/wrench         geometry_msgs::msg::WrenchStamped, frame_id "ft_sensor": filtered,
+//                         bias and gripper weight removed, in S, torque about the origin of S
+//   out ft/wrench_world   the same wrench in W (frame_id "world"), torque still about the sensor
+//                         origin; published only once a gripper pose is known
+//   out ft/status         ajar::msg::WrenchStatus: saturation per axis, settled, compensated, tare
+// Until the first pose arrives ft/wrench still carries the gripper weight (status says
+// gravity_compensated = false). Topic names and QoS profiles are defaults the deployment may remap.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+
+#include "ajar/GripperPosePubSubTypes.h"
+#include "ajar/TriggerPubSubTypes.h"
+#include "ajar/WrenchStatusPubSubTypes.h"
+#include "ajar/ft_sensor/device.hpp"
+#include "ajar/ft_sensor/processor.hpp"
+#include "ajar/runtime/node.hpp"
+#include "device/RawWrenchPubSubTypes.h"
+#include "geometry_msgs/WrenchStampedPubSubTypes.h"
+
+namespace ajar::ft_sensor {
+
+class FtSensorNode final : public runtime::Node {
+ public:
+  explicit FtSensorNode(runtime::NodeContext& ctx);
+
+ private:
+  void on_raw(const builtin_interfaces::msg::Time& stamp, const Vector6& raw_S);
+  void on_pose(const ajar::msg::GripperPose& pose);
+  void on_tare(const ajar::msg::Trigger& trigger);
+
+  FtProcessor processor_;
+  std::mutex mutex_;  // the processor is fed by three listener threads
+  FtOutput out_;
+  geometry_msgs::msg::WrenchStamped wrench_msg_;
+  geometry_msgs::msg::WrenchStamped world_msg_;
+  ajar::msg::WrenchStatus status_msg_;
+  bool warned_no_pose_ = false;
+  bool was_saturated_ = false;
+  bool was_settled_ = false;
+  std::atomic<bool> deadline_reported_{false};
+
+  std::shared_ptr<runtime::Writer<geometry_msgs::msg::WrenchStampedPubSubType>> wrench_writer_;
+  std::shared_ptr<runtime::Writer<geometry_msgs::msg::WrenchStampedPubSubType>> world_writer_;
+  std::shared_ptr<runtime::Writer<ajar::msg::WrenchStatusPubSubType>> status_writer_;
+  std::shared_ptr<runtime::Reader<device::msg::RawWrenchPubSubType>> raw_reader_;
+  std::shared_ptr<runtime::Reader<ajar::msg::GripperPosePubSubType>> pose_reader_;
+  std::shared_ptr<runtime::Reader<ajar::msg::TriggerPubSubType>> tare_reader_;
+  std::unique_ptr<WrenchDevice> device_;
+};
+
+}  // namespace ajar::ft_sensor

@@ -1,0 +1,158 @@
+// The F/T driver as a separate process (build/bin/ajar_ft_sensor, deployment
+// data/ft_sensor_driver.pbtxt, domain 11): raw wrenches published on hw/ft/raw come out filtered
+// and gravity-compensated on ft/wrench (S) and ft/wrench_world (W) for the gripper pose published
+// on arm/gripper_pose; ft/tare takes the bias; a reading past the Fz range is flagged on ft/status,
+// which the deployment binds to the reliable "state" profile. Also: SOURCE_HARDWARE without a
+// backend stops cleanly with a message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ajar/GripperPosePubSubTypes.h"
+#include "ajar/TriggerPubSubTypes.h"
+#include "ajar/WrenchStatusPubSubTypes.h"
+#include "ajar/runtime/participant.hpp"
+#include "device/RawWrenchPubSubTypes.h"
+#include "geometry_msgs/WrenchStampedPubSubTypes.h"
+#include "tactile_ft_sensor_child.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using ajar::test::ChildProcess;
+using ajar::test::Latest;
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v ? v : fallback;
+}
+const std::string kBuild = env_or("AJAR_BUILD_DIR", "build");
+const std::string kSource = env_or("AJAR_SOURCE_DIR", ".");
+
+ChildProcess start(const std::string& deployment, const std::string& log_name) {
+  return ChildProcess({kBuild + "/bin/ajar_ft_sensor", "--deployment",
+                       kSource + "/tests/integration/data/" + deployment, "--component", "ft_sensor"},
+                      kBuild + "/" + log_name);
+}
+
+bool near(const geometry_msgs::msg::Wrench& w, const std::array<double, 6>& v, double tol) {
+  const double got[6] = {w.force().x(), w.force().y(), w.force().z(), w.torque().x(), w.torque().y(), w.torque().z()};
+  for (int a = 0; a < 6; ++a) {
+    if (!(std::fabs(got[a] - v[a]) <= tol)) return false;
+  }
+  return true;
+}
+
+std::string str(const geometry_msgs::msg::Wrench& w) {
+  return "f (" + std::to_string(w.force().x()) + ", " + std::to_string(w.force().y()) + ", " +
+         std::to_string(w.force().z()) + ") tau (" + std::to_string(w.torque().x()) + ", " +
+         std::to_string(w.torque().y()) + ", " + std::to_string(w.torque().z()) + ")";
+}
+
+TEST(FtSensorDriver, RawWrenchComesOutFilteredCompensatedInSensorAndWorldFrames) {
+  ajar::runtime::ParticipantOptions options;
+  options.domain_id = 11;
+  options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
+  options.name = "ft_sensor_driver_test";
+  ajar::runtime::Participant participant(options);
+  auto raw_writer = participant.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
+  auto pose_writer = participant.make_writer<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state");
+  auto tare_writer = participant.make_writer<ajar::msg::TriggerPubSubType>("ft/tare", "trigger");
+  Latest<geometry_msgs::msg::WrenchStamped> wrench, world;
+  Latest<ajar::msg::WrenchStatus> status;
+  auto wrench_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+      "ft/wrench", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) { wrench.set(m); });
+  auto world_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+      "ft/wrench_world", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) { world.set(m); });
+  // Reliable reader: matches only if the driver writes with the deployment's "state" binding.
+  auto status_reader = participant.make_reader<ajar::msg::WrenchStatusPubSubType>(
+      "ft/status", "state", [&](const ajar::msg::WrenchStatus& m) { status.set(m); });
+
+  ChildProcess driver = start("ft_sensor_driver.pbtxt", "ft_sensor_driver_test.log");
+  ASSERT_TRUE(driver.started());
+  for (const ajar::runtime::EndpointStatus* e :
+       std::initializer_list<const ajar::runtime::EndpointStatus*>{raw_writer.get(), pose_writer.get(), tare_writer.get(),
+                                                                   wrench_reader.get(), world_reader.get(), status_reader.get()}) {
+    ASSERT_TRUE(e->wait_for_matched(1, 30s)) << driver.log();
+  }
+  EXPECT_EQ(status_reader->incompatible_qos_count(), 0u);
+
+  // Gripper pointing down: R_WG = Rx(180 deg), q = (x 1, y 0, z 0, w 0); S has G's orientation.
+  ajar::msg::GripperPose pose;
+  pose.header().frame_id("world");
+  pose.X_WG().orientation().x(1.0);
+  pose.X_WG().orientation().w(0.0);
+  // Published alongside the raw samples, as the arm driver does at 100 Hz: a sample that arrives
+  // between matching and the driver's activation is dropped by the lifecycle gate.
+
+  // In S (= Rx(180) of W): the 0.9 kg gripper weighs +z_S, f = (0, 0, 8.829) N, no torque about
+  // S (com on z); a door pulls with 10 N along +x_W = +x_S and twists 0.5 N m about +z_W = -z_S.
+  const double w = 0.9 * 9.81;
+  device::msg::RawWrench raw;
+  raw.force_S({10.0, 0.0, w});
+  raw.torque_S({0.0, 0.0, -0.5});
+  std::uint32_t seq = 0;
+  auto publish_until = [&](auto&& done) {
+    for (int i = 0; i < 10000; ++i) {
+      raw.sequence_number(++seq);
+      raw.stamp().sec(100 + seq / 1000);
+      raw.stamp().nanosec((seq % 1000) * 1000000);
+      raw_writer->publish(raw);
+      if (seq % 10 == 1) pose_writer->publish(pose);
+      if (done()) return true;
+    }
+    return false;
+  };
+
+  const std::array<double, 6> pull_W = {10.0, 0.0, 0.0, 0.0, 0.0, 0.5};
+  ASSERT_TRUE(publish_until([&] {
+    return world.wait_for(2ms, [&](const auto& m) { return near(m.wrench(), pull_W, 1e-6); });
+  })) << "world " << str(world.get().wrench()) << "\n" << driver.log();
+  EXPECT_EQ(world.get().header().frame_id(), "world");
+  ASSERT_TRUE(publish_until([&] {
+    return wrench.wait_for(2ms, [&](const auto& m) { return near(m.wrench(), {10.0, 0.0, 0.0, 0.0, 0.0, -0.5}, 1e-6); });
+  })) << "sensor " << str(wrench.get().wrench()) << "\n" << driver.log();
+  EXPECT_EQ(wrench.get().header().frame_id(), "ft_sensor");
+  ASSERT_TRUE(publish_until([&] {
+    return status.wait_for(2ms, [](const auto& s) { return s.settled() && s.gravity_compensated(); });
+  })) << driver.log();
+  EXPECT_FALSE(status.get().any_saturated());
+  EXPECT_FALSE(status.get().tared());
+
+  // Tare while the door pulls: the pull becomes the bias and the output goes to zero.
+  ajar::msg::Trigger tare;
+  tare.request("tare");
+  tare_writer->publish(tare);
+  ASSERT_TRUE(publish_until([&] {
+    return status.wait_for(2ms, [](const auto& s) { return s.tared(); });
+  })) << driver.log();
+  ASSERT_TRUE(publish_until([&] {
+    return world.wait_for(2ms, [&](const auto& m) { return near(m.wrench(), {0, 0, 0, 0, 0, 0}, 1e-6); });
+  })) << "world after tare " << str(world.get().wrench()) << "\n" << driver.log();
+  EXPECT_NEAR(status.get().bias_S()[0], 10.0, 1e-6);
+
+  // Fz past the Mini40's 240 N range is flagged on that axis only.
+  raw.force_S({10.0, 0.0, 300.0});
+  ASSERT_TRUE(publish_until([&] {
+    return status.wait_for(2ms, [](const auto& s) { return s.any_saturated(); });
+  })) << driver.log();
+  const auto s = status.get();
+  EXPECT_TRUE(s.saturated()[2]);
+  EXPECT_FALSE(s.saturated()[0]);
+  EXPECT_FALSE(s.saturated()[5]);
+
+  EXPECT_EQ(driver.stop(20s), 0) << driver.log();
+}
+
+TEST(FtSensorDriver, HardwareSourceWithoutABackendStopsWithWhatToDo) {
+  ChildProcess driver = start("ft_sensor_hardware.pbtxt", "ft_sensor_hardware_test.log");
+  ASSERT_TRUE(driver.started());
+  ASSERT_TRUE(driver.wait_for_exit(30s)) << driver.log();
+  EXPECT_EQ(driver.exit_code(), 1) << driver.log();
+  const std::string log = driver.log();
+  EXPECT_NE(log.find("no force-torque device driver is configured"), std::string::npos) << log;
+  EXPECT_NE(log.find("can0"), std::string::npos) << log;
+  EXPECT_NE(log.find("SOURCE_BUS"), std::string::npos) << log;
+}
+
+}  // namespace

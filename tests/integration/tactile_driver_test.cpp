@@ -1,0 +1,144 @@
+// The tactile driver as a separate process (build/bin/ajar_tactile, deployment
+// data/tactile_driver.pbtxt, domain 10): a raw device frame published on hw/tactile/raw comes out
+// calibrated on tactile/frame and as features in newtons on tactile/features, with the QoS the
+// deployment binds. Also: SOURCE_HARDWARE without a backend and a bad parameter stop cleanly with
+// a message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ajar/TactileFeaturesPubSubTypes.h"
+#include "ajar/TactileFramePubSubTypes.h"
+#include "ajar/runtime/participant.hpp"
+#include "device/GripperStatePubSubTypes.h"
+#include "device/TactileRawPubSubTypes.h"
+#include "tactile_ft_sensor_child.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using ajar::test::ChildProcess;
+using ajar::test::Latest;
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v ? v : fallback;
+}
+const std::string kBuild = env_or("AJAR_BUILD_DIR", "build");
+const std::string kSource = env_or("AJAR_SOURCE_DIR", ".");
+
+constexpr double kGain = 250.0 / 4095.0;
+constexpr double kNewtonPerKpa = 3.8 * 3.8 * 1e-3;
+std::uint16_t counts_for(double kpa) { return static_cast<std::uint16_t>(std::lround(kpa / kGain)); }
+constexpr std::size_t cell(std::size_t m, std::size_t r, std::size_t c) { return m * 28 + r * 4 + c; }
+
+ChildProcess start(const std::string& deployment, const std::string& log_name) {
+  return ChildProcess({kBuild + "/bin/ajar_tactile", "--deployment", kSource + "/tests/integration/data/" + deployment,
+                       "--component", "tactile"},
+                      kBuild + "/" + log_name);
+}
+
+TEST(TactileDriver, RawFrameOnTheBusComesOutAsFeaturesInNewtons) {
+  ajar::runtime::ParticipantOptions options;
+  options.domain_id = 10;
+  options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
+  options.name = "tactile_driver_test";
+  ajar::runtime::Participant participant(options);
+  auto raw_writer = participant.make_writer<device::msg::TactileRawPubSubType>("hw/tactile/raw", "sensor");
+  auto gripper_writer = participant.make_writer<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor");
+  Latest<ajar::msg::TactileFeatures> features;
+  Latest<ajar::msg::TactileFrame> frame;
+  // Reliable reader: matches only if the driver writes with the deployment's "state" binding.
+  auto features_reader = participant.make_reader<ajar::msg::TactileFeaturesPubSubType>(
+      "tactile/features", "state", [&](const ajar::msg::TactileFeatures& m) { features.set(m); });
+  auto frame_reader = participant.make_reader<ajar::msg::TactileFramePubSubType>(
+      "tactile/frame", "sensor", [&](const ajar::msg::TactileFrame& m) { frame.set(m); });
+
+  ChildProcess driver = start("tactile_driver.pbtxt", "tactile_driver_test.log");
+  ASSERT_TRUE(driver.started());
+  ASSERT_TRUE(raw_writer->wait_for_matched(1, 30s)) << driver.log();
+  ASSERT_TRUE(gripper_writer->wait_for_matched(1, 10s)) << driver.log();
+  ASSERT_TRUE(features_reader->wait_for_matched(1, 10s)) << driver.log();
+  ASSERT_TRUE(frame_reader->wait_for_matched(1, 10s)) << driver.log();
+  EXPECT_EQ(features_reader->incompatible_qos_count(), 0u);
+
+  // Finger A upper: rows 2-3 of column 2 at 100 kPa; finger B upper: rows 1-2 of column 1;
+  // finger A lower: one saturated cell; finger B lower empty. h = 40 mm.
+  device::msg::TactileRaw raw;
+  raw.counts()[cell(0, 2, 2)] = counts_for(100.0);
+  raw.counts()[cell(0, 3, 2)] = counts_for(100.0);
+  raw.counts()[cell(2, 1, 1)] = counts_for(100.0);
+  raw.counts()[cell(2, 2, 1)] = counts_for(100.0);
+  raw.counts()[cell(1, 6, 0)] = 4095;
+  raw.stamp().sec(12);
+  raw.stamp().nanosec(345);
+  device::msg::GripperState gripper;
+  gripper.width(0.04);
+
+  // Best-effort topics: publish until a frame processed with the gripper width arrives.
+  bool got = false;
+  for (std::uint32_t seq = 1; seq <= 300 && !got; ++seq) {
+    gripper_writer->publish(gripper);
+    raw.sequence_number(seq);
+    raw_writer->publish(raw);
+    got = features.wait_for(100ms, [](const ajar::msg::TactileFeatures& f) { return f.finger_distance() == 0.04; });
+  }
+  ASSERT_TRUE(got) << driver.log();
+  ASSERT_TRUE(frame.wait_for(5s, [](const ajar::msg::TactileFrame&) { return true; })) << driver.log();
+
+  const ajar::msg::TactileFeatures f = features.get();
+  const double p = counts_for(100.0) * kGain;  // 99.99 kPa after quantisation
+  EXPECT_EQ(f.header().frame_id(), "tactile");
+  EXPECT_EQ(f.header().stamp().sec(), 12);
+  EXPECT_EQ(f.header().stamp().nanosec(), 345u);
+  const auto& a = f.modules()[0];
+  EXPECT_NEAR(a.m00(), 2 * p * kNewtonPerKpa, 1e-4);  // 2.888 N
+  EXPECT_NEAR(a.x_c(), 7.6, 1e-6);
+  EXPECT_NEAR(a.y_c(), 9.5, 1e-6);
+  EXPECT_TRUE(a.contact());
+  EXPECT_TRUE(a.shape_valid());
+  EXPECT_NEAR(a.eccentricity(), 1.0, 1e-9);
+  const auto& b = f.modules()[2];
+  EXPECT_NEAR(b.x_c(), 3.8, 1e-6);
+  EXPECT_NEAR(b.y_c(), 5.7, 1e-6);
+  EXPECT_EQ(f.modules()[1].saturated_cells(), 1);
+  EXPECT_FALSE(f.modules()[3].contact());
+  EXPECT_TRUE(f.pairs()[0].valid());
+  EXPECT_NEAR(f.pairs()[0].phi(), std::atan(3.8 / 40.0), 1e-9);
+  EXPECT_NEAR(f.pairs()[0].rho(), std::atan(3.8 / 40.0), 1e-9);
+  EXPECT_FALSE(f.pairs()[1].valid());
+  EXPECT_NEAR(f.total_force_a(), a.m00() + f.modules()[1].m00(), 1e-9);
+  EXPECT_NEAR(f.total_force_b(), 2 * p * kNewtonPerKpa, 1e-4);
+  for (const auto& m : f.modules()) {
+    EXPECT_TRUE(std::isfinite(m.theta()) && std::isfinite(m.eccentricity()) && std::isfinite(m.x_c()));
+  }
+
+  const ajar::msg::TactileFrame fr = frame.get();
+  EXPECT_NEAR(fr.pressure()[cell(0, 2, 2)], p, 1e-3);
+  EXPECT_TRUE(fr.saturated()[cell(1, 6, 0)]);
+  EXPECT_NEAR(fr.pressure()[cell(1, 6, 0)], 250.0, 1e-3);
+  EXPECT_FLOAT_EQ(fr.cell_area(), static_cast<float>(3.8 * 3.8));
+
+  EXPECT_EQ(driver.stop(20s), 0) << driver.log();
+}
+
+TEST(TactileDriver, HardwareSourceWithoutABackendStopsWithWhatToDo) {
+  ChildProcess driver = start("tactile_hardware.pbtxt", "tactile_hardware_test.log");
+  ASSERT_TRUE(driver.started());
+  ASSERT_TRUE(driver.wait_for_exit(30s)) << driver.log();
+  EXPECT_EQ(driver.exit_code(), 1) << driver.log();  // a runtime failure, not a signal
+  const std::string log = driver.log();
+  EXPECT_NE(log.find("no tactile device driver is configured"), std::string::npos) << log;
+  EXPECT_NE(log.find("/dev/ttyACM7"), std::string::npos) << log;
+  EXPECT_NE(log.find("SOURCE_BUS"), std::string::npos) << log;
+}
+
+TEST(TactileDriver, BadParameterIsAConfigurationErrorNamingTheField) {
+  ChildProcess driver = start("tactile_bad_parameters.pbtxt", "tactile_bad_parameters_test.log");
+  ASSERT_TRUE(driver.started());
+  ASSERT_TRUE(driver.wait_for_exit(30s)) << driver.log();
+  EXPECT_EQ(driver.exit_code(), 2) << driver.log();
+  EXPECT_NE(driver.log().find("per_cell_gain has 3 values"), std::string::npos) << driver.log();
+}
+
+}  // namespace

@@ -145,6 +145,9 @@ class Reader final : public ReaderBase {
 
  private:
   void on_data_available(dds::DataReader* reader) override {
+    // Several transports (shared memory, UDP, data sharing) have receive threads of their own and
+    // may call this at once; taking under one lock keeps callbacks in order, one at a time.
+    std::lock_guard<std::mutex> lock(take_mutex_);
     dds::LoanableSequence<Msg> data;
     dds::SampleInfoSeq infos;
     while (reader->take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
@@ -155,6 +158,7 @@ class Reader final : public ReaderBase {
     }
   }
   Callback callback_;
+  std::mutex take_mutex_;
 };
 
 class Participant {

@@ -14,6 +14,7 @@
 #include "ajar/runtime/participant.hpp"
 #include "device/RawWrenchPubSubTypes.h"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
+#include "../support/process.hpp"
 #include "tactile_ft_sensor_child.hpp"
 
 namespace {
@@ -22,12 +23,9 @@ using namespace std::chrono_literals;
 using ajar::test::ChildProcess;
 using ajar::test::Latest;
 
-std::string env_or(const char* name, const char* fallback) {
-  const char* v = std::getenv(name);
-  return v ? v : fallback;
-}
-const std::string kBuild = env_or("AJAR_BUILD_DIR", "build");
-const std::string kSource = env_or("AJAR_SOURCE_DIR", ".");
+// Build and source trees: compiled in by ajar_add_gtest, overridden by AJAR_BUILD_DIR / AJAR_SOURCE_DIR.
+const std::string kBuild = ajar::test::build_dir();
+const std::string kSource = ajar::test::source_dir();
 
 ChildProcess start(const std::string& deployment, const std::string& log_name) {
   return ChildProcess({kBuild + "/bin/ajar_ft_sensor", "--deployment",

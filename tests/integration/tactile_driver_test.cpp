@@ -12,6 +12,7 @@
 #include "ajar/runtime/participant.hpp"
 #include "device/GripperStatePubSubTypes.h"
 #include "device/TactileRawPubSubTypes.h"
+#include "../support/process.hpp"
 #include "tactile_ft_sensor_child.hpp"
 
 namespace {
@@ -20,12 +21,9 @@ using namespace std::chrono_literals;
 using ajar::test::ChildProcess;
 using ajar::test::Latest;
 
-std::string env_or(const char* name, const char* fallback) {
-  const char* v = std::getenv(name);
-  return v ? v : fallback;
-}
-const std::string kBuild = env_or("AJAR_BUILD_DIR", "build");
-const std::string kSource = env_or("AJAR_SOURCE_DIR", ".");
+// Build and source trees: compiled in by ajar_add_gtest, overridden by AJAR_BUILD_DIR / AJAR_SOURCE_DIR.
+const std::string kBuild = ajar::test::build_dir();
+const std::string kSource = ajar::test::source_dir();
 
 constexpr double kGain = 250.0 / 4095.0;
 constexpr double kNewtonPerKpa = 3.8 * 3.8 * 1e-3;

@@ -33,8 +33,12 @@ namespace {
 constexpr uint32_t kDomain = 31;
 
 std::string build_dir() {
-  const char* b = std::getenv("AJAR_BUILD_DIR");
-  return b ? b : "build";
+  if (const char* b = std::getenv("AJAR_BUILD_DIR")) return b;
+#ifdef AJAR_BUILD_DIR_DEFAULT
+  return AJAR_BUILD_DIR_DEFAULT;
+#else
+  return "build";
+#endif
 }
 
 struct Recorded {

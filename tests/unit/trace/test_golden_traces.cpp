@@ -20,8 +20,12 @@ namespace ajar::trace {
 namespace {
 
 std::string golden(const std::string& scenario) {
-  const char* src = std::getenv("AJAR_SOURCE_DIR");
-  return std::string(src ? src : ".") + "/hw_emulators/traces/" + scenario + ".mcap";
+  std::string root = ".";
+#ifdef AJAR_SOURCE_DIR_DEFAULT
+  root = AJAR_SOURCE_DIR_DEFAULT;
+#endif
+  if (const char* src = std::getenv("AJAR_SOURCE_DIR")) root = src;
+  return root + "/hw_emulators/traces/" + scenario + ".mcap";
 }
 
 SynthOptions shipped_options(Scenario s) {  // as regenerate.sh

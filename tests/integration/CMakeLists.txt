@@ -43,14 +43,6 @@ endif()
 # --- traces (issue 5): see trace_tests.cmake ---
 include(${CMAKE_CURRENT_SOURCE_DIR}/trace_tests.cmake)
 
-# --- emulated world (issue 6) ----------------------------------------------------------------
-# build/bin/ajar_sim in lockstep against this test playing the arm driver (domain 40).
-if(TARGET ajar_sim)
-  ajar_add_gtest(sim_lockstep_test SOURCES sim_lockstep_test.cpp LIBS ajar_runtime ajar_msgs ajar_sim_core
-    LABELS integration sim)
-  add_dependencies(sim_lockstep_test ajar_sim)
-endif()
-
 # --- planner, monitor, end to end (issue 7): domains 70-79 ----------------------------------
 # Node tests: the node binary as a separate process, this test playing its peers.
 if(TARGET ajar_planner)

@@ -42,8 +42,10 @@ function(ajar_generate_idl)
     configure_file(${umbrella}.in ${umbrella} COPYONLY)
     add_custom_command(
       OUTPUT ${outputs}
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_root}/${pkg}
-      COMMAND ${FASTDDSGEN} -typeros2 -typeobject -replace -I ${ARG_ROOT} -d ${gen_root}/${pkg} ${umbrella} > ${gen_root}/${pkg}.log
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_root}/${pkg} ${gen_root}/tmp/${pkg}
+      # -t: fastddsgen's preprocessor output goes to a temporary directory shared by every run;
+      # two packages generated in parallel then overwrite each other's input (empty Time.h).
+      COMMAND ${FASTDDSGEN} -typeros2 -typeobject -replace -I ${ARG_ROOT} -t ${gen_root}/tmp/${pkg} -d ${gen_root}/${pkg} ${umbrella} > ${gen_root}/${pkg}.log
       DEPENDS ${${pkg}_idl_deps} ${umbrella}
       COMMENT "fastddsgen: ${pkg}"
       VERBATIM)

@@ -169,7 +169,31 @@ int launch(const LaunchOptions& options) {
       c.argv.push_back(std::to_string(options.domain));
     }
     for (const auto& a : comp.args()) c.argv.push_back(a);
+    const auto domain_args = std::vector<std::string>(c.argv.begin() + 5, c.argv.end() - comp.args_size());
     children.push_back(std::move(c));
+    if (comp.source() == ajar::config::SOURCE_REPLAY) {
+      // Replay emulator: plays the recorded hw/* topics of this driver from its `trace` in place
+      // of the device (hw_emulators/trace, `ajar_play --component <driver>`), then ends.
+      Child replay;
+      replay.config = comp;
+      replay.config.set_name(comp.name() + "/replay");
+      replay.config.set_kind("play");
+      replay.config.clear_restart();
+      replay.config.set_optional(true);
+      const std::string play = bin + "/ajar_play";
+      if (access(play.c_str(), X_OK) != 0) {
+        std::cerr << options.deployment << ": component '" << comp.name() << "' has source SOURCE_REPLAY but there is no "
+                  << play << " (build hw_emulators/trace)\n";
+        return 2;
+      }
+      if (comp.trace().empty()) {
+        std::cerr << options.deployment << ": component '" << comp.name() << "' has source SOURCE_REPLAY but no trace: \"FILE\"\n";
+        return 2;
+      }
+      replay.argv = {play, "--deployment", deployment_path, "--component", comp.name()};
+      replay.argv.insert(replay.argv.end(), domain_args.begin(), domain_args.end());
+      children.push_back(std::move(replay));
+    }
   }
   if (children.empty()) {
     std::cerr << options.deployment << ": no component to run" << (options.host.empty() ? "" : " on host " + options.host) << '\n';

@@ -51,8 +51,11 @@ TEST(CycloneInterop, CycloneReaderReceivesAjarWrenchStamped) {
     ajar::runtime::ParticipantOptions options;
     options.domain_id = kDomain;
     options.name = "ajar_interop_writer";
+    options.qos_file = std::string(AJAR_SOURCE_DIR_DEFAULT) + "/deployments/qos/ajar_qos.xml";
     ajar::runtime::Participant ajar_participant(options);
-    auto writer = ajar_participant.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench", "");
+    // "event": reliable with a history deep enough for all samples, so none is overwritten before
+    // Cyclone acknowledges it (Fast DDS's default writer keeps only the last one).
+    auto writer = ajar_participant.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench", "event");
     ASSERT_TRUE(writer->wait_for_matched(1, std::chrono::seconds(30))) << "Cyclone reader never matched";
 
     const dds_entity_t waitset = dds_create_waitset(participant);

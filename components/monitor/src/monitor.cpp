@@ -151,11 +151,13 @@ std::vector<Event> Monitor::step(const Inputs& in, double now) {
     if (moved) r.motion = true;
     if (moved) any_motion_ = true;
   }
-  if (t.phase == Phase::kOpen) {
+  // CHECK keeps the figures of the pull or push that just ended (the planner may decide door or
+  // drawer in the very step it leaves OPEN).
+  if (t.phase == Phase::kOpen || t.phase == Phase::kCheck) {
     max_travel_ = std::max(max_travel_, t.travel);
     max_angle_ = std::max(max_angle_, t.angle);
-    if (t.object_kind != 0) kind_ = t.object_kind;
   }
+  if (is_active && t.object_kind != 0) kind_ = t.object_kind;
 
   // SLIP (Procedure 2 CHECKEXCEPTION): both pads below the slip threshold while grasped.
   if (!t.grasped) { slip_sent_ = false; slip_since_ = -1.0; }

@@ -192,10 +192,14 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   holding_ = hold;
   const Phase before = planner_->phase();
   const std::string before_op = planner_->status().sub_operation;
+  if (in.wrench) op_peak_force_ = std::max(op_peak_force_, in.wrench->force_W.norm());
   const Outputs out = planner_->step(in, t, dt);
-  if (out.status.phase != before || out.status.sub_operation != before_op)
-    ctx_.log().info("{:7.2f} s {}/{} [{}] attempt {}: {}", t - task_start_, to_string(out.status.phase),
-                    out.status.sub_operation, out.status.variant, out.status.attempt, out.status.reason);
+  if (out.status.phase != before || out.status.sub_operation != before_op) {
+    ctx_.log().info("{:7.2f} s {}/{} [{}] attempt {}: {} (peak |F| {:.1f} N in {})", t - task_start_,
+                    to_string(out.status.phase), out.status.sub_operation, out.status.variant,
+                    out.status.attempt, out.status.reason, op_peak_force_, before_op);
+    op_peak_force_ = 0.0;
+  }
   publish_outputs(out, now, hold);
   if (out.finished) {
     finished_ = true;

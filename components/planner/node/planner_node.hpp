@@ -93,6 +93,7 @@ class PlannerNode final : public runtime::Node {
   // Loop thread only.
   bool holding_ = false;
   double task_start_ = 0.0;
+  double op_peak_force_ = 0.0;  // largest |F| since the last sub-operation change [N]
   bool finished_ = false;
   double finished_at_ = 0.0;
   bool verdict_seen_ = false;

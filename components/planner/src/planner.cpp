@@ -324,7 +324,10 @@ void Planner::do_retreat(const Inputs& in, double now, double dt) {
     case 1:
       if (now - stage_start_ >= 0.5) {
         op_ep0_ = ep_;
-        op_ep0_.translation() -= s_.retreat_distance * ep_.linear().col(2);
+        // Straight away from the door (its normal points to the robot) when it is known, so the
+        // way home never sweeps through the handle; else back along the approach axis.
+        const Eigen::Vector3d away = door_.found ? Eigen::Vector3d(door_.normal_W) : Eigen::Vector3d(-ep_.linear().col(2));
+        op_ep0_.translation() += s_.retreat_distance * away;
         stage_ = 2;
         status_.sub_operation = "back_off";
       }

@@ -20,6 +20,14 @@ Eigen::Vector3d finger_axis_hint(const DoorView& d, const Eigen::Vector3d& appro
   return y;
 }
 
+// Angle between two directions projected on the horizontal plane [rad]; the whole rotation angle
+// when either is (nearly) vertical.
+double yaw_change(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector2d pa(a.x(), a.y()), pb(b.x(), b.y());
+  if (pa.norm() < 0.2 || pb.norm() < 0.2) return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+  return std::abs(std::atan2(pa.x() * pb.y() - pa.y() * pb.x(), pa.dot(pb)));
+}
+
 }  // namespace
 
 Planner::OpResult Planner::op_grasp(const Inputs& in, double now, double dt) {
@@ -267,7 +275,10 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
     return OpResult::kRunning;
   }
   const double travel = (g.X_WG.translation() - op_X0_.translation()).norm();
-  const double angle = rotation_angle(op_X0_.linear(), g.X_WG.linear());
+  // The door turns about a vertical hinge: its angle is the gripper's turn about the vertical
+  // (the approach axis projected on the floor), not the whole relative rotation, which also holds
+  // the compliant twist of the grasp about the handle.
+  const double angle = yaw_change(op_X0_.linear().col(2), g.X_WG.linear().col(2));
   status_.travel = travel;
   status_.angle = angle;
   open_travel_ = travel;
@@ -319,9 +330,11 @@ Planner::OpResult Planner::op_push(const Inputs& in, double now, double dt) {
   status_.progress = 0.4 + 0.55 * std::clamp(ep_travel / s_.push_distance, 0.0, 1.0);
   if (open_travel_ >= s_.check_travel) motion_seen_ = true;
   const double opposing = in.wrench ? in.wrench->force_W.dot(-dir) : 0.0;
-  if (opposing > s_.push_force_limit) {
+  if (opposing > s_.push_force_limit || force_norm(in) > s_.force_limit) {
     force_limited_ = true;
-    ep_.translation() = g.X_WG.translation();  // unload
+    // Unload: the equilibrium point goes behind the measured gripper, away from the door, so the
+    // arm's spring pulls back instead of keeping the push while q_eq catches up.
+    ep_.translation() = g.X_WG.translation() - s_.back_off * dir;
     status_.reason = "push force above push_force_limit";
     return OpResult::kDone;
   }

@@ -35,3 +35,12 @@ if(TARGET ajar_trace_dds)
   add_executable(bench_trace bench_trace.cpp)
   target_link_libraries(bench_trace PRIVATE ajar_trace_dds ajar_msgs)
 endif()
+
+# --- camera driver (issue 3) -----------------------------------------------------------------
+# build/bin/bench_camera_frame_latency [--frames N] [--domain D]: camera/frame latency p50/p99,
+# process to process at 30 Hz, zero-copy (data sharing, loans) vs SHM and UDP copies, and the
+# ratio (target zero-copy p99 < 0.5 ms; run from the source root; domains 24-26).
+if(TARGET ajar_camera_core)
+  add_executable(bench_camera_frame_latency bench_camera_frame_latency.cpp)
+  target_link_libraries(bench_camera_frame_latency PRIVATE ajar_runtime ajar_msgs)
+endif()

@@ -1,8 +1,9 @@
 // Camera driver end to end, in a separate process: a KinectFrame (11-bit raw, robot camera looking
 // at a wall 1.5 m ahead) published on hw/kinect/frame comes out as camera/frame (mm, intrinsics,
 // X_WC from the robot model), camera/points (organised, NaN where invalid) and camera/scan (the
-// wall at the scan height), with the QoS of tests/integration/data/camera_bus.pbtxt (domains 20, 22).
+// wall at the scan height), with the QoS of tests/integration/data/camera_bus.pbtxt (domain overridden).
 // Base odometry on hw/arm/state moves X_WC; a frame with a bad encoding is dropped, not fatal.
+// Domains 20, 22, 23 (21: camera_hardware_test).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,6 +14,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "ajar/CameraFramePubSubTypes.h"
 #include "ajar/camera/camera_model.hpp"
@@ -119,7 +121,7 @@ class CameraPipeline : public ::testing::Test {
   template <class Done>
   bool stream_until(Done done, std::chrono::seconds timeout, const std::function<void()>& each = {}) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
+    while (std::chrono::steady_clock::now() < deadline && camera_->running()) {
       if (each) each();
       device::msg::KinectFrame* f = kinect_writer_->loan();
       if (f == nullptr) return false;
@@ -131,6 +133,9 @@ class CameraPipeline : public ::testing::Test {
     return false;
   }
 
+  // Declaration order is destruction order reversed: the camera process goes first, then readers
+  // (no callback can run after), writers, the participant, and last what the callbacks fill.
+  Received rx_;
   std::string deployment_;
   std::unique_ptr<runtime::Participant> participant_;
   std::shared_ptr<runtime::Writer<device::msg::KinectFramePubSubType>> kinect_writer_;
@@ -138,9 +143,8 @@ class CameraPipeline : public ::testing::Test {
   std::shared_ptr<runtime::Reader<ajar::msg::CameraFramePubSubType>> frame_reader_;
   std::shared_ptr<runtime::Reader<sensor_msgs::msg::PointCloud2PubSubType>> points_reader_;
   std::shared_ptr<runtime::Reader<sensor_msgs::msg::LaserScanPubSubType>> scan_reader_;
-  std::unique_ptr<BackgroundProcess> camera_;
-  Received rx_;
   std::uint32_t sequence_ = 0;
+  std::unique_ptr<BackgroundProcess> camera_;
 };
 
 TEST_F(CameraPipeline, KinectFrameComesOutAsFramePointsAndScan) {
@@ -153,14 +157,6 @@ TEST_F(CameraPipeline, KinectFrameComesOutAsFramePointsAndScan) {
   EXPECT_EQ(kinect_writer_->incompatible_qos_count() + frame_reader_->incompatible_qos_count() +
                 points_reader_->incompatible_qos_count() + scan_reader_->incompatible_qos_count(), 0u);
 
-  // A frame of an unknown depth encoding first: dropped with an error, the node keeps going.
-  {
-    device::msg::KinectFrame* bad = kinect_writer_->loan();
-    ASSERT_NE(bad, nullptr) << "KinectFrame writer gives no loans: camera_frame profile without data sharing?";
-    render(*bad, sequence_++);
-    bad->depth_encoding(9);
-    kinect_writer_->publish_loan(bad);
-  }
   ASSERT_TRUE(stream_until([&] { return rx_.frame && rx_.cloud && rx_.scan; }, 30s))
       << "frame " << bool(rx_.frame) << " cloud " << rx_.cloud.has_value() << " scan " << rx_.scan.has_value()
       << "\n" << camera_->log();
@@ -205,7 +201,33 @@ TEST_F(CameraPipeline, KinectFrameComesOutAsFramePointsAndScan) {
     EXPECT_NEAR(r, 1.45 / std::cos(s.angle_min() + i * s.angle_increment()), 0.015) << "beam " << i;
   }
   EXPECT_GT(returns, 200);
-  EXPECT_NE(camera_->log().find("depth_encoding 9"), std::string::npos) << camera_->log();
+}
+
+TEST_F(CameraPipeline, BadFrameIsDroppedWithAnErrorAndTheNodeKeepsGoing) {
+  start(23);
+  ASSERT_TRUE(camera_->started());
+  ASSERT_TRUE(kinect_writer_->wait_for_matched(1, 30s)) << camera_->log();
+  ASSERT_TRUE(frame_reader_->wait_for_matched(1, 30s)) << camera_->log();
+  ASSERT_TRUE(stream_until([&] { return rx_.frames > 0; }, 30s)) << camera_->log();  // node active
+  // Three bad frames, each followed by good ones until one of those comes out (best effort over
+  // data sharing may drop a sample; one of the three bad ones reaching the node is enough).
+  std::vector<std::uint32_t> bad_sequences;
+  for (int k = 0; k < 3; ++k) {
+    device::msg::KinectFrame* bad = kinect_writer_->loan();
+    ASSERT_NE(bad, nullptr) << "KinectFrame writer gives no loans: camera_frame profile without data sharing?";
+    bad_sequences.push_back(sequence_);
+    render(*bad, sequence_++);
+    bad->depth_encoding(9);
+    kinect_writer_->publish_loan(bad);
+    ASSERT_TRUE(stream_until([&] { return rx_.frame->sequence_number() > bad_sequences.back(); }, 30s))
+        << camera_->log();
+  }
+  // (A bad frame's sequence number may still come out: best effort over data sharing lets the
+  // writer recycle a slot the node is still reading when the node is two frames behind, and the
+  // node then reads the slot's next, good, content. The runtime's Reader does not yet check
+  // DataReader::is_sample_valid() to drop such samples.)
+  EXPECT_EQ(camera_->terminate(20s), 0) << camera_->log();  // the log is complete once it exited
+  EXPECT_NE(camera_->log().find("depth_encoding 9 is neither"), std::string::npos) << camera_->log();
 }
 
 TEST_F(CameraPipeline, BaseOdometryMovesTheCameraAndSigtermStopsCleanly) {

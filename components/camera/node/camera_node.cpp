@@ -20,7 +20,8 @@ CameraNode::CameraNode(runtime::NodeContext& ctx)
       settings_(settings_from_parameters(ctx.component().camera())),
       scan_extractor_(settings_.intrinsics, settings_.scan),
       points_divider_(settings_.points_rate_hz),
-      depth_mm_(kPixels) {
+      scan_worker_([this](ScanJob& job) { process_scan(job); }),
+      cloud_worker_([this](CloudJob& job) { process_cloud(job); }) {
   const config::CameraParameters& p = ctx.component().camera();
   if (settings_.fixed_X_WC) {
     if (!p.robot().empty()) ctx.log().warn("X_WC is given: the robot model '{}' is not used", p.robot());
@@ -57,10 +58,23 @@ CameraNode::CameraNode(runtime::NodeContext& ctx)
                  settings_.points_rate_hz);
 }
 
-CameraNode::~CameraNode() { source_.reset(); }
+CameraNode::~CameraNode() {
+  source_.reset();
+  scan_worker_.stop();
+  cloud_worker_.stop();
+}
 
-void CameraNode::on_activate() { source_->start(); }
-void CameraNode::on_deactivate() { source_->stop(); }
+void CameraNode::on_activate() {
+  scan_worker_.start();
+  cloud_worker_.start();
+  source_->start();
+}
+
+void CameraNode::on_deactivate() {
+  source_->stop();
+  scan_worker_.stop();
+  cloud_worker_.stop();
+}
 
 void CameraNode::on_arm_state(const device::msg::ArmState& s) {
   const auto& b = s.base_pose();
@@ -93,8 +107,26 @@ bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eige
     if (bad_frames_++ % 100 == 0) ctx_.log().error("{} (dropped; {} bad frames so far)", e.what(), bad_frames_);
     return false;
   }
-  // The loan belongs to the writer once published: keep the depth for the scan and the cloud.
-  std::memcpy(depth_mm_.data(), out->depth_mm().data(), kPixels * sizeof(std::uint16_t));
+  // The loan belongs to the writer once published: the workers get copies of what they need
+  // (0.6 MB of depth per frame, the 0.9 MB of colour only for a frame that becomes a cloud), and
+  // only while someone listens.
+  const std::uint16_t* depth = out->depth_mm().data();
+  if (scan_writer_->matched() > 0) {
+    scan_worker_.post([&](ScanJob& job) {
+      job.depth_mm.assign(depth, depth + kPixels);
+      job.stamp = frame.stamp();
+      job.X_WC = X_WC;
+    });
+  }
+  const std::int64_t stamp_ns =
+      static_cast<std::int64_t>(frame.stamp().sec()) * 1'000'000'000 + frame.stamp().nanosec();
+  if (points_writer_->matched() > 0 && points_divider_.take(stamp_ns)) {
+    cloud_worker_.post([&](CloudJob& job) {
+      job.depth_mm.assign(depth, depth + kPixels);
+      job.rgb.assign(frame.rgb().begin(), frame.rgb().end());
+      job.stamp = frame.stamp();
+    });
+  }
   if (loaned) {
     frame_writer_->publish_loan(out);
   } else {
@@ -103,22 +135,20 @@ bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eige
   return true;
 }
 
-void CameraNode::on_frame(const device::msg::KinectFrame& frame) {
-  const Eigen::Isometry3d X_WC = current_X_WC();
-  if (!publish_frame(frame, X_WC)) return;
-  ++frames_;
-  const DepthImageView image{depth_mm_.data(), frame.rgb().data(), settings_.intrinsics.width,
+void CameraNode::on_frame(const device::msg::KinectFrame& frame) { publish_frame(frame, current_X_WC()); }
+
+void CameraNode::process_scan(ScanJob& job) {
+  const DepthImageView image{job.depth_mm.data(), nullptr, settings_.intrinsics.width, settings_.intrinsics.height};
+  const PlanarScan scan = scan_extractor_.extract(image, job.X_WC);
+  fill_laser_scan(scan, job.stamp, kFramePeriodS, scan_);
+  scan_writer_->publish(scan_);
+}
+
+void CameraNode::process_cloud(CloudJob& job) {
+  const DepthImageView image{job.depth_mm.data(), job.rgb.data(), settings_.intrinsics.width,
                              settings_.intrinsics.height};
-  if (scan_writer_->matched() > 0) {
-    const PlanarScan scan = scan_extractor_.extract(image, X_WC);
-    fill_laser_scan(scan, frame.stamp(), kFramePeriodS, scan_);
-    scan_writer_->publish(scan_);
-  }
-  const std::int64_t stamp_ns = static_cast<std::int64_t>(frame.stamp().sec()) * 1'000'000'000 + frame.stamp().nanosec();
-  if (points_writer_->matched() > 0 && points_divider_.take(stamp_ns)) {
-    fill_point_cloud(image, frame.stamp(), settings_.intrinsics, settings_.scan.limits, cloud_);
-    points_writer_->publish(cloud_);
-  }
+  fill_point_cloud(image, job.stamp, settings_.intrinsics, settings_.scan.limits, cloud_);
+  points_writer_->publish(cloud_);
 }
 
 }  // namespace ajar::camera

@@ -19,8 +19,9 @@
 //                    camera/frame of the same stamp); +Inf = no return, never 0 m.
 // Frames: W world (robot base at start, floor, z up), X_WC = X_WB(odometry) * X_BC(robot model
 // camera_xyz / camera_rpy), or CameraParameters.X_WC when given.
-// Processing runs on the source's thread (DDS listener or USB loop); camera/frame goes out first,
-// then the scan and the cloud, so the frame's latency does not include them.
+// camera/frame is filled and published on the source's thread (DDS listener or USB loop), which
+// must return quickly; the scan and the cloud run on two workers of their own that take the latest
+// frame and skip what they had no time for (latest_worker.hpp).
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -37,6 +38,7 @@
 #include "camera_settings.hpp"
 #include "device/ArmStatePubSubTypes.h"
 #include "kinect_source.hpp"
+#include "latest_worker.hpp"
 #include "sensor_msgs/LaserScanPubSubTypes.h"
 #include "sensor_msgs/PointCloud2PubSubTypes.h"
 
@@ -53,8 +55,20 @@ class CameraNode final : public runtime::Node {
   void on_frame(const device::msg::KinectFrame& frame);
   void on_arm_state(const device::msg::ArmState& state);
   Eigen::Isometry3d current_X_WC() const;
-  // Fills and publishes camera/frame; returns false when the frame was rejected.
+  struct ScanJob {
+    std::vector<std::uint16_t> depth_mm;
+    builtin_interfaces::msg::Time stamp;
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  };
+  struct CloudJob {
+    std::vector<std::uint16_t> depth_mm;
+    std::vector<std::uint8_t> rgb;
+    builtin_interfaces::msg::Time stamp;
+  };
+  // Fills and publishes camera/frame and hands the frame to the workers; false when rejected.
   bool publish_frame(const device::msg::KinectFrame& frame, const Eigen::Isometry3d& X_WC);
+  void process_scan(ScanJob& job);
+  void process_cloud(CloudJob& job);
 
   CameraSettings settings_;
   Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();
@@ -64,18 +78,19 @@ class CameraNode final : public runtime::Node {
   Raw11ToMillimetres raw_to_mm_;
   PlanarScanExtractor scan_extractor_;
   RateDivider points_divider_;
-  // Reused between frames (touched by the source thread only).
-  std::vector<std::uint16_t> depth_mm_;
+  // Source thread only.
   std::unique_ptr<ajar::msg::CameraFrame> unloaned_frame_;  // used only if loans are unavailable
+  std::uint64_t bad_frames_ = 0;
+  // Worker threads only (each its own message, reused).
   sensor_msgs::msg::PointCloud2 cloud_;
   sensor_msgs::msg::LaserScan scan_;
-  std::uint64_t frames_ = 0;
-  std::uint64_t bad_frames_ = 0;
 
   std::shared_ptr<runtime::Writer<ajar::msg::CameraFramePubSubType>> frame_writer_;
   std::shared_ptr<runtime::Writer<sensor_msgs::msg::PointCloud2PubSubType>> points_writer_;
   std::shared_ptr<runtime::Writer<sensor_msgs::msg::LaserScanPubSubType>> scan_writer_;
   std::shared_ptr<runtime::Reader<device::msg::ArmStatePubSubType>> arm_state_reader_;
+  LatestWorker<ScanJob> scan_worker_;
+  LatestWorker<CloudJob> cloud_worker_;
   std::unique_ptr<KinectSource> source_;  // last: destroyed first, so no frame reaches a dead node
 };
 

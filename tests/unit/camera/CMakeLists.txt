@@ -6,6 +6,6 @@ ajar_add_gtest(test_camera_core
   LABELS unit camera)
 # the node's messages and parameters (generated types and protobuf, no participant)
 ajar_add_gtest(test_camera_node_parts
-  SOURCES test_camera_messages.cpp
+  SOURCES test_camera_messages.cpp test_latest_worker.cpp
   LIBS ajar_camera_node
   LABELS unit camera)

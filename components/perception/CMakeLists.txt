@@ -32,3 +32,14 @@ target_include_directories(ajar_perception_core SYSTEM PRIVATE ${OpenCV_INCLUDE_
 target_link_libraries(ajar_perception_core
   PUBLIC ajar_config Eigen3::Eigen
   PRIVATE ajar_perception_pcl opencv_core opencv_imgproc)
+
+# `ajar kb build` / `ajar kb info` (linked into build/bin/ajar by components/cli).
+add_library(ajar_perception_cli STATIC cli/perception_cli.cpp)
+target_link_libraries(ajar_perception_cli PUBLIC ajar_perception_core PRIVATE ajar_config CLI11::CLI11)
+
+# The node (topics and QoS in node/perception_node.hpp) and build/bin/ajar_perception.
+add_library(ajar_perception_node STATIC node/messages.cpp node/perception_node.cpp)
+target_include_directories(ajar_perception_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
+target_link_libraries(ajar_perception_node PUBLIC ajar_perception_core ajar_runtime ajar_msgs)
+add_executable(ajar_perception node/main.cpp)
+target_link_libraries(ajar_perception PRIVATE ajar_perception_node)

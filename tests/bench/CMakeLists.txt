@@ -36,6 +36,17 @@ if(TARGET ajar_trace_dds)
   target_link_libraries(bench_trace PRIVATE ajar_trace_dds ajar_msgs)
 endif()
 
+# --- perception (issue 4) --------------------------------------------------------------------
+# build/bin/bench_perception_recognition [--kb FILE]: seed 002 Table I (VFH / CVFH recognition
+# rate and time per frame) on held-apart synthetic views. build/bin/bench_perception_pipeline
+# [--kb FILE]: the whole pipeline per 640x480 frame on one core (target median < 30 ms).
+if(TARGET ajar_perception_core)
+  foreach(b recognition pipeline)
+    add_executable(bench_perception_${b} bench_perception_${b}.cpp)
+    target_link_libraries(bench_perception_${b} PRIVATE ajar_perception_core ajar_config)
+  endforeach()
+endif()
+
 # --- camera driver (issue 3) -----------------------------------------------------------------
 # build/bin/bench_camera_frame_latency [--frames N] [--domain D]: camera/frame latency p50/p99,
 # process to process at 30 Hz, zero-copy (data sharing, loans) vs SHM and UDP copies, and the

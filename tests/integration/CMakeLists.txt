@@ -68,3 +68,11 @@ if(TARGET ajar_ft_sensor)
     LABELS integration ft_sensor)
   add_dependencies(ft_sensor_driver_test ajar_ft_sensor)
 endif()
+
+# --- perception (issue 4): domains 60-69 ----------------------------------------------------
+# build/bin/ajar_perception against this test playing the camera and the task (domain 60).
+if(TARGET ajar_perception)
+  ajar_add_gtest(perception_node_test SOURCES perception_node_test.cpp
+    LIBS ajar_perception_core ajar_runtime ajar_msgs LABELS integration perception)
+  add_dependencies(perception_node_test ajar_perception)
+endif()

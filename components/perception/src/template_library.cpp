@@ -30,12 +30,12 @@ TemplateLibrary::TemplateLibrary(const ajar::config::KnowledgeBase& kb)
       Histogram308 h;
       if (to_hist(t.views(v).vfh(), h)) {
         vfh_.push_back(h);
-        vfh_entry_.push_back({o, v, shape});
+        vfh_entry_.push_back({o, v, shape, t.views(v).extent_y(), t.views(v).extent_z()});
       }
       for (const auto& c : t.views(v).cvfh())
         if (to_hist(c.bins(), h)) {
           cvfh_.push_back(h);
-          cvfh_entry_.push_back({o, v, shape});
+          cvfh_entry_.push_back({o, v, shape, t.views(v).extent_y(), t.views(v).extent_z()});
         }
     }
   }
@@ -70,7 +70,9 @@ int shape_class(double extent_y, double extent_z) {
 }  // namespace
 
 template <class Dist>
-std::optional<TemplateMatch> TemplateLibrary::nearest(const std::vector<Entry>& entries, int shape, Dist dist) const {
+std::optional<TemplateMatch> TemplateLibrary::nearest(const std::vector<Entry>& entries, const Eigen::Vector2d* extent,
+                                                      Dist dist) const {
+  const int shape = extent ? shape_class(extent->x(), extent->y()) : -1;
   if (entries.empty()) return std::nullopt;
   bool any_same = false;
   for (const auto& e : entries) any_same = any_same || (shape >= 0 && e.shape == shape);
@@ -80,7 +82,12 @@ std::optional<TemplateMatch> TemplateLibrary::nearest(const std::vector<Entry>& 
   std::vector<int> best_view(best.size(), -1);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (any_same && entries[i].shape != shape) continue;
-    const double d = dist(i);
+    double d = dist(i);
+    // VFH hardly sees size (its distance component is normalised): a 13 cm lever and a 23 cm
+    // cabinet bar, or a name plate and a flat lever, differ mostly in extent. The histogram
+    // distance grows by one for every 3 cm of difference in the cluster's extent.
+    if (extent && entries[i].extent_y > 0)
+      d *= 1.0 + (std::abs(extent->x() - entries[i].extent_y) + std::abs(extent->y() - entries[i].extent_z)) / 0.03;
     const auto o = static_cast<std::size_t>(entries[i].object);
     if (d < best[o]) { best[o] = d; best_view[o] = entries[i].view; }
   }
@@ -102,14 +109,12 @@ std::optional<TemplateMatch> TemplateLibrary::nearest(const std::vector<Entry>& 
 }
 
 std::optional<TemplateMatch> TemplateLibrary::match_vfh(const Histogram308& h, const Eigen::Vector2d* e) const {
-  const int shape = e ? shape_class(e->x(), e->y()) : -1;
-  return nearest(vfh_entry_, shape, [&](std::size_t i) { return histogram_distance(h, vfh_[i]); });
+  return nearest(vfh_entry_, e, [&](std::size_t i) { return histogram_distance(h, vfh_[i]); });
 }
 
 std::optional<TemplateMatch> TemplateLibrary::match_cvfh(const std::vector<Histogram308>& hs, const Eigen::Vector2d* e) const {
   if (hs.empty()) return std::nullopt;
-  const int shape = e ? shape_class(e->x(), e->y()) : -1;
-  return nearest(cvfh_entry_, shape, [&](std::size_t i) {
+  return nearest(cvfh_entry_, e, [&](std::size_t i) {
     float d = std::numeric_limits<float>::infinity();
     for (const auto& h : hs) d = std::min(d, histogram_distance(h, cvfh_[i]));
     return static_cast<double>(d);

@@ -35,7 +35,8 @@ class TemplateLibrary {
 
   /// Nearest neighbour by L1 distance among the templates whose shape class (horizontal,
   /// vertical or round, from the cluster's extent along the door and vertically [m]) is that of
-  /// `extent_yz`; all templates when none has it or `extent_yz` is null.
+  /// `extent_yz` (all templates when none has it or `extent_yz` is null), the distance scaled by
+  /// 1 + (|extent difference| summed) / 3 cm, as VFH does not see size.
   std::optional<TemplateMatch> match_vfh(const Histogram308& h, const Eigen::Vector2d* extent_yz = nullptr) const;
   std::optional<TemplateMatch> match_cvfh(const std::vector<Histogram308>& hs,
                                           const Eigen::Vector2d* extent_yz = nullptr) const;
@@ -51,9 +52,11 @@ class TemplateLibrary {
     int object;
     int view;
     int shape;  // shape class of the view's cluster
+    double extent_y, extent_z;  // [m] of the view's cluster (0 = unknown)
   };
   template <class Dist>
-  std::optional<TemplateMatch> nearest(const std::vector<Entry>& entries, int shape, Dist dist) const;
+  std::optional<TemplateMatch> nearest(const std::vector<Entry>& entries, const Eigen::Vector2d* extent,
+                                       Dist dist) const;
   std::unique_ptr<ajar::config::KnowledgeBase> kb_;
   std::vector<Histogram308> vfh_;
   std::vector<Entry> vfh_entry_;

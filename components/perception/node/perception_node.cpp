@@ -1,0 +1,118 @@
+#include "perception_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "ajar/perception/scan.hpp"
+#include "ajar/perception/template_library.hpp"
+#include "config/deployment.pb.h"
+#include "messages.hpp"
+
+namespace ajar::perception {
+
+PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
+    : runtime::Node(ctx),
+      latest_frame_(std::make_unique<ajar::msg::CameraFrame>()),
+      work_frame_(std::make_unique<ajar::msg::CameraFrame>()) {
+  const auto& cfg = ctx.component().perception();
+  const DetectorParams params = params_from_config(cfg);  // throws with the field's name
+  std::shared_ptr<const TemplateLibrary> library;
+  if (!cfg.knowledge_base().empty()) library = TemplateLibrary::load(ctx.resolve_path(cfg.knowledge_base()));
+  detector_ = make_detector(params, library);
+  motion_ = DoorMotionDetector(cfg.motion_threshold() > 0 ? cfg.motion_threshold() : 0.005);
+  ctx.log().info("strategy {}{}", detector_->name(),
+                 library ? ", knowledge base " + cfg.knowledge_base() + " (" + std::to_string(library->views()) + " views)" : "");
+
+  observation_writer_ = ctx.make_writer<ajar::msg::DoorObservationPubSubType>("door/observation", "state");
+  motion_writer_ = ctx.make_writer<ajar::msg::DoorMotionPubSubType>("door/motion", "sensor");
+  readers_.push_back(ctx.make_reader<ajar::msg::CameraFramePubSubType>(
+      "camera/frame", "camera_frame", [this](const ajar::msg::CameraFrame& f) { on_frame(f); }));
+  readers_.push_back(ctx.make_reader<sensor_msgs::msg::LaserScanPubSubType>(
+      "camera/scan", "sensor", [this](const sensor_msgs::msg::LaserScan& s) { on_scan(s); }));
+  readers_.push_back(ctx.make_reader<ajar::msg::TaskGoalPubSubType>(
+      "task/goal", "state", [this](const ajar::msg::TaskGoal& g) { on_goal(g); }));
+  readers_.push_back(ctx.make_reader<ajar::msg::TriggerPubSubType>(
+      "door/motion_reference", "event", [this](const ajar::msg::Trigger&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        take_reference_ = true;
+      }));
+  ctx.add_periodic("detect", std::chrono::milliseconds(100),
+                   [this](runtime::Time now, runtime::Duration) { detect_step(now); });
+}
+
+void PerceptionNode::on_frame(const ajar::msg::CameraFrame& f) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  *latest_frame_ = f;  // one copy (~1.2 MB); detection must not hold the loan
+  new_frame_ = true;
+  have_frame_ = true;
+  if (const auto X = from_msg(f.X_WS()); X && X->translation().norm() > 0) {
+    X_WS_ = *X;
+    have_X_WS_ = true;
+  } else if (const auto C = from_msg(f.X_WC())) {  // a frame without X_WS: the scan pose from X_WC
+    const ScanPose sp = camera_scan_pose(FrameView{nullptr, nullptr, 0, 0, {}, *C});
+    X_WS_ = Eigen::Translation3d(sp.x, sp.y, 0.0) * Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ());
+    have_X_WS_ = true;
+  }
+}
+
+void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (take_reference_) {
+    motion_.set_reference(s.ranges(), s.range_min(), s.range_max());
+    take_reference_ = false;
+  }
+  const MotionCount c = motion_.compare(s.ranges(), s.range_min(), s.range_max());
+  ajar::msg::DoorMotion m;
+  m.header(s.header());
+  m.reference_valid(c.reference_valid);
+  m.moved_points(c.moved);
+  m.compared_points(c.compared);
+  m.threshold(static_cast<float>(motion_.threshold()));
+  motion_writer_->publish(m);
+  if (!have_X_WS_) return;  // no frame yet: the scan cannot be placed in W
+  const double yaw = std::atan2(X_WS_.linear()(1, 0), X_WS_.linear()(0, 0));
+  scan_W_ = scan_points_W(s.ranges(), s.angle_min(), s.angle_increment(), s.range_min(), s.range_max(),
+                          {X_WS_.translation().x(), X_WS_.translation().y(), yaw});
+}
+
+void PerceptionNode::on_goal(const ajar::msg::TaskGoal& g) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto& p = g.designated_point_W();
+  p_W_designated_ = Eigen::Vector3d(p.x(), p.y(), p.z());
+  task_id_ = g.task_id();
+  have_goal_ = true;
+  new_goal_ = true;
+}
+
+void PerceptionNode::detect_step(runtime::Time now) {
+  DetectorInput in;
+  std::vector<Eigen::Vector2d> scan;
+  std::string task_id;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_goal_ || !have_frame_ || (!new_goal_ && !new_frame_)) return;
+    if (new_frame_) std::swap(latest_frame_, work_frame_);
+    new_frame_ = false;
+    new_goal_ = false;
+    scan = scan_W_;
+    task_id = task_id_;
+    in.p_W_designated = p_W_designated_;
+  }
+  // work_frame_ is only touched here (and swapped under the lock above).
+  in.frame = view_of(*work_frame_);
+  in.scan_W = scan.empty() ? nullptr : &scan;
+  const auto t0 = std::chrono::steady_clock::now();  // processing time is a measurement, not logic
+  Observation obs = detector_->detect(in);
+  obs.processing_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  observation_writer_->publish(to_message(obs, task_id, work_frame_->stamp(), work_frame_->sequence_number()));
+  if (obs.found)
+    ctx_.log().debug("{} {} at ({:.3f}, {:.3f}, {:.3f}) in {:.1f} ms", task_id, obs.handle_type,
+                     obs.X_WH.translation().x(), obs.X_WH.translation().y(), obs.X_WH.translation().z(),
+                     obs.processing_time * 1e3);
+  else
+    ctx_.log().info("{}: not found: {}", task_id, obs.reason);
+  (void)now;
+}
+
+}  // namespace ajar::perception

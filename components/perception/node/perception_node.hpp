@@ -1,0 +1,68 @@
+#pragma once
+// The perception component (binary ajar_perception). Parameters: ajar.config.PerceptionParameters
+// (idl/config/perception.proto); the strategy (geometric / recognition / colour) is chosen there.
+//
+// Topics (default QoS profile of deployments/qos/ajar_qos.xml in brackets):
+//   in  camera/frame            ajar::msg::CameraFrame ["camera_frame"]: depth [mm], RGB, intrinsics,
+//                               X_WC (optical frame in W), X_WS (scan frame). The latest is kept.
+//   in  camera/scan             sensor_msgs::msg::LaserScan ["sensor"], frame S = X_WS of the frame
+//                               (horizontal, at the scan height under the camera). Feeds the geometric
+//                               strategy's door line and the door motion detector; without it the
+//                               geometric strategy makes its own scan from the depth image.
+//   in  task/goal               ajar::msg::TaskGoal ["state"]: designated_point_W [m] near the handle.
+//   in  door/motion_reference   ajar::msg::Trigger ["event"]: the next scan becomes the reference.
+//   out door/observation        ajar::msg::DoorObservation ["state": reliable, transient local], in W;
+//                               one per goal and then per new frame (at most `detect_rate` 10 Hz)
+//                               while the goal stands; NOT_FOUND with the reason on bad input.
+//   out door/motion             ajar::msg::DoorMotion ["sensor"], per scan: beams that moved more than
+//                               motion_threshold [m] (0.005, seed 001) against the reference.
+// Detection runs on a periodic loop of the deployment's clock, never on a DDS thread; the frame
+// callback only copies the frame.
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "ajar/CameraFramePubSubTypes.h"
+#include "ajar/DoorMotionPubSubTypes.h"
+#include "ajar/DoorObservationPubSubTypes.h"
+#include "ajar/TaskGoalPubSubTypes.h"
+#include "ajar/TriggerPubSubTypes.h"
+#include "ajar/perception/detector.hpp"
+#include "ajar/perception/door_motion.hpp"
+#include "ajar/runtime/node.hpp"
+#include "sensor_msgs/LaserScanPubSubTypes.h"
+
+namespace ajar::perception {
+
+class PerceptionNode : public runtime::Node {
+ public:
+  explicit PerceptionNode(runtime::NodeContext& ctx);
+
+ private:
+  void on_frame(const ajar::msg::CameraFrame& f);
+  void on_scan(const sensor_msgs::msg::LaserScan& s);
+  void on_goal(const ajar::msg::TaskGoal& g);
+  void detect_step(runtime::Time now);
+
+  std::unique_ptr<DoorDetector> detector_;
+  DoorMotionDetector motion_;
+  std::shared_ptr<runtime::Writer<ajar::msg::DoorObservationPubSubType>> observation_writer_;
+  std::shared_ptr<runtime::Writer<ajar::msg::DoorMotionPubSubType>> motion_writer_;
+  std::vector<std::shared_ptr<runtime::ReaderBase>> readers_;
+
+  std::mutex mutex_;  // guards everything below (DDS threads vs the detection loop)
+  std::unique_ptr<ajar::msg::CameraFrame> latest_frame_, work_frame_;
+  bool new_frame_ = false;
+  bool have_frame_ = false;
+  Eigen::Isometry3d X_WS_ = Eigen::Isometry3d::Identity();  // of the latest frame
+  bool have_X_WS_ = false;
+  std::vector<Eigen::Vector2d> scan_W_;
+  bool take_reference_ = false;
+  bool have_goal_ = false;
+  bool new_goal_ = false;
+  std::string task_id_;
+  Eigen::Vector3d p_W_designated_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace ajar::perception

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "ajar/perception/detector.hpp"
 #include "ajar/perception/kb_builder.hpp"
 #include "ajar/perception/synthetic_scene.hpp"
@@ -44,5 +46,14 @@ inline std::string describe(const Pose& p) {
   return p.handle + " yaw " + std::to_string(p.yaw_deg) + " deg at " + std::to_string(p.distance) + " m, camera +" +
          std::to_string(p.camera_up) + " m, hinge " + (p.hinge_left ? "left" : "right");
 }
+
+// Readable CTest names for parameterised poses: handle_yaw<deg>_<index>.
+struct PoseName {
+  std::string operator()(const ::testing::TestParamInfo<Pose>& info) const {
+    const int yaw = static_cast<int>(std::lround(info.param.yaw_deg));
+    return info.param.handle + "_yaw" + (yaw < 0 ? "m" : "") + std::to_string(std::abs(yaw)) + "_" +
+           std::to_string(info.index);
+  }
+};
 
 }  // namespace ajar::perception::test

@@ -33,7 +33,8 @@ INSTANTIATE_TEST_SUITE_P(Poses, Colour,
                                            Pose{"knob_sphere_55", -20, 1.4, 0.3, true},
                                            Pose{"knob_mushroom_60", 10, 1.2, 0.4, true},
                                            Pose{"pull_round_25", 0, 1.3, 0.2, false},
-                                           Pose{"pull_round_32", -15, 1.6, 0.25, true}));
+                                           Pose{"pull_round_32", -15, 1.6, 0.25, true}),
+                         test::PoseName());
 
 TEST(Colour, FixedColourModelFromParameters) {
   const auto rv = test::view_of({"lever_round_13", 5, 1.4, 0.3, false}, 12);

@@ -43,7 +43,8 @@ INSTANTIATE_TEST_SUITE_P(Poses, Geometric,
                                            Pose{"lever_flat_13", 10, 1.2, 0.4, true},
                                            Pose{"knob_sphere_55", 0, 1.2, 0.3, false},
                                            Pose{"knob_sphere_65", -15, 1.4, 0.3, true},
-                                           Pose{"bar_round_23", 15, 1.3, 0.3, false}));
+                                           Pose{"bar_round_23", 15, 1.3, 0.3, false}),
+                         test::PoseName());
 
 }  // namespace
 }  // namespace ajar::perception

@@ -59,7 +59,8 @@ INSTANTIATE_TEST_SUITE_P(Poses, Recognition,
                                            Pose{"knob_sphere_55", 12, 1.45, 0.35, false},
                                            Pose{"knob_cylinder_48", -8, 1.3, 0.28, true},
                                            Pose{"pull_round_25", 20, 1.4, 0.3, false},
-                                           Pose{"bar_round_17", -5, 1.2, 0.38, true}));
+                                           Pose{"bar_round_17", -5, 1.2, 0.38, true}),
+                         test::PoseName());
 
 TEST_F(Recognition, DistractorIsNotAHandle) {
   const auto rv = test::view_of({"thermostat", 5, 1.3, 0.3, false}, 22);

@@ -76,3 +76,17 @@ if(TARGET ajar_perception)
     LIBS ajar_perception_core ajar_runtime ajar_msgs LABELS integration perception)
   add_dependencies(perception_node_test ajar_perception)
 endif()
+
+# End to end: `ajar launch` of world + drivers + planner + monitor per world (domains 73-79), one
+# CTest test per world and strategy, serialised by a resource lock (each uses the whole machine).
+if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
+   AND TARGET ajar_ft_sensor)
+  add_executable(e2e_door_test e2e_door_test.cpp)
+  target_link_libraries(e2e_door_test PRIVATE ajar_runtime ajar_msgs GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(e2e_door_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(e2e_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(e2e_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor)
+  gtest_discover_tests(e2e_door_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES LABELS "integration;e2e" RESOURCE_LOCK ajar_e2e TIMEOUT 400 DISCOVERY_TIMEOUT 30)
+endif()

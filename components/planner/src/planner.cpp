@@ -343,6 +343,13 @@ void Planner::do_retreat(const Inputs& in, double now, double dt) {
       }
       break;
     case 3:
+      // A bump on the way home (the handle, the door edge): stop there and step away from the
+      // door before going on, rather than pressing through it.
+      if (force_norm(in) > s_.force_limit - s_.force_stop_margin) {
+        ep_ = in.gripper->X_WG;
+        if (door_.found) ep_.translation() += s_.back_off * door_.normal_W;
+        break;
+      }
       if (step_towards(ep_, X_home_, s_.coarse_speed, s_.coarse_angular_speed, dt)) {
         switch (after_) {
           case After::kFail:

@@ -203,7 +203,7 @@ Planner::OpResult Planner::op_twist(const Inputs& in, double now, double dt) {
     status_.reason = "door motion while twisting";
     return OpResult::kDone;
   }
-  if (f > s_.force_limit) {
+  if (f > s_.force_limit - s_.force_stop_margin) {
     force_limited_ = true;
     status_.reason = "twist force above force_limit (end stop or locked)";
     ep_.translation() = in.gripper->X_WG.translation() + s_.back_off * 0.25 * n;  // unload a little
@@ -249,7 +249,7 @@ Planner::OpResult Planner::op_rotate(const Inputs& in, double now, double dt, bo
   }
   status_.angle = turned_;
   status_.travel = (in.gripper->X_WG.translation() - op_X0_.translation()).norm();
-  if (force_norm(in) > s_.force_limit) {
+  if (force_norm(in) > s_.force_limit - s_.force_stop_margin) {
     force_limited_ = true;
     status_.reason = "handle rotation above force_limit";
     return OpResult::kDone;
@@ -298,11 +298,14 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
                                                               : "drawer past drawer_done_travel";
     return OpResult::kDone;
   }
-  if (force_norm(in) > s_.force_limit) {
+  if (force_norm(in) > s_.force_limit - s_.force_stop_margin) {
     if (limit_since_ < 0.0) limit_since_ = now;
-    if (now - limit_since_ >= 0.1) {
+    if (now - limit_since_ >= 0.03) {  // two steps: not on a single spike
       force_limited_ = true;
-      ep_ = g.X_WG;  // unload
+      // Unload: the equilibrium point goes ahead of the measured gripper, towards the handle, so
+      // the arm's spring stops pulling while q_eq catches up.
+      ep_ = g.X_WG;
+      ep_.translation() += 0.5 * s_.back_off * g.X_WG.linear().col(2);
       status_.reason = "pull force above force_limit";
       return OpResult::kDone;
     }
@@ -330,7 +333,7 @@ Planner::OpResult Planner::op_push(const Inputs& in, double now, double dt) {
   status_.progress = 0.4 + 0.55 * std::clamp(ep_travel / s_.push_distance, 0.0, 1.0);
   if (open_travel_ >= s_.check_travel) motion_seen_ = true;
   const double opposing = in.wrench ? in.wrench->force_W.dot(-dir) : 0.0;
-  if (opposing > s_.push_force_limit || force_norm(in) > s_.force_limit) {
+  if (opposing > s_.push_force_limit || force_norm(in) > s_.force_limit - s_.force_stop_margin) {
     force_limited_ = true;
     // Unload: the equilibrium point goes behind the measured gripper, away from the door, so the
     // arm's spring pulls back instead of keeping the push while q_eq catches up.

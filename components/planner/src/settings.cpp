@@ -59,6 +59,7 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.twist_step(), "twist_step", s.twist_step, error) &&
             take(p.push_force(), "push_force", s.push_force, error) &&
             take(p.force_limit(), "force_limit", s.force_limit, error) &&
+            take(p.force_stop_margin(), "force_stop_margin", s.force_stop_margin, error) &&
             take(p.slip_force(), "slip_force", s.slip_force, error) &&
             take(p.twist_grace(), "twist_grace", s.twist_grace, error) &&
             take(p.twist_max_travel(), "twist_max_travel", s.twist_max_travel, error) &&
@@ -115,6 +116,10 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
   if (twist_rate > 0.0) s.twist_period = 1.0 / twist_rate;
   if (p.motion_points() > 0) s.motion_points = p.motion_points();
   if (p.max_attempts() > 0) s.max_attempts = p.max_attempts();
+  if (s.force_stop_margin >= s.force_limit) {
+    error = "planner parameter force_stop_margin must be below force_limit";
+    return false;
+  }
   if (s.slip_force >= s.force_limit) {
     error = "planner parameter slip_force must be below force_limit";
     return false;

@@ -21,6 +21,9 @@ struct PlannerSettings {
   double twist_period = 0.1;            // [s] 10 Hz
   double push_force = 10.0;
   double force_limit = 45.0;
+  // Operations stop this far below force_limit: the arm's IK runs at 10 Hz and the filtered wrench
+  // lags, so the force keeps rising for a moment after the stop decision.
+  double force_stop_margin = 5.0;
   double slip_force = 2.0;
   double twist_grace = 0.5;
   double twist_max_travel = 0.15;

@@ -13,8 +13,16 @@ TEST(FoundationLaunch, TwoProcessesExchangeSamplesWithProfileQos) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("[listener]"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("received all 20 samples"), std::string::npos) << r.output;
-  // Samples arrive in order: the last one printed carries index 19.
-  EXPECT_NE(r.output.find("received #20 force.x=19"), std::string::npos) << r.output;
+  // Samples arrive in order: each force.x (the talker's sample index) is larger than the last.
+  double last = -1;
+  int seen = 0;
+  for (size_t at = r.output.find("force.x="); at != std::string::npos; at = r.output.find("force.x=", at + 1)) {
+    const double x = std::stod(r.output.substr(at + 8));
+    EXPECT_GT(x, last) << r.output;
+    last = x;
+    ++seen;
+  }
+  EXPECT_EQ(seen, 20) << r.output;
 }
 
 TEST(FoundationLaunch, QosMismatchIsReportedNotSilent) {

@@ -139,6 +139,11 @@ void NodeContext::set_state(LifecycleState s) {
   state_ = s;
   active_ = s == LifecycleState::kActive;
   log_->debug("lifecycle: {}", to_string(s));
+  if (s != LifecycleState::kActive) return;
+  // Samples that arrived while configuring wait in the readers' histories: deliver them now.
+  for (auto& weak : readers_) {
+    if (auto r = weak.lock()) r->drain();
+  }
 }
 
 void NodeContext::request_exit(int code) {

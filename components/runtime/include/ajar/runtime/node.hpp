@@ -62,8 +62,10 @@ class NodeContext {
   std::shared_ptr<Reader<PubSubT>> make_reader(const std::string& default_topic,
                                                const std::string& default_profile,
                                                typename Reader<PubSubT>::Callback callback) {
-    return participant_->make_reader<PubSubT>(topic(default_topic), qos_profile(default_topic, default_profile),
-                                              std::move(callback), &active_);
+    auto r = participant_->make_reader<PubSubT>(topic(default_topic), qos_profile(default_topic, default_profile),
+                                                std::move(callback), &active_);
+    readers_.push_back(r);
+    return r;
   }
   void on_deadline_missed(const std::shared_ptr<ReaderBase>& r, std::function<void()> fn) {
     r->on_deadline_missed(std::move(fn));
@@ -108,6 +110,7 @@ class NodeContext {
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<Participant> participant_;
   std::shared_ptr<ReaderBase> clock_reader_;
+  std::vector<std::weak_ptr<ReaderBase>> readers_;  // drained when the node becomes active
   std::vector<std::unique_ptr<Periodic>> periodic_;
   std::atomic<bool> active_{false};
   std::atomic<bool> stopping_{false};

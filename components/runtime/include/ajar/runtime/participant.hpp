@@ -113,8 +113,11 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
   /// Called when the last alive writer lost liveliness (lost = true) or one regained it (false).
   void on_liveliness_changed(std::function<void(bool lost)> fn);
   size_t alive_writers() const { return alive_.load(); }
-  /// Deliveries are gated by the owning component's lifecycle (only while active).
+  /// Deliveries are gated by the owning component's lifecycle (only while active). While the
+  /// gate is closed samples stay in the reader's history (up to its depth) instead of being lost;
+  /// drain() delivers them once it opens.
   void set_gate(const std::atomic<bool>* active) { gate_ = active; }
+  void drain() { if (reader_ != nullptr) on_data_available(reader_); }
 
  protected:
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override;
@@ -148,11 +151,12 @@ class Reader final : public ReaderBase {
     // Several transports (shared memory, UDP, data sharing) have receive threads of their own and
     // may call this at once; taking under one lock keeps callbacks in order, one at a time.
     std::lock_guard<std::mutex> lock(take_mutex_);
+    if (!gate_open()) return;
     dds::LoanableSequence<Msg> data;
     dds::SampleInfoSeq infos;
     while (reader->take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
-        if (infos[i].valid_data && gate_open() && callback_) callback_(data[i]);
+        if (infos[i].valid_data && callback_) callback_(data[i]);
       }
       reader->return_loan(data, infos);
     }

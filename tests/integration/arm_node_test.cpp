@@ -95,6 +95,17 @@ class ArmNodeTest : public ::testing::Test {
     ASSERT_TRUE(ep_writer_->wait_for_matched(1, 30s));
     ASSERT_TRUE(pose_reader_->wait_for_matched(1, 30s));
   }
+  // Callbacks write into mutex_/cv_ and the fields below them: stop the arm and drop the DDS
+  // entities before the members' own (reverse) destruction destroys those first.
+  void TearDown() override {
+    arm_.reset();
+    torque_reader_.reset();
+    pose_reader_.reset();
+    joints_reader_.reset();
+    state_writer_.reset();
+    ep_writer_.reset();
+    participant_.reset();
+  }
 
   /// Publishes the state of `step` (stamp = step ms, the arm standing at the ready pose) and waits
   /// for its answer. The driver may still be activating: the first state is re-sent until answered.

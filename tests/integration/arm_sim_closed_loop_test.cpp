@@ -94,6 +94,15 @@ class ArmSimClosedLoop : public ::testing::Test {
     ASSERT_TRUE(pose_reader_->wait_for_matched(1, 30s));
     ASSERT_TRUE(ep_writer_->wait_for_matched(1, 30s));
   }
+  // Callbacks write into mutex_/cv_/latest_: stop the processes and drop the DDS entities before
+  // the members' own (reverse) destruction destroys those first.
+  void TearDown() override {
+    arm_.reset();
+    sim_.reset();
+    pose_reader_.reset();
+    ep_writer_.reset();
+    participant_.reset();
+  }
 
   /// The first gripper pose at or after sim time t (waits in wall time up to `timeout`).
   bool wait_until(double t, Sample& out, std::chrono::seconds timeout = 60s) {

@@ -121,6 +121,17 @@ class SimLockstepTest : public ::testing::Test {
     ASSERT_TRUE(sim_->running());
   }
 
+  // Callbacks run on DDS threads and write into the members below: stop the world, then drop the
+  // readers and the participant while mutex_, cv_ and the counters still exist (the members'
+  // own destruction order would destroy those first).
+  void TearDown() override {
+    sim_.reset();
+    readers_.clear();
+    cmd_.reset();
+    gripper_cmd_.reset();
+    p_.reset();
+  }
+
   void count(const std::string& topic) {
     ++counts_[topic];
     cv_.notify_all();

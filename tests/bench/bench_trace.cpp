@@ -1,4 +1,5 @@
-// build/bin/bench_trace [--seconds S] [--dir DIR]: trace record and replay throughput.
+// build/bin/bench_trace [--seconds S] [--dir DIR] [--verify-crc] [--data-sharing]
+//   [--compression none|lz4|zstd]: trace record and replay throughput.
 // A trace of S seconds (default 60) with every device topic (hw/ft/raw and hw/arm/state at 1 kHz,
 // hw/tactile/raw at 100 Hz, hw/kinect/frame 640x480 depth+RGB at 30 Hz: 2.8 GB of samples for
 // 60 s) is written with each compression (record: MB/s and msg/s through McapWriter, payloads
@@ -84,12 +85,24 @@ std::vector<Topic> device_topics() {
   return topics;
 }
 
+// The readers model zero-copy consumers (a camera driver takes loaned frames): deserialize only
+// notes the size, so the figures are the player's and the transport's, not a consumer's memcpy.
+struct CountingType : RawPayloadType {
+  using RawPayloadType::RawPayloadType;
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    auto* s = static_cast<RawSample*>(data);
+    s->data = nullptr;
+    s->size = payload->length;
+    return true;
+  }
+};
+
 struct Counter : fdds::DataReaderListener {
   void on_data_available(fdds::DataReader* r) override {
     RawSample& s = sample;
     fdds::SampleInfo info;
     while (r->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) { ++messages; bytes += s.owned.size(); }
+      if (info.valid_data) { ++messages; bytes += s.size; }
     }
   }
   std::atomic<uint64_t> messages{0};
@@ -107,10 +120,16 @@ double cpu_seconds() {
 
 int main(int argc, char** argv) {
   double seconds = 60;
+  bool verify_crc = false;
+  bool data_sharing = false;
+  std::string only;  // --compression none|lz4|zstd: that one only
   std::string dir = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path().string();
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--dir") && i + 1 < argc) dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--verify-crc")) verify_crc = true;
+    else if (!std::strcmp(argv[i], "--data-sharing")) data_sharing = true;
+    else if (!std::strcmp(argv[i], "--compression") && i + 1 < argc) only = argv[++i];
   }
   auto topics = device_topics();
   std::printf("trace of %.0f s: /hw/ft/raw 1 kHz, /hw/arm/state 1 kHz, /hw/tactile/raw 100 Hz, /hw/kinect/frame 30 Hz (%zu bytes each)\n",
@@ -118,6 +137,7 @@ int main(int argc, char** argv) {
   std::printf("%-6s %10s %10s %12s %10s | %8s %10s %12s %9s\n", "comp", "file MB", "rec MB/s", "rec msg/s", "ratio",
               "play s", "play MB/s", "play msg/s", "received");
   for (Compression c : {Compression::kNone, Compression::kLz4, Compression::kZstd}) {
+    if (!only.empty() && only != (c == Compression::kNone ? "none" : compression_name(c))) continue;
     const std::string path = dir + "/ajar_bench_trace_" + std::to_string(::getpid()) + ".mcap";
     // Record: the writer path from received bytes to disk.
     WriterOptions wo;
@@ -132,6 +152,10 @@ int main(int argc, char** argv) {
       for (Topic& t : topics) {
         OfferedQos q;
         q.reliable = t.name == "/hw/arm/state";
+        // --data-sharing: frames as the camera driver's camera_frame profile offers them (best
+        // effort: at --rate 0 the writer's 4-deep pool then overwrites frames a reader has not
+        // taken yet); default: delivered within the process, every frame arrives.
+        q.data_sharing = data_sharing && t.name == "/hw/kinect/frame";
         t.channel = w.add_channel(t.name, "cdr", w.add_schema(t.schema, "omgidl", find_known_schema(t.dds_type)->idl),
                                   {{"offered_qos_profiles", qos_to_yaml({q})}, {"dds_type", t.dds_type}, {"dds_topic", "rt" + t.name}});
       }
@@ -153,13 +177,16 @@ int main(int argc, char** argv) {
     const double rec_s = std::chrono::duration<double>(Clock::now() - t0).count();
     const double rec_cpu = cpu_seconds() - cpu0;
     double play_cpu = 0;
+    PlayStats ps;
 
     // Replay at --rate 0 onto DDS with a reader of every topic.
     double play_s = 0;
     uint64_t played = 0;
     uint64_t received = 0;
     {
-      McapReader trace(path);
+      ReaderOptions ro;
+      ro.verify_crc = verify_crc;  // replay skips CRCs unless asked (ajar play --verify-crc)
+      McapReader trace(path, ro);
       ajar::runtime::ParticipantOptions po;
       po.domain_id = 33;
       po.name = "bench_trace";
@@ -167,15 +194,21 @@ int main(int argc, char** argv) {
       PlayOptions opts;
       opts.rate = 0;
       Player player(participant, trace, opts);
+      po.name = "bench_trace_readers";
+      ajar::runtime::Participant readers_participant(po);  // readers on a participant of their own
       std::vector<std::unique_ptr<Counter>> counters;
       std::vector<fdds::DataReader*> readers;
       for (const Topic& t : topics) {
         auto counter = std::make_unique<Counter>();
-        fdds::DataReaderQos rq = participant.subscriber()->get_default_datareader_qos();
+        const bool frame = t.name == "/hw/kinect/frame";
+        fdds::TypeSupport support(new CountingType(t.dds_type, frame ? static_cast<uint32_t>(t.samples[0].size()) : 0));
+        support.register_type(readers_participant.raw());
+        fdds::DataReaderQos rq = readers_participant.subscriber()->get_default_datareader_qos();
         rq.reliability().kind = t.name == "/hw/arm/state" ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-        rq.history().depth = t.name == "/hw/kinect/frame" ? 4 : 100;
-        readers.push_back(participant.subscriber()->create_datareader(participant.topic("rt" + t.name, t.dds_type), rq,
-                                                                       counter.get()));
+        rq.history().depth = frame ? 4 : 100;
+        if (frame && data_sharing) rq.data_sharing().automatic(); else rq.data_sharing().off();
+        readers.push_back(readers_participant.subscriber()->create_datareader(
+            readers_participant.topic("rt" + t.name, t.dds_type), rq, counter.get()));
         counters.push_back(std::move(counter));
       }
       player.wait_for_readers(std::chrono::seconds(10));
@@ -184,16 +217,28 @@ int main(int argc, char** argv) {
       PlayStats s = player.run(stop);
       play_cpu = cpu_seconds() - c0;
       play_s = s.seconds;
+      ps = s;
       played = s.messages;
-      for (auto* r : readers) participant.subscriber()->delete_datareader(r);
-      for (const auto& cn : counters) received += cn->messages;
+      for (auto* r : readers) readers_participant.subscriber()->delete_datareader(r);
+      std::string lost;
+      for (size_t i = 0; i < counters.size(); ++i) {
+        received += counters[i]->messages;
+        const uint64_t sent = s.messages_per_topic.count(topics[i].name) ? s.messages_per_topic.at(topics[i].name) : 0;
+        if (counters[i]->messages < sent) lost += " " + topics[i].name + " " + std::to_string(sent - counters[i]->messages);
+      }
+      if (!lost.empty()) std::printf("       best-effort samples not taken by the readers:%s\n", lost.c_str());
     }
     std::filesystem::remove(path);
-    std::printf("%-6s %10.1f %10.0f %12.0f %9.1f%% | %8.2f %10.0f %12.0f %8.1f%%   (CPU s: record %.2f, play %.2f)\n",
+    std::printf("%-6s %10.1f %10.0f %12.0f %9.1f%% | %8.2f %10.0f %12.0f %8.1f%%\n",
                 c == Compression::kNone ? "none" : compression_name(c), file_bytes / 1e6, bytes / 1e6 / rec_s, messages / rec_s,
-                100.0 * file_bytes / bytes, play_s, bytes / 1e6 / play_s, played / play_s, 100.0 * received / played,
-                rec_cpu, play_cpu);
+                100.0 * file_bytes / bytes, play_s, bytes / 1e6 / play_s, played / play_s, 100.0 * received / played);
+    std::printf("       record: %.2f s wall, %.2f s CPU | replay: %.2f s wall, %.2f s CPU (process, readers included), "
+                "player thread %.2f s CPU = cursor %.2f s + write %.2f s\n",
+                rec_s, rec_cpu, play_s, play_cpu, ps.cpu_seconds, ps.read_seconds, ps.write_seconds);
   }
-  std::printf("target: %.0f s trace replayed at --rate 0 in under 3 s\n", seconds);
+  double load[3] = {0, 0, 0};
+  getloadavg(load, 3);
+  std::printf("target: %.0f s trace replayed at --rate 0 in under 3 s (CRC %s; load average %.2f %.2f %.2f)\n", seconds,
+              verify_crc ? "verified" : "not verified", load[0], load[1], load[2]);
   return 0;
 }

@@ -132,6 +132,7 @@ struct PlayArgs {
   double clock_rate = 1000;
   double wait_s = 0;
   bool realtime = false;
+  bool verify_crc = false;
   BusArgs bus;
 };
 
@@ -140,7 +141,9 @@ int play(const PlayArgs& a) {
     std::cerr << "ajar play: --rate must be >= 0 (0 = as fast as readers take it)\n";
     return 2;
   }
-  McapReader trace(a.file);
+  ReaderOptions ro;
+  ro.verify_crc = a.verify_crc;  // replay trusts the file unless asked: CRCs cost a pass over every byte
+  McapReader trace(a.file, ro);
   if (trace.summary().recovered) std::cerr << "warning: " << trace.summary().recovery_note << "\n";
   PlayOptions o;
   o.rate = a.rate;
@@ -164,7 +167,8 @@ int play(const PlayArgs& a) {
     std::cerr << "warning: not every topic has a reader after " << a.wait_s << " s; playing anyway\n";
   }
   PlayStats s = player.run(g_stop);
-  std::cerr << "played " << s.messages << " messages (" << s.bytes << " bytes) in " << s.seconds << " s";
+  std::cerr << "played " << s.messages << " messages (" << s.bytes << " bytes) in " << s.seconds << " s (CPU "
+            << s.cpu_seconds << " s: trace " << s.read_seconds << " s, DDS write " << s.write_seconds << " s)";
   if (s.passes > 1) std::cerr << ", " << s.passes << " passes";
   std::cerr << "\n";
   return 0;
@@ -197,6 +201,7 @@ void add_cli_verbs(CLI::App& app) {
   p->add_flag("--clock", pl->clock, "publish the trace's time as rosgraph_msgs/Clock on `clock`");
   p->add_option("--clock-rate", pl->clock_rate, "clock messages per second of trace time (default 1000)");
   p->add_option("--wait-for-readers", pl->wait_s, "wait up to this many seconds for a reader on every topic");
+  p->add_flag("--verify-crc", pl->verify_crc, "check chunk CRCs while replaying (`ajar trace check` checks a whole file)");
   p->add_flag("--realtime", pl->realtime, "publish from SCHED_FIFO threads (root): sub-ms timing on a busy machine");
   add_bus_options(p, pl->bus);
   p->callback([pl] { if (int c = guarded([&] { return play(*pl); })) exit_with(c); });

@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <time.h>
 
 #include <condition_variable>
 #include <cstring>
@@ -63,6 +64,12 @@ bool wait_until(Clock::time_point t, const std::atomic<bool>& stop) {
   }
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 }  // namespace
 
 bool try_realtime_priority(int priority) {
@@ -90,6 +97,7 @@ struct Player::Output : public dds::DataWriterListener {
   mutable std::mutex mutex;
   mutable std::condition_variable cv;
   size_t matched = 0;
+  uint64_t written = 0;
 };
 
 Player::Player(runtime::Participant& participant, const McapReader& trace, PlayOptions options)
@@ -239,6 +247,7 @@ PlayStats Player::run(const std::atomic<bool>& stop) {
   PlayStats stats;
   const TraceSummary& s = trace_.summary();
   MessageFilter filter;
+  filter.prefetch = true;  // decompress the next chunk on a second core while this one is published
   filter.start_time = s.statistics.message_start_time + static_cast<uint64_t>(std::max(0.0, options_.start_s) * 1e9);
   const auto wall_start = Clock::now();
   uint8_t clock_bytes[12] = {0x00, 0x01, 0x00, 0x00};  // CDR_LE header, then sec (int32), nanosec (uint32)
@@ -249,13 +258,20 @@ PlayStats Player::run(const std::atomic<bool>& stop) {
   bool first_clock = true;
   uint64_t last_clock = 0;
 
+  const double cpu0 = thread_cpu_seconds();
   while (!stop.load()) {
     MessageCursor cursor = trace_.messages(filter);
     MessageView m;
     bool first = true;
     uint64_t t0 = 0;
     Clock::time_point pass_start = Clock::now();
-    while (!stop.load() && cursor.next(m)) {
+    for (;;) {
+      if (stop.load()) break;
+      const auto r0 = Clock::now();
+      const bool more = cursor.next(m);
+      const auto r1 = Clock::now();
+      stats.read_seconds += std::chrono::duration<double>(r1 - r0).count();
+      if (!more) break;
       auto out = outputs_.find(m.channel->id);
       if (out == outputs_.end()) continue;
       if (first) {
@@ -264,8 +280,11 @@ PlayStats Player::run(const std::atomic<bool>& stop) {
       }
       if (options_.rate > 0) {
         const auto offset = std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(m.log_time - t0) / options_.rate));
-        if (!wait_until(pass_start + offset, stop)) break;
+        const bool go = wait_until(pass_start + offset, stop);
+        stats.wait_seconds += std::chrono::duration<double>(Clock::now() - r1).count();
+        if (!go) break;
       }
+      const auto w0 = Clock::now();
       if (clock_ && (first_clock || m.log_time >= last_clock + clock_period)) {
         const int32_t sec = static_cast<int32_t>(m.log_time / 1000000000ull);
         const uint32_t nsec = static_cast<uint32_t>(m.log_time % 1000000000ull);
@@ -275,11 +294,15 @@ PlayStats Player::run(const std::atomic<bool>& stop) {
         last_clock = m.log_time;
         first_clock = false;
       }
+      // The recorded bytes are serialized straight into the writer's payload (one copy; no
+      // sample object, no allocation per message).
       RawSample sample;
       sample.data = m.data;
       sample.size = static_cast<uint32_t>(m.size);
       out->second->writer->write(&sample);  // best effort never fails; reliable blocks at most 1 s
+      stats.write_seconds += std::chrono::duration<double>(Clock::now() - w0).count();
       ++stats.messages;
+      ++out->second->written;
       stats.bytes += m.size;
     }
     ++stats.passes;
@@ -290,6 +313,8 @@ PlayStats Player::run(const std::atomic<bool>& stop) {
     if (o->reliable) o->writer->wait_for_acknowledgments(duration(5.0));
   }
   stats.seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  stats.cpu_seconds = thread_cpu_seconds() - cpu0;
+  for (const auto& [id, o] : outputs_) stats.messages_per_topic[o->topic] = o->written;
   return stats;
 }
 

@@ -29,7 +29,9 @@ PlayNode::PlayNode(runtime::NodeContext& ctx) : Node(ctx) {
                                "' names no trace (`trace: FILE` or `play { trace: FILE }`)");
   }
   const std::string path = ctx.resolve_path(file);
-  trace_ = std::make_unique<McapReader>(path);
+  ReaderOptions ro;
+  ro.verify_crc = false;  // replay trusts the file (`ajar trace check` verifies it): CRCs cost a pass over every byte
+  trace_ = std::make_unique<McapReader>(path, ro);
   if (trace_->summary().recovered) ctx.log().warn("{}", trace_->summary().recovery_note);
 
   PlayOptions o;

@@ -2,7 +2,12 @@
 // Chunks are loaded (decompressed) lazily, only when their start time is reached, so memory is a
 // few chunks however long the trace; a start time skips whole chunks through the chunk index and
 // messages within a chunk through its message index.
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <exception>
+#include <future>
 #include <queue>
 
 #include "reader_impl.hpp"
@@ -119,13 +124,54 @@ class CursorImpl {
     }
   };
 
+  // The chunk's records, decompressed into a spare buffer, either now or by the prefetch worker.
+  struct Prepared {
+    std::vector<uint8_t> buffer;
+    ChunkRecords records;
+  };
+
+  std::vector<uint8_t> spare_buffer() {
+    if (spare_buffers_.empty()) return {};
+    std::vector<uint8_t> b = std::move(spare_buffers_.back());
+    spare_buffers_.pop_back();
+    return b;
+  }
+
+  // Runs on the worker: no member but the worker's decompressor is touched.
+  static Prepared prepare(const McapReader& reader, const ChunkInfo* info, Decompressor* d, std::vector<uint8_t> buf) {
+    Prepared p;
+    p.buffer = std::move(buf);
+    p.records = read_chunk_records(reader.file(), *info, reader.options(), *d, p.buffer);
+    if (p.records.in_file && p.records.size > 0) {
+      // Page-table entries for the mapped records now, not as page faults in the caller's copy.
+      static const uintptr_t page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+      const auto begin = reinterpret_cast<uintptr_t>(p.records.data) & ~(page - 1);
+      const auto end = reinterpret_cast<uintptr_t>(p.records.data) + p.records.size;
+      ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_READ);  // best effort (Linux >= 5.14)
+    }
+    return p;
+  }
+
+  void start_prefetch() {
+    if (!filter_.prefetch || next_chunk_ >= chunks_.size()) return;
+    pending_index_ = next_chunk_;
+    pending_ = std::async(std::launch::async, &CursorImpl::prepare, std::cref(reader_), chunks_[next_chunk_],
+                          &worker_decompressor_, spare_buffer());
+  }
+
   void load(const ChunkInfo& info) {
     auto l = std::make_unique<Loaded>();
-    if (!spare_buffers_.empty()) {
-      l->buffer = std::move(spare_buffers_.back());
-      spare_buffers_.pop_back();
+    const size_t index = next_chunk_ - 1;  // load() is called after next_chunk_++
+    if (pending_.valid() && pending_index_ == index) {
+      Prepared p = pending_.get();  // rethrows the worker's TraceError
+      l->buffer = std::move(p.buffer);
+      l->records = p.records;
+    } else {
+      if (pending_.valid()) pending_.wait();
+      l->buffer = spare_buffer();
+      l->records = read_chunk_records(reader_.file(), info, reader_.options(), decompressor_, l->buffer);
     }
-    l->records = read_chunk_records(reader_.file(), info, reader_.options(), decompressor_, l->buffer);
+    start_prefetch();
     if (!info.loose && !info.index.message_index_offsets.empty()) {
       for (const auto& [channel, off] : info.index.message_index_offsets) {
         if (!wanted_.count(channel)) continue;
@@ -179,6 +225,9 @@ class CursorImpl {
   std::unique_ptr<Loaded> done_;
   std::vector<std::vector<uint8_t>> spare_buffers_;
   Decompressor decompressor_;
+  Decompressor worker_decompressor_;  // used only by the prefetch task
+  size_t pending_index_ = 0;
+  std::future<Prepared> pending_;  // last: its destructor waits for the task, which uses the above
 };
 
 }  // namespace ajar::trace::detail

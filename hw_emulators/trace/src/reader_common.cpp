@@ -23,7 +23,9 @@ MappedFile::MappedFile(const std::string& path) {
   }
   size = static_cast<uint64_t>(st.st_size);
   if (size > 0) {
-    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    // MAP_SHARED (read-only, so the same bytes as MAP_PRIVATE): MADV_POPULATE_READ maps its pages
+    // in advance (the prefetching cursor), which it does not do for a private mapping.
+    void* p = ::mmap(nullptr, size, PROT_READ, MAP_SHARED, fd, 0);
     if (p == MAP_FAILED) {
       int err = errno;
       ::close(fd);

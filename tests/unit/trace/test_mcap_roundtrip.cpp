@@ -107,6 +107,41 @@ TEST_P(RoundTrip, EveryMessageComesBackInOrderWithSummaryAndIndexes) {
   CheckReport report = r.check();
   EXPECT_TRUE(report.ok) << (report.problems.empty() ? "" : report.problems.front());
   EXPECT_EQ(report.messages, samples.size());
+
+  // The prefetching cursor (replay) gives the same messages, also from a start time on.
+  MessageFilter pf;
+  pf.prefetch = true;
+  auto prefetched = read_all(r, pf);
+  ASSERT_EQ(prefetched.size(), samples.size());
+  for (size_t i = 0; i < prefetched.size(); ++i) {
+    ASSERT_EQ(prefetched[i].sequence, samples[i].sequence) << i;
+    ASSERT_EQ(prefetched[i].data, samples[i].data) << i;
+  }
+  pf.start_time = samples[1234].log_time;
+  auto tail = read_all(r, pf);
+  ASSERT_EQ(tail.size(), samples.size() - 1234);
+  EXPECT_EQ(tail.front().sequence, 1234u);
+}
+
+TEST(McapReader, PrefetchingCursorReportsACorruptChunk) {
+  test::TempPath path("prefetch_corrupt.mcap");
+  auto samples = make_samples(3000, 0, 2);
+  WriterOptions opts;
+  opts.compression = Compression::kZstd;
+  opts.chunk_size = 16 * 1024;
+  write_trace(path.str(), samples, opts);
+  McapReader good(path.str());
+  ASSERT_GT(good.summary().chunks.size(), 4u);
+  // Flip a byte inside the third chunk's compressed data: the worker's error reaches next().
+  const ChunkIndex& third = good.summary().chunks[2].index;
+  std::vector<uint8_t> bytes = test::read_bytes(path.str());
+  bytes[third.chunk_start_offset + third.chunk_length - 10] ^= 0xFF;
+  test::TempPath bad_path("prefetch_corrupt_bad.mcap");
+  test::write_bytes(bad_path.str(), bytes);
+  McapReader bad(bad_path.str());
+  MessageFilter pf;
+  pf.prefetch = true;
+  EXPECT_THROW(read_all(bad, pf), TraceError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Compressions, RoundTrip,

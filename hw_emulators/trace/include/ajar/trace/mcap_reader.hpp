@@ -71,6 +71,10 @@ struct MessageFilter {
   std::set<std::string> exclude;  // topics to leave out
   uint64_t start_time = 0;        // [ns] log_time >= start_time
   uint64_t end_time = std::numeric_limits<uint64_t>::max();  // [ns] log_time <= end_time
+  // Prepare the next chunk on a worker thread while the caller handles this one: decompress it
+  // (and check its CRC when asked) or, for an uncompressed chunk, fault its pages of the map in.
+  // For replay at full speed; results and errors are the same as without.
+  bool prefetch = false;
 };
 
 struct MessageView {

@@ -45,6 +45,12 @@ struct PlayStats {
   uint64_t bytes = 0;
   uint64_t passes = 0;
   double seconds = 0;  // wall time spent publishing
+  // Timing counters of the publishing thread (where replay time goes, without a profiler):
+  double cpu_seconds = 0;    // CPU time of the publishing thread (CLOCK_THREAD_CPUTIME_ID)
+  double read_seconds = 0;   // wall time in the trace cursor (index, decompression, CRC if asked)
+  double write_seconds = 0;  // wall time in DataWriter::write (serialize, transport, flow control)
+  double wait_seconds = 0;   // wall time waiting for the recorded timing (rate > 0)
+  std::map<std::string, uint64_t> messages_per_topic;  // channel topic -> messages written
 };
 
 // Puts the calling thread (and the threads it creates afterwards, e.g. a DDS participant's) on

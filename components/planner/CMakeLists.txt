@@ -3,6 +3,7 @@ add_library(ajar_planner_core STATIC
   src/types.cpp
   src/settings.cpp
   src/pattern.cpp
+  src/knowledge_patterns.cpp
   src/controllers.cpp
   src/planner.cpp
   src/planner_ops.cpp)

@@ -231,9 +231,6 @@ std::vector<WorldCase> cases() {
   WorldCase push = make_case("lever_push", "lever_push.pbtxt", 73);
   push.robot_x = -0.75; push.robot_y = 0.15; push.length = 0.13;
   push.expected = {K::SUCCESS}; push.min_open = 0.2;
-  push.known_issue = "lever_push.pbtxt: the latch needs a twist force at the 45 N limit; with the planner's "
-                     "5 N stop margin (which keeps the locked door under 46 N) the twist stops first and "
-                     "the door is reported LOCKED; it opened (SUCCESS, 0.48 rad) with no margin";
   v.push_back(push);
   WorldCase knob = make_case("knob_pull", "knob_pull.pbtxt", 75);
   knob.type = "knob"; knob.height = 0.98; knob.standoff = 0.065; knob.length = 0.03;

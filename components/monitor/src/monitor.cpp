@@ -66,6 +66,7 @@ bool resolve_settings(const ajar::config::MonitorParameters& p, MonitorSettings&
         take(p.blocked_window(), "blocked_window", s.blocked_window, error) &&
         take(p.blocked_progress(), "blocked_progress", s.blocked_progress, error) &&
         take(p.blocked_force(), "blocked_force", s.blocked_force, error) &&
+        take(p.blocked_rise(), "blocked_rise", s.blocked_rise, error) &&
         take(p.wrong_direction_travel(), "wrong_direction_travel", s.wrong_direction_travel, error) &&
         take(p.partial_travel(), "partial_travel", s.partial_travel, error) &&
         take(p.push_success_travel(), "push_success_travel", s.push_success_travel, error)))
@@ -198,7 +199,7 @@ std::vector<Event> Monitor::step(const Inputs& in, double now) {
     if (!final_sent_ && full && t.travel >= s_.motion_travel) {
       const double progress = t.travel - travel_window_.front().second;
       const double rise = force - force_window_.front().second;
-      if (progress < s_.blocked_progress && force >= s_.blocked_force && rise > 0.0) {
+      if (progress < s_.blocked_progress && force >= s_.blocked_force && rise >= s_.blocked_rise) {
         out.push_back(make(EventKind::kBlocked, true, "task/status, ft/wrench_world",
                            "moved " + fmt(t.travel) + " m, then " + fmt(progress) + " m in " +
                                fmt(s_.blocked_window) + " s while the force rose by " + fmt(rise) +

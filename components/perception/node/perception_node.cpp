@@ -33,7 +33,7 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
   readers_.push_back(ctx.make_reader<ajar::msg::TaskGoalPubSubType>(
       "task/goal", "state", [this](const ajar::msg::TaskGoal& g) { on_goal(g); }));
   readers_.push_back(ctx.make_reader<ajar::msg::TriggerPubSubType>(
-      "door/motion_reference", "event", [this](const ajar::msg::Trigger&) {
+      "door/motion_reference", "trigger", [this](const ajar::msg::Trigger&) {
         std::lock_guard<std::mutex> lock(mutex_);
         take_reference_ = true;
       }));
@@ -106,12 +106,21 @@ void PerceptionNode::detect_step(runtime::Time now) {
   Observation obs = detector_->detect(in);
   obs.processing_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   observation_writer_->publish(to_message(obs, task_id, work_frame_->stamp(), work_frame_->sequence_number()));
-  if (obs.found)
-    ctx_.log().debug("{} {} at ({:.3f}, {:.3f}, {:.3f}) in {:.1f} ms", task_id, obs.handle_type,
-                     obs.X_WH.translation().x(), obs.X_WH.translation().y(), obs.X_WH.translation().z(),
-                     obs.processing_time * 1e3);
-  else
-    ctx_.log().info("{}: not found: {}", task_id, obs.reason);
+  // Every frame gives an observation (10 Hz): log the changes between found and not found (and
+  // every 100th repeat), not each frame; the arm hides the handle for most of an opening.
+  const bool changed = obs.found != last_found_ || task_id != last_logged_task_;
+  const bool log_it = changed || ++repeats_ % 100 == 0;
+  if (changed) repeats_ = 0;
+  last_found_ = obs.found;
+  last_logged_task_ = task_id;
+  if (!log_it) {
+  } else if (obs.found) {
+    ctx_.log().info("{}: {} at ({:.3f}, {:.3f}, {:.3f}) in {:.1f} ms", task_id, obs.handle_type,
+                    obs.X_WH.translation().x(), obs.X_WH.translation().y(), obs.X_WH.translation().z(),
+                    obs.processing_time * 1e3);
+  } else {
+    ctx_.log().info("{}: not found{}: {}", task_id, changed ? "" : " (still)", obs.reason);
+  }
   (void)now;
 }
 

@@ -10,7 +10,7 @@
 //                               strategy's door line and the door motion detector; without it the
 //                               geometric strategy makes its own scan from the depth image.
 //   in  task/goal               ajar::msg::TaskGoal ["state"]: designated_point_W [m] near the handle.
-//   in  door/motion_reference   ajar::msg::Trigger ["event"]: the next scan becomes the reference.
+//   in  door/motion_reference   ajar::msg::Trigger ["trigger"]: the next scan becomes the reference.
 //   out door/observation        ajar::msg::DoorObservation ["state": reliable, transient local], in W;
 //                               one per goal and then per new frame (at most `detect_rate` 10 Hz)
 //                               while the goal stands; NOT_FOUND with the reason on bad input.
@@ -62,6 +62,10 @@ class PerceptionNode : public runtime::Node {
   bool have_goal_ = false;
   bool new_goal_ = false;
   std::string task_id_;
+  // Log throttling (detect thread only).
+  bool last_found_ = false;
+  std::string last_logged_task_;
+  unsigned repeats_ = 0;
   Eigen::Vector3d p_W_designated_ = Eigen::Vector3d::Zero();
 };
 

@@ -30,10 +30,25 @@ PlannerNode::PlannerNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
     throw runtime::ConfigError(ctx.deployment_path() + ": component '" + ctx.name() + "': direction \"" +
                                p.direction() + "\" is unknown: use auto, push or pull");
   start_task_id_ = p.task_id().empty() ? ctx.deployment().name() + "-1" : p.task_id();
-  if (!settings_.knowledge_base.empty())
-    ctx.log().warn("knowledge_base '{}' is not read yet: the built-in door-opening patterns are used",
-                   settings_.knowledge_base);
-  planner_ = std::make_unique<Planner>(settings_);
+  std::unique_ptr<PatternSource> patterns;
+  if (!settings_.knowledge_base.empty()) {
+    const std::string path = ctx.resolve_path(settings_.knowledge_base);
+    std::string kb_error;
+    auto kb = KnowledgeBasePatterns::open(path, kb_error);
+    if (!kb)
+      throw runtime::ConfigError(ctx.deployment_path() + ": component '" + ctx.name() + "': " + kb_error);
+    std::string known;
+    for (const auto& t : kb->knowledge().types())
+      known += (known.empty() ? "" : ", ") + t.handle_type() + " (push " + std::to_string(t.prior().push_successes()) +
+               ", pull " + std::to_string(t.prior().pull_successes()) + ", failed " +
+               std::to_string(t.prior().failures()) + ")";
+    ctx.log().info("knowledge base {}: {}", path,
+                   kb->existed() ? (known.empty() ? "no prior knowledge yet" : "prior " + known)
+                                 : "not there yet, created after the first attempt");
+    knowledge_ = kb.get();
+    patterns = std::move(kb);
+  }
+  planner_ = std::make_unique<Planner>(settings_, std::move(patterns));
 
   ep_writer_ = ctx.make_writer<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
   gripper_writer_ = ctx.make_writer<device::msg::GripperCommandPubSubType>("gripper/cmd", "command");
@@ -201,6 +216,10 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
     op_peak_force_ = 0.0;
   }
   publish_outputs(out, now, hold);
+  if (knowledge_ != nullptr) {
+    const std::string kb_error = knowledge_->take_save_error();
+    if (!kb_error.empty()) ctx_.log().warn("{}", kb_error);
+  }
   if (out.finished) {
     finished_ = true;
     finished_at_ = t;

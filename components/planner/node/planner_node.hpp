@@ -21,6 +21,8 @@
 //   door/motion_reference  ajar::msg::Trigger          [trigger] before twisting a lever (seed 001)
 //   task/goal              ajar::msg::TaskGoal         [event]   the task from designated_point_W,
 //                          so perception sees the designated point (the planner ignores its echo)
+// Files: PlannerParameters.knowledge_base (protobuf binary KnowledgeBase, relative to the
+// deployment): its prior knowledge orders the variants; each attempt's result is written back.
 // Exit (exit_when_done): 0 when the task is DONE with outcome "success", 3 otherwise, after the
 // monitor's verdict on task/event or exit_grace seconds of the node's clock.
 #pragma once
@@ -40,6 +42,7 @@
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/TaskStatusPubSubTypes.h"
 #include "ajar/TriggerPubSubTypes.h"
+#include "ajar/planner/knowledge_patterns.hpp"
 #include "ajar/planner/planner.hpp"
 #include "ajar/runtime/node.hpp"
 #include "device/BaseVelocityPubSubTypes.h"
@@ -62,6 +65,7 @@ class PlannerNode final : public runtime::Node {
 
   PlannerSettings settings_;
   std::unique_ptr<Planner> planner_;
+  KnowledgeBasePatterns* knowledge_ = nullptr;  // owned by planner_ when a knowledge base is set
   double input_timeout_ = 0.25;
   double exit_grace_ = 2.0;
   std::string start_task_id_;

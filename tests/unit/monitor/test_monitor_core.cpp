@@ -156,6 +156,26 @@ TEST(Monitor, BlockedWhenTheDoorStopsWithARisingForce) {
   EXPECT_EQ(s.count(EventKind::kPartial), 1);  // the door is partly open
 }
 
+TEST(Monitor, NotBlockedWhenAPushStallsWithASteadyForce) {
+  // Seen in the lever_push world: the straight push line leaves the swinging door, the gripper
+  // stops at 0.23 m with a steady 34 N; the planner ends its push by distance, which is no BLOCKED.
+  Script s;
+  s.task.variant = "push/right";
+  s.task.phase = Phase::kOpen;
+  s.task.sub_operation = "push";
+  s.task.object_kind = 1;
+  for (int i = 0; i < 46; ++i) {
+    s.task.travel = 0.005 * i;
+    s.in.force = 34.5;  // pushing the door (and its closer) open
+    s.run(0.05);
+  }
+  for (int i = 0; i < 40; ++i) {  // stopped, force steady (rises 0.05 N over the window)
+    s.in.force = 34.5 + 0.005 * i;
+    s.run(0.05);
+  }
+  EXPECT_EQ(s.count(EventKind::kBlocked), 0);
+}
+
 TEST(Monitor, WrongDirectionWhenAGraspedRotationHitsItsStop) {
   Script s;
   s.task.variant = "pull/up";

@@ -11,7 +11,7 @@
 //                    or both turning senses of one direction, or on both directions (seed 001
 //                    VI-D), or on every variant; environment: final.
 //   BLOCKED          the door moved, then stopped (less than blocked_progress in blocked_window)
-//                    while the force rose above blocked_force; environment: final.
+//                    while the force rose by blocked_rise to above blocked_force; environment: final.
 //   SENSOR_LOST      no tactile, wrench or gripper sample for sensor_deadline during a task.
 //   COMPONENT_LOST   a writer the task depends on lost its liveliness during a task.
 //   SUCCESS / FAIL / PARTIAL  the semantic state when the task ends: success when the opening
@@ -96,6 +96,7 @@ struct MonitorSettings {
   double blocked_window = 0.5;
   double blocked_progress = 0.005;
   double blocked_force = 25.0;
+  double blocked_rise = 2.0;
   double wrong_direction_travel = 0.015;
   double partial_travel = 0.03;
   double push_success_travel = 0.25;

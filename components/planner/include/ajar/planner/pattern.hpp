@@ -53,6 +53,8 @@ class BuiltinPatterns : public PatternSource {
   void record(HandleType type, const Variant& v, bool success) override;
   // Net successes (successes - failures) per "type/direction" and "type/direction/side" key.
   const std::map<std::string, int>& prior() const { return prior_; }
+  // Starts from knowledge gathered elsewhere (e.g. a knowledge base file), same keys.
+  void set_prior(std::map<std::string, int> prior) { prior_ = std::move(prior); }
 
  private:
   int score(const std::string& key) const;

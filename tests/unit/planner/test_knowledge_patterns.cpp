@@ -1,0 +1,120 @@
+// KnowledgeBasePatterns: the prior knowledge of the knowledge base orders the variants, each
+// attempt updates it on disk, and a corrupt file is refused without being overwritten.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "ajar/planner/knowledge_patterns.hpp"
+
+namespace {
+
+using namespace ajar::planner;
+namespace fs = std::filesystem;
+
+std::string temp_path(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("ajar_kb_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  fs::remove(p);
+  return p.string();
+}
+
+DoorView lever_door() {
+  DoorView d;
+  d.found = true;
+  d.type = HandleType::kLever;
+  d.hinge_side = 2;
+  return d;
+}
+
+TEST(KnowledgePatterns, MissingFileStartsEmptyWithTheBuiltinOrderAndIsCreatedOnTheFirstAttempt) {
+  const std::string path = temp_path("sub/dir/kb.pb");
+  std::string error;
+  auto kb = KnowledgeBasePatterns::open(path, error);
+  ASSERT_TRUE(kb) << error;
+  EXPECT_FALSE(kb->existed());
+  auto v = kb->variants(HandleType::kLever, Direction::kAuto, lever_door());
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v.front().direction, Direction::kPush) << "no prior: seed 001 pushes a lever first";
+  EXPECT_FALSE(fs::exists(path));
+  // The push failed, the pull worked: the file now says so.
+  kb->record(HandleType::kLever, v.front(), false);
+  kb->record(HandleType::kLever, make_variant(HandleType::kLever, Direction::kPull, 1), true);
+  EXPECT_EQ(kb->take_save_error(), "");
+  ASSERT_TRUE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+
+  // A new planner (the next task, or the next run) reads it and pulls first.
+  auto again = KnowledgeBasePatterns::open(path, error);
+  ASSERT_TRUE(again) << error;
+  EXPECT_TRUE(again->existed());
+  ASSERT_EQ(again->knowledge().types_size(), 1);
+  const auto& prior = again->knowledge().types(0).prior();
+  EXPECT_EQ(again->knowledge().types(0).handle_type(), "lever");
+  EXPECT_EQ(prior.pull_successes(), 1u);
+  EXPECT_EQ(prior.push_successes(), 0u);
+  EXPECT_EQ(prior.failures(), 1u);
+  EXPECT_EQ(prior.last_successful_direction(), "pull");
+  auto w = again->variants(HandleType::kLever, Direction::kAuto, lever_door());
+  ASSERT_FALSE(w.empty());
+  EXPECT_EQ(w.front().direction, Direction::kPull);
+  // A requested direction still wins over the prior.
+  EXPECT_EQ(again->variants(HandleType::kLever, Direction::kPush, lever_door()).front().direction, Direction::kPush);
+}
+
+TEST(KnowledgePatterns, KnobTurningSenseThatWorkedGoesFirst) {
+  const std::string path = temp_path("knob.pb");
+  std::string error;
+  auto kb = KnowledgeBasePatterns::open(path, error);
+  ASSERT_TRUE(kb) << error;
+  DoorView d = lever_door();
+  d.type = HandleType::kKnob;
+  const auto first = kb->variants(HandleType::kKnob, Direction::kPull, d).front();
+  const Variant other = make_variant(HandleType::kKnob, Direction::kPull, -first.side);
+  kb->record(HandleType::kKnob, other, true);
+  EXPECT_EQ(kb->variants(HandleType::kKnob, Direction::kPull, d).front().name, other.name);
+}
+
+TEST(KnowledgePatterns, CorruptFileIsAnErrorAndIsLeftAsItWas) {
+  const std::string path = temp_path("corrupt.pb");
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "\xff\xff\xff\xff not a protobuf";
+  }
+  const auto size = fs::file_size(path);
+  std::string error;
+  auto kb = KnowledgeBasePatterns::open(path, error);
+  EXPECT_FALSE(kb);
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find("ajar kb build"), std::string::npos) << "says what to do: " << error;
+  EXPECT_EQ(fs::file_size(path), size);
+}
+
+TEST(KnowledgePatterns, KeepsThePerceptionTemplatesItDidNotWrite) {
+  const std::string path = temp_path("templates.pb");
+  ajar::config::KnowledgeBase base;
+  base.set_version(1);
+  auto* t = base.add_templates();
+  t->set_object("lever_round_13");
+  t->set_handle_type("lever");
+  t->add_views()->add_vfh(0.25f);
+  {
+    std::ofstream f(path, std::ios::binary);
+    ASSERT_TRUE(base.SerializeToOstream(&f));
+  }
+  std::string error;
+  auto kb = KnowledgeBasePatterns::open(path, error);
+  ASSERT_TRUE(kb) << error;
+  kb->record(HandleType::kLever, make_variant(HandleType::kLever, Direction::kPush, 1), true);
+  ajar::config::KnowledgeBase read;
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(read.ParseFromIstream(&in));
+  ASSERT_EQ(read.templates_size(), 1);
+  EXPECT_EQ(read.templates(0).object(), "lever_round_13");
+  EXPECT_FLOAT_EQ(read.templates(0).views(0).vfh(0), 0.25f);
+  ASSERT_EQ(read.types_size(), 1);
+  EXPECT_EQ(read.types(0).prior().push_successes(), 1u);
+}
+
+}  // namespace

@@ -17,6 +17,15 @@
                 frames travel between processes without a copy
   clock         reliable, keep last 1, volatile: sim time
   trigger       reliable, keep last 10, volatile: requests such as ft/tare
+  control_fast  the lockstep pair hw/arm/state + hw/arm/torque_cmd (sim and arm defaults): the
+                writer is reliable (so every "control" reader still matches), the reader best
+                effort with data sharing on the same host: no acknowledgement traffic and no
+                transport copy per 1 ms step. The world re-sends an unanswered state. The
+                writer keeps "control"'s 100 ms deadline (a "control" reader requests it); the
+                reader requests none (a deadline timer restarted every 1 ms costs a wake-up).
+  clock_fast    sim time for readers that need speed more than every single step: writer
+                reliable (matches "clock" readers), reader best effort; the world re-sends the
+                clock of a step it is waiting on, so a reader never ends behind.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -128,6 +137,28 @@
     <data_reader profile_name="trigger">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+    </data_reader>
+    <data_writer profile_name="control_fast">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="control_fast">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="clock_fast">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="clock_fast">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
   </profiles>
 </dds>

@@ -20,12 +20,13 @@ if(TARGET ajar_arm_core)
 endif()
 
 # --- emulated world (issue 6) ----------------------------------------------------------------
-# build/bin/bench_sim [--seconds S]: real-time factor of the world alone and of lockstep with a
-# gravity-compensating answerer in its own process (run from the source root).
-if(TARGET ajar_sim)
+# build/bin/bench_sim [--seconds S] [--answerer]: real-time factor of the world alone and of
+# lockstep with the arm driver (ajar_arm) in its own process, Kinect off and 30 Hz, with the load
+# average (run from the source root).
+if(TARGET ajar_sim AND TARGET ajar_arm)
   add_executable(bench_sim bench_sim.cpp)
   target_link_libraries(bench_sim PRIVATE ajar_sim_core ajar_runtime ajar_msgs)
-  add_dependencies(bench_sim ajar_sim)
+  add_dependencies(bench_sim ajar_sim ajar_arm)
 endif()
 
 # --- traces (issue 5) ------------------------------------------------------------------------

@@ -1,20 +1,30 @@
-// Real-time factor of the emulated world (issue 6): prints
+// Real-time factor of the emulated world (issue 6). Prints, with the load average next to each
+// figure (the machine is shared: compare figures taken at similar loads):
 //   1. the world alone (physics + every sensor reading, no DDS), default world;
-//   2. lockstep over DDS: build/bin/ajar_sim in its own process, answered by a gravity-
-//      compensating torque answerer in another process (this binary with --answer), with the
-//      Kinect off, at 5 Hz and at 30 Hz.
-// Usage: bench_sim [--seconds S]      (run from the source root, or set AJAR_SOURCE_DIR)
-//        bench_sim --answer DOMAIN    (the answerer process; started by the bench itself)
+//   2. lockstep over DDS: build/bin/ajar_sim in its own process, answered by the arm driver
+//      build/bin/ajar_arm (KDL equilibrium point control, holding its start pose) in another
+//      process, on sim time, with the Kinect off and at 30 Hz, with the components' default QoS
+//      profiles, and with the arm's (and the bench's) clock reader bound to "clock_fast" in the
+//      deployment (best effort: no acknowledgement per 1 ms clock sample);
+//   3. with --answerer also the same against a minimal gravity-compensating answerer process
+//      (this binary with --answer): the floor the DDS round trip sets.
+// Usage: bench_sim [--seconds S] [--answerer] [--no-kinect] [--control-profile P] [--clock-profile P]
+//                  [--clock-every N] [--qos FILE] [--world FILE]
+//        bench_sim --answer DOMAIN QOS_FILE PROFILE   (the answerer; started by the bench itself)
+// --control-profile binds hw/arm/state + hw/arm/torque_cmd on both ends to profile P of the QoS
+// file (default: the sim's lockstep default), to compare profiles.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <climits>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -32,9 +42,26 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+struct Options {
+  double seconds = 5.0;
+  bool answerer = false;
+  bool kinect = true;           // false: skip the 30 Hz Kinect figures
+  std::string control_profile;  // empty = components' defaults
+  std::string clock_profile;
+  int clock_every = 0;          // SimParameters.clock_every_steps, 0 = the default
+  std::string qos;
+  std::string world;
+};
+
+// Deployments are written to /tmp, so every path in them must be absolute.
+std::string absolute(const std::string& p) {
+  char buf[PATH_MAX];
+  return realpath(p.c_str(), buf) != nullptr ? std::string(buf) : p;
+}
+
 std::string source_dir() {
   const char* d = std::getenv("AJAR_SOURCE_DIR");
-  return d ? d : ".";
+  return absolute(d ? d : ".");
 }
 
 std::string self_dir() {
@@ -44,7 +71,13 @@ std::string self_dir() {
   return p.substr(0, p.find_last_of('/'));
 }
 
-std::string world_file() { return source_dir() + "/hw_emulators/worlds/default.pbtxt"; }
+std::string load_average() {
+  double l[3] = {0, 0, 0};
+  if (getloadavg(l, 3) != 3) return "load ?";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "load %.2f %.2f %.2f", l[0], l[1], l[2]);
+  return buf;
+}
 
 pid_t spawn(std::vector<std::string> args) {
   std::vector<char*> argv;
@@ -55,6 +88,28 @@ pid_t spawn(std::vector<std::string> args) {
   return pid;
 }
 
+// CPU time [s] a process used so far (user + system, from /proc/PID/stat).
+double cpu_seconds(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(f, line);
+  const auto close = line.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream in(line.substr(close + 2));
+  std::string field;
+  unsigned long long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && in >> field; ++i) {
+    if (i == 14) utime = std::stoull(field);
+    if (i == 15) stime = std::stoull(field);
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+struct Run {
+  double rtf = 0;
+  double sim_cpu = 0, peer_cpu = 0;  // [CPU s per sim s] of ajar_sim and of the answering process
+};
+
 void stop(pid_t pid) {
   if (pid <= 0) return;
   kill(pid, SIGTERM);
@@ -62,9 +117,9 @@ void stop(pid_t pid) {
   waitpid(pid, &status, 0);
 }
 
-double world_alone(double seconds) {
-  auto w = ajar::sim::World::load(world_file(), {});
-  const int steps = static_cast<int>(seconds / w->timestep());
+double world_alone(const Options& o) {
+  auto w = ajar::sim::World::load(o.world, {});
+  const int steps = static_cast<int>(o.seconds / w->timestep());
   const auto t0 = Clock::now();
   for (int k = 0; k < steps; ++k) {
     w->arm();
@@ -78,20 +133,20 @@ double world_alone(double seconds) {
     w->step();
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  return seconds / wall;
+  return o.seconds / wall;
 }
 
-int answer(int domain) {
-  auto model = ajar::sim::World::load(world_file(), {});
+int answer(int domain, const std::string& qos, const std::string& profile, const std::string& world) {
+  auto model = ajar::sim::World::load(world, {});
   ajar::runtime::ParticipantOptions o;
   o.domain_id = static_cast<uint32_t>(domain);
-  o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
+  o.qos_file = qos;
   o.name = "bench_sim_answerer";
   ajar::runtime::Participant p(o);
-  auto cmd = p.make_writer<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control");
+  auto cmd = p.make_writer<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", profile);
   std::mutex m;
   auto reader = p.make_reader<device::msg::ArmStatePubSubType>(
-      "hw/arm/state", "control", [&](const device::msg::ArmState& s) {
+      "hw/arm/state", profile, [&](const device::msg::ArmState& s) {
         std::lock_guard<std::mutex> lock(m);
         std::array<double, 7> q;
         for (int i = 0; i < 7; ++i) q[i] = s.q()[i];
@@ -112,38 +167,58 @@ int answer(int domain) {
   return 0;
 }
 
+std::string bindings(const Options& o) {
+  std::string b;
+  if (!o.control_profile.empty()) {
+    b += " topics { name: \"hw/arm/state\" qos_profile: \"" + o.control_profile + "\" }";
+    b += " topics { name: \"hw/arm/torque_cmd\" qos_profile: \"" + o.control_profile + "\" }";
+  }
+  if (!o.clock_profile.empty()) b += " topics { name: \"clock\" qos_profile: \"" + o.clock_profile + "\" }";
+  return b;
+}
+
 // RTF of lockstep: sim seconds advanced per wall second, measured on the `clock` topic.
-double lockstep(int domain, double kinect_rate_hz, double seconds) {
+Run lockstep(const Options& o, int domain, double kinect_rate_hz, bool with_arm) {
   const std::string dep = "/tmp/bench_sim_" + std::to_string(getpid()) + "_" + std::to_string(domain) + ".pbtxt";
   {
     std::ofstream f(dep);
-    f << "name: \"bench_sim\"\ndomain_id: " << domain << "\nqos_file: \"" << source_dir()
-      << "/deployments/qos/ajar_qos.xml\"\nclock: CLOCK_SIM\ncomponents { name: \"world\" kind: \"sim\" sim { world: \""
-      << world_file() << "\" lockstep: true seed: 1 overrides { kinect_rate_hz: " << kinect_rate_hz << " } } }\n";
+    f << "name: \"bench_sim\"\ndomain_id: " << domain << "\nqos_file: \"" << o.qos << "\"\nclock: CLOCK_SIM\n"
+      << "components { name: \"world\" kind: \"sim\"" << bindings(o) << " sim { world: \"" << o.world
+      << "\" lockstep: true seed: 1 clock_every_steps: " << o.clock_every << " overrides { kinect_rate_hz: " << kinect_rate_hz << " } } }\n"
+      << "components { name: \"arm\" kind: \"arm\"" << bindings(o) << " arm { robot: \"" << source_dir()
+      << "/deployments/robots/iiwa14.pbtxt\" } }\n";
   }
-  ajar::runtime::ParticipantOptions o;
-  o.domain_id = static_cast<uint32_t>(domain);
-  o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-  o.name = "bench_sim";
-  ajar::runtime::Participant p(o);
+  ajar::runtime::ParticipantOptions po;
+  po.domain_id = static_cast<uint32_t>(domain);
+  po.qos_file = o.qos;
+  po.name = "bench_sim";
+  ajar::runtime::Participant p(po);
   std::mutex m;
   std::condition_variable cv;
   double sim_now = 0;
-  auto reader = p.make_reader<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock", [&](const rosgraph_msgs::msg::Clock& c) {
-    std::lock_guard<std::mutex> lock(m);
-    sim_now = ajar::runtime::to_seconds(ajar::runtime::from_msg(c.clock()));
-    cv.notify_all();
-  });
-  const pid_t answerer = spawn({self_dir() + "/bench_sim", "--answer", std::to_string(domain)});
+  auto reader = p.make_reader<rosgraph_msgs::msg::ClockPubSubType>(
+      "clock", o.clock_profile.empty() ? "clock" : o.clock_profile, [&](const rosgraph_msgs::msg::Clock& c) {
+        std::lock_guard<std::mutex> lock(m);
+        sim_now = std::max(sim_now, ajar::runtime::to_seconds(ajar::runtime::from_msg(c.clock())));
+        cv.notify_all();
+      });
+  const std::string profile = o.control_profile.empty() ? "control" : o.control_profile;
+  const pid_t answerer =
+      with_arm ? spawn({self_dir() + "/ajar_arm", "--deployment", dep, "--component", "arm", "--log-level", "warn"})
+               : spawn({self_dir() + "/bench_sim", "--answer", std::to_string(domain), o.qos, profile, o.world});
   const pid_t sim = spawn({self_dir() + "/ajar_sim", "--deployment", dep, "--component", "world", "--log-level", "warn"});
-  double rtf = 0;
+  Run run;
   {
     std::unique_lock<std::mutex> lock(m);
     if (cv.wait_for(lock, std::chrono::seconds(60), [&] { return sim_now >= 0.3; })) {
       const double s0 = sim_now;
       const auto t0 = Clock::now();
-      cv.wait_for(lock, std::chrono::duration<double>(seconds * 20), [&] { return sim_now >= s0 + seconds; });
-      rtf = (sim_now - s0) / std::chrono::duration<double>(Clock::now() - t0).count();
+      const double c0 = cpu_seconds(sim), a0 = cpu_seconds(answerer);
+      cv.wait_for(lock, std::chrono::duration<double>(o.seconds * 20), [&] { return sim_now >= s0 + o.seconds; });
+      const double advanced = sim_now - s0;
+      run.rtf = advanced / std::chrono::duration<double>(Clock::now() - t0).count();
+      run.sim_cpu = (cpu_seconds(sim) - c0) / advanced;
+      run.peer_cpu = (cpu_seconds(answerer) - a0) / advanced;
     } else {
       std::fprintf(stderr, "lockstep did not start within 60 s\n");
     }
@@ -151,22 +226,60 @@ double lockstep(int domain, double kinect_rate_hz, double seconds) {
   stop(sim);
   stop(answerer);
   std::remove(dep.c_str());
-  return rtf;
+  return run;
+}
+
+void figure(const char* what, double rtf) {
+  std::printf("%-58s: real-time factor %6.2f   (%s)\n", what, rtf, load_average().c_str());
+  std::fflush(stdout);
+}
+
+void figure(const char* what, const Run& r) {
+  std::printf("%-58s: real-time factor %6.2f   (%s; CPU s per sim s: sim %.2f, peer %.2f)\n", what, r.rtf,
+              load_average().c_str(), r.sim_cpu, r.peer_cpu);
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::string(argv[1]) == "--answer") return answer(std::atoi(argv[2]));
-  double seconds = 5.0;
-  if (argc == 3 && std::string(argv[1]) == "--seconds") seconds = std::atof(argv[2]);
-  std::printf("bench_sim: default world (%s), 1 ms steps, %.1f s of sim time per figure\n", world_file().c_str(), seconds);
-  std::printf("world alone (physics + sensor readings, no DDS): real-time factor %.1f\n", world_alone(seconds));
-  std::fflush(stdout);
-  std::printf("lockstep over DDS, Kinect off  : real-time factor %.2f\n", lockstep(45, -1, seconds));
-  std::fflush(stdout);
-  std::printf("lockstep over DDS, Kinect 5 Hz : real-time factor %.2f\n", lockstep(46, 5, seconds));
-  std::fflush(stdout);
-  std::printf("lockstep over DDS, Kinect 30 Hz: real-time factor %.2f\n", lockstep(47, 30, seconds));
+  if (argc == 6 && std::string(argv[1]) == "--answer") return answer(std::atoi(argv[2]), argv[3], argv[4], argv[5]);
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--seconds" && has_value) o.seconds = std::atof(argv[++i]);
+    else if (a == "--answerer") o.answerer = true;
+    else if (a == "--no-kinect") o.kinect = false;
+    else if (a == "--control-profile" && has_value) o.control_profile = argv[++i];
+    else if (a == "--clock-profile" && has_value) o.clock_profile = argv[++i];
+    else if (a == "--clock-every" && has_value) o.clock_every = std::atoi(argv[++i]);
+    else if (a == "--qos" && has_value) o.qos = absolute(argv[++i]);
+    else if (a == "--world" && has_value) o.world = absolute(argv[++i]);
+    else {
+      std::fprintf(stderr, "bench_sim: unknown argument '%s'\nusage: bench_sim [--seconds S] [--answerer] "
+                   "[--no-kinect] [--control-profile P] [--clock-profile P] [--clock-every N] [--qos FILE] [--world FILE]\n", a.c_str());
+      return 2;
+    }
+  }
+  if (o.qos.empty()) o.qos = source_dir() + "/deployments/qos/ajar_qos.xml";
+  if (o.world.empty()) o.world = source_dir() + "/hw_emulators/worlds/default.pbtxt";
+  std::printf("bench_sim: %s, 1 ms steps, %.1f s of sim time per figure, %ld cores online\n", o.world.c_str(),
+              o.seconds, sysconf(_SC_NPROCESSORS_ONLN));
+  if (!o.control_profile.empty()) std::printf("hw/arm/state + hw/arm/torque_cmd on QoS profile '%s'\n", o.control_profile.c_str());
+  figure("world alone (physics + sensor readings, no DDS)", world_alone(o));
+  figure("lockstep, ajar_sim + ajar_arm processes, Kinect off", lockstep(o, 45, -1, true));
+  if (o.clock_profile.empty()) {
+    Options fast = o;
+    fast.clock_profile = "clock_fast";
+    figure("  the same, clock readers bound to \"clock_fast\"", lockstep(fast, 44, -1, true));
+    fast.clock_every = 10;
+    figure("  the same, and the clock every 10 steps", lockstep(fast, 43, -1, true));
+  }
+  if (o.kinect) figure("lockstep, ajar_sim + ajar_arm processes, Kinect 30 Hz", lockstep(o, 46, 30, true));
+  if (o.answerer) {
+    figure("lockstep, ajar_sim + minimal answerer, Kinect off", lockstep(o, 47, -1, false));
+    if (o.kinect) figure("lockstep, ajar_sim + minimal answerer, Kinect 30 Hz", lockstep(o, 48, 30, false));
+  }
   return 0;
 }

@@ -70,7 +70,9 @@ ArmNode::ArmNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   ctx.log().info("robot '{}' ({} joints{}), {}", model.name(), model.joints_size(), has_base_ ? ", mobile base" : "",
                  describe(config_));
 
-  torque_writer_ = ctx.make_writer<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control");
+  // "control_fast": reliable writer, best-effort data-sharing reader (deployments/qos/ajar_qos.xml):
+  // the lockstep pair without acknowledgements; matches "control" peers both ways.
+  torque_writer_ = ctx.make_writer<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control_fast");
   joint_state_writer_ = ctx.make_writer<sensor_msgs::msg::JointStatePubSubType>("arm/joint_states", "state");
   gripper_pose_writer_ = ctx.make_writer<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state");
   gripper_writer_ = ctx.make_writer<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command");
@@ -105,7 +107,7 @@ ArmNode::ArmNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   }
   // Last: the state reader starts the control loop, everything it uses exists now.
   state_reader_ = ctx.make_reader<device::msg::ArmStatePubSubType>(
-      "hw/arm/state", "control", [this](const device::msg::ArmState& s) { on_state(s); });
+      "hw/arm/state", "control_fast", [this](const device::msg::ArmState& s) { on_state(s); });
 }
 
 void ArmNode::on_activate() {
@@ -182,7 +184,9 @@ void ArmNode::on_state(const device::msg::ArmState& s) {
   const ArmStepOutput& out = controller_->step(in);
 
   // The answer first: in lockstep the world waits for it.
-  device::msg::ArmTorqueCommand cmd;
+  // A member, filled in place: a generated message's constructor registers its type object (a
+  // map lookup under a lock) every time.
+  device::msg::ArmTorqueCommand& cmd = torque_msg_;
   cmd.stamp(s.stamp());
   cmd.step(s.step());
   for (int i = 0; i < 7; ++i) cmd.tau()[i] = out.tau[i];

@@ -1,9 +1,9 @@
 // The arm driver node: binds ArmController (the EPC core) to the bus.
 //
 // Device side:
-//   in  hw/arm/state        device::msg::ArmState, 1 kHz ["control"]; each sample is answered at
-//   out hw/arm/torque_cmd   once with device::msg::ArmTorqueCommand carrying the same `step`
-//                           ["control"] (lockstep protocol: the world advances on the answer).
+//   in  hw/arm/state        device::msg::ArmState, 1 kHz ["control_fast"]; each sample is answered
+//   out hw/arm/torque_cmd   at once with device::msg::ArmTorqueCommand carrying the same `step`
+//                           ["control_fast"] (lockstep protocol: the world advances on the answer).
 //                           tau [N m] to APPLY = G(q) + alpha (-Kp (q - q_eq) - Kd qdot).
 //   out hw/gripper/cmd      device::msg::GripperCommand, limited ["command"]; sent on each planner
 //                           command and repeated at 50 Hz (a device can tell a dead driver).
@@ -59,6 +59,7 @@ class ArmNode : public ajar::runtime::Node {
   bool has_base_ = false;
 
   std::shared_ptr<ajar::runtime::Writer<device::msg::ArmTorqueCommandPubSubType>> torque_writer_;
+  device::msg::ArmTorqueCommand torque_msg_;  // the lockstep answer, reused (control_mutex_)
   std::shared_ptr<ajar::runtime::Writer<sensor_msgs::msg::JointStatePubSubType>> joint_state_writer_;
   std::shared_ptr<ajar::runtime::Writer<ajar::msg::GripperPosePubSubType>> gripper_pose_writer_;
   std::shared_ptr<ajar::runtime::Writer<device::msg::GripperCommandPubSubType>> gripper_writer_;

@@ -14,6 +14,13 @@ uint64_t every(double rate_hz, double dt) {
   return std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(1.0 / (rate_hz * dt))));
 }
 
+/// ajar::runtime::to_msg without constructing a message (see the header on constructors).
+void set_stamp(builtin_interfaces::msg::Time& m, ajar::runtime::Time t) {
+  const int64_t ns = t.time_since_epoch().count();
+  m.sec(static_cast<int32_t>(ns / 1000000000));
+  m.nanosec(static_cast<uint32_t>(ns % 1000000000));
+}
+
 }  // namespace
 
 SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
@@ -36,23 +43,17 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   gripper_every_ = every(w.gripper_rate_hz(), dt);
   truth_every_ = every(w.truth_rate_hz(), dt);
   kinect_every_ = every(w.kinect().rate_hz(), dt);
+  clock_every_ = std::max<uint64_t>(1, params_.clock_every_steps());
 
-  arm_state_ = ctx.make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control");
+  arm_state_ = ctx.make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control_fast");
   ft_ = ctx.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
   tactile_ = ctx.make_writer<device::msg::TactileRawPubSubType>("hw/tactile/raw", "sensor");
   gripper_state_ = ctx.make_writer<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor");
   truth_ = ctx.make_writer<ajar::msg::SimTruthPubSubType>("sim/truth", "sensor");
-  if (params_.lockstep()) clock_ = ctx.make_writer<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock");
+  if (params_.lockstep()) clock_ = ctx.make_writer<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock_fast");
 
   torque_cmd_ = ctx.make_reader<device::msg::ArmTorqueCommandPubSubType>(
-      "hw/arm/torque_cmd", "control", [this](const device::msg::ArmTorqueCommand& m) {
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          torque_ = m;
-          torque_received_ = std::chrono::steady_clock::now();
-        }
-        cv_.notify_all();
-      });
+      "hw/arm/torque_cmd", "control_fast", [this](const device::msg::ArmTorqueCommand& m) { on_torque_command(m); });
   gripper_cmd_ = ctx.make_reader<device::msg::GripperCommandPubSubType>(
       "hw/gripper/cmd", "command", [this](const device::msg::GripperCommand& m) {
         GripperCommandSpec g;
@@ -78,15 +79,31 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
                  params_.lockstep() ? "lockstep" : "real-time", dt * 1e3, kinect_ ? kinect_->backend() : "off");
 }
 
-SimNode::~SimNode() { on_deactivate(); }
+SimNode::~SimNode() {
+  on_deactivate();
+  // The readers' callbacks use mutex_ and world_: delete the DDS readers (which waits for a
+  // callback in progress) before those members go.
+  torque_cmd_.reset();
+  gripper_cmd_.reset();
+  base_cmd_.reset();
+}
 
 void SimNode::on_activate() {
   stop_ = false;
-  if (!physics_.joinable()) physics_ = std::thread([this] { run(); });
+  if (physics_.joinable()) return;
+  if (params_.lockstep()) {
+    physics_ = std::thread([this] { run_lockstep_watchdog(); });
+  } else {
+    physics_ = std::thread([this] { run_real_time(); });
+  }
 }
 
 void SimNode::on_deactivate() {
-  stop_ = true;
+  {
+    // Under the mutex: a torque command being applied finishes its step first.
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
   cv_.notify_all();
   if (physics_.joinable()) physics_.join();
 }
@@ -96,34 +113,36 @@ ajar::runtime::Time SimNode::sim_stamp() const {
                                                      std::llround(world_->timestep() * 1e9)));
 }
 
-void SimNode::apply_pending_commands() {
-  std::lock_guard<std::mutex> lock(mutex_);
+void SimNode::apply_pending_commands_locked() {
   if (gripper_pending_) world_->set_gripper_command(*gripper_pending_);
   if (base_pending_) world_->set_base_velocity((*base_pending_)[0], (*base_pending_)[1], (*base_pending_)[2]);
   gripper_pending_.reset();
   base_pending_.reset();
 }
 
+void SimNode::publish_state(const builtin_interfaces::msg::Time& t, uint64_t k) {
+  const ArmReading a = world_->arm();
+  device::msg::ArmState& s = state_msg_;
+  s.stamp(t);
+  s.step(k);
+  for (int i = 0; i < 7; ++i) {
+    s.q()[i] = a.q[i];
+    s.qdot()[i] = a.qdot[i];
+    s.tau()[i] = a.tau[i];
+  }
+  for (int i = 0; i < 3; ++i) s.base_pose()[i] = a.base[i];
+  s.has_base(world_->robot().has_base());
+  arm_state_->publish(s);
+}
+
 void SimNode::publish_samples(ajar::runtime::Time stamp) {
   const uint64_t k = world_->step_count();
-  const auto t = ajar::runtime::to_msg(stamp);
-  {
-    const ArmReading a = world_->arm();
-    device::msg::ArmState s;
-    s.stamp(t);
-    s.step(k);
-    for (int i = 0; i < 7; ++i) {
-      s.q()[i] = a.q[i];
-      s.qdot()[i] = a.qdot[i];
-      s.tau()[i] = a.tau[i];
-    }
-    for (int i = 0; i < 3; ++i) s.base_pose()[i] = a.base[i];
-    s.has_base(world_->robot().has_base());
-    arm_state_->publish(s);
-  }
+  builtin_interfaces::msg::Time& t = clock_msg_.clock();  // reused: no message constructed
+  set_stamp(t, stamp);
+  publish_state(t, k);
   {
     const Wrench f = world_->ft();
-    device::msg::RawWrench r;
+    device::msg::RawWrench& r = ft_msg_;
     r.stamp(t);
     r.sequence_number(ft_seq_++);
     for (int i = 0; i < 3; ++i) {
@@ -168,47 +187,64 @@ void SimNode::publish_samples(ajar::runtime::Time stamp) {
   }
 }
 
-// Lockstep: the state of step k is answered by the arm driver's command with step == k. A state
-// not answered within resend_after_ms is published again (the driver may not be matched yet).
-bool SimNode::wait_for_command(uint64_t step, ajar::runtime::Time stamp) {
-  const auto resend = std::chrono::duration<double, std::milli>(params_.resend_after_ms() > 0 ? params_.resend_after_ms() : 100.0);
-  auto last_log = std::chrono::steady_clock::now();
-  std::unique_lock<std::mutex> lock(mutex_);
-  while (!stop_) {
-    if (cv_.wait_for(lock, resend, [&] { return stop_ || (torque_ && torque_->step() == step); })) {
-      if (stop_) return false;
-      std::array<double, 7> tau;
-      for (int i = 0; i < 7; ++i) tau[i] = torque_->tau()[i];
-      world_->set_arm_torque(tau);
-      return true;
-    }
-    lock.unlock();
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_log > std::chrono::seconds(5)) {
-      ctx_.log().info("lockstep: waiting for hw/arm/torque_cmd with step {} ({} writer(s) matched)", step,
-                      torque_cmd_->matched());
-      last_log = now;
-    }
-    // Only the state goes again: the clock sample of this step was sent reliably already, and
-    // sending it twice could let a reader see time stand still or step back.
-    const ArmReading a = world_->arm();
-    device::msg::ArmState s;
-    s.stamp(ajar::runtime::to_msg(stamp));
-    s.step(step);
-    for (int i = 0; i < 7; ++i) {
-      s.q()[i] = a.q[i];
-      s.qdot()[i] = a.qdot[i];
-      s.tau()[i] = a.tau[i];
-    }
-    for (int i = 0; i < 3; ++i) s.base_pose()[i] = a.base[i];
-    s.has_base(world_->robot().has_base());
-    arm_state_->publish(s);
-    lock.lock();
-  }
-  return false;
+// Lockstep, under mutex_: the clock first (components waiting on sim time wake to the new step),
+// then the state the arm driver answers, then the other devices.
+void SimNode::publish_step_locked() {
+  const auto stamp = sim_stamp();
+  set_stamp(clock_msg_.clock(), stamp);
+  if (world_->step_count() % clock_every_ == 0) clock_->publish(clock_msg_);
+  publish_samples(stamp);
 }
 
-void SimNode::run() {
+// Lockstep: the state of step k is answered by the arm driver's command with step == k; the
+// world steps right here, on the listener thread, and publishes step k + 1.
+void SimNode::on_torque_command(const device::msg::ArmTorqueCommand& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  torque_ = m;
+  torque_received_ = std::chrono::steady_clock::now();
+  if (!params_.lockstep() || stop_ || !lockstep_started_ || m.step() != world_->step_count()) return;
+  std::array<double, 7> tau;
+  for (int i = 0; i < 7; ++i) tau[i] = m.tau()[i];
+  world_->set_arm_torque(tau);
+  apply_pending_commands_locked();
+  world_->step();
+  ++answered_;
+  publish_step_locked();
+}
+
+// Lockstep: publishes step 0, then publishes the current step again whenever it stays unanswered
+// for resend_after_ms (wall time): the driver may not be matched yet, or a best-effort reader
+// missed it. The clock goes again with it, so best-effort clock readers end on the latest time
+// (the same time twice is no step back).
+void SimNode::run_lockstep_watchdog() {
+  const auto resend = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double, std::milli>(params_.resend_after_ms() > 0 ? params_.resend_after_ms() : 100.0));
+  auto last_log = std::chrono::steady_clock::now();
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (stop_) return;
+  lockstep_started_ = true;
+  // Step 0, or the step a re-activation stopped at.
+  publish_step_locked();
+  while (!stop_) {
+    const uint64_t seen = answered_;
+    cv_.wait_for(lock, resend, [&] { return stop_.load(); });
+    if (stop_) break;
+    if (answered_ != seen) continue;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_log > std::chrono::seconds(5)) {
+      ctx_.log().info("lockstep: waiting for hw/arm/torque_cmd with step {} ({} writer(s) matched)",
+                      world_->step_count(), torque_cmd_->matched());
+      last_log = now;
+    }
+    const auto stamp = sim_stamp();
+    set_stamp(clock_msg_.clock(), stamp);
+    clock_->publish(clock_msg_);
+    publish_state(clock_msg_.clock(), world_->step_count());
+  }
+  lockstep_started_ = false;
+}
+
+void SimNode::run_real_time() {
   using clock = std::chrono::steady_clock;
   const double dt = world_->timestep();
   const double rtf = params_.real_time_factor() > 0 ? params_.real_time_factor() : 1.0;
@@ -217,36 +253,27 @@ void SimNode::run() {
   const uint64_t first = world_->step_count();
   while (!stop_) {
     const uint64_t k = world_->step_count();
-    if (params_.lockstep()) {
-      const auto stamp = sim_stamp();
-      rosgraph_msgs::msg::Clock c;
-      c.clock(ajar::runtime::to_msg(stamp));
-      clock_->publish(c);
-      publish_samples(stamp);
-      if (!wait_for_command(k, stamp)) break;
+    // Real time: pace by the wall clock; stamps from the deployment's clock (wall).
+    std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(
+                                              std::chrono::duration<double>((k - first) * dt / rtf)));
+    publish_samples(ctx_.clock().now());
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool fresh = torque_ && clock::now() - torque_received_ < timeout;
+    if (fresh) {
+      std::array<double, 7> tau;
+      for (int i = 0; i < 7; ++i) tau[i] = torque_->tau()[i];
+      world_->set_arm_torque(tau);
+      warned_stale_ = false;
     } else {
-      // Real time: pace by the wall clock; stamps from the deployment's clock (wall).
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(
-                                                std::chrono::duration<double>((k - first) * dt / rtf)));
-      publish_samples(ctx_.clock().now());
-      std::lock_guard<std::mutex> lock(mutex_);
-      const bool fresh = torque_ && clock::now() - torque_received_ < timeout;
-      if (fresh) {
-        std::array<double, 7> tau;
-        for (int i = 0; i < 7; ++i) tau[i] = torque_->tau()[i];
-        world_->set_arm_torque(tau);
-        warned_stale_ = false;
-      } else {
-        // No (recent) command: zero torque would drop the arm, so hold it with gravity
-        // compensation from MuJoCo's qfrc_bias, as a driver-less arm on its brakes.
-        world_->set_arm_torque(world_->gravity_compensation());
-        if (torque_ && !warned_stale_) {
-          ctx_.log().warn("hw/arm/torque_cmd silent for {} ms: holding the arm by gravity compensation", timeout.count());
-          warned_stale_ = true;
-        }
+      // No (recent) command: zero torque would drop the arm, so hold it with gravity
+      // compensation from MuJoCo's qfrc_bias, as a driver-less arm on its brakes.
+      world_->set_arm_torque(world_->gravity_compensation());
+      if (torque_ && !warned_stale_) {
+        ctx_.log().warn("hw/arm/torque_cmd silent for {} ms: holding the arm by gravity compensation", timeout.count());
+        warned_stale_ = true;
       }
     }
-    apply_pending_commands();
+    apply_pending_commands_locked();
     world_->step();
   }
 }

@@ -159,6 +159,10 @@ Player::Player(runtime::Participant& participant, const McapReader& trace, PlayO
         throw TraceError("channel " + ch.topic + ": " + e.what());
       }
     }
+    if (options_.reliable) {
+      q.reliable = true;
+      q.history = OfferedQos::History::kKeepAll;
+    }
     register_raw_type(participant_.raw(), type, max_size);
     dds::Topic* topic = participant_.topic(wire, type);
     dds::DataWriterQos wq = pub->get_default_datawriter_qos();
@@ -234,6 +238,14 @@ size_t Player::matched(const std::string& topic) const {
   return 0;
 }
 
+bool Player::wait_for_acknowledgments(const std::string& topic, std::chrono::milliseconds timeout) const {
+  const std::string t = normalize_topic(topic);
+  for (const auto& [id, o] : outputs_) {
+    if (o->topic == t) return o->writer->wait_for_acknowledgments(duration(timeout.count() * 1e-3)) == ReturnCode_t::RETCODE_OK;
+  }
+  return false;
+}
+
 bool Player::wait_for_readers(std::chrono::milliseconds timeout) const {
   const auto deadline = Clock::now() + timeout;
   for (const auto& [id, o] : outputs_) {
@@ -301,6 +313,7 @@ PlayStats Player::run(const std::atomic<bool>& stop) {
       sample.size = static_cast<uint32_t>(m.size);
       out->second->writer->write(&sample);  // best effort never fails; reliable blocks at most 1 s
       stats.write_seconds += std::chrono::duration<double>(Clock::now() - w0).count();
+      if (options_.after_write) options_.after_write(out->second->topic);
       ++stats.messages;
       ++out->second->written;
       stats.bytes += m.size;

@@ -1,8 +1,10 @@
-// Golden traces (hw_emulators/traces/*.mcap): the shipped files are sound, tell their scenario
-// apart (door, drawer, slip, locked) from the decoded samples alone, and are exactly what the
-// synthetic device emulators produce: each is regenerated into a temporary file and compared
-// sample by sample (numbers within 1e-9, frames byte for byte).
-// AJAR_REGENERATE_GOLDEN=1 rewrites the shipped files instead (as hw_emulators/traces/regenerate.sh).
+// Golden traces (hw_emulators/traces/*.mcap, recorded from the emulated world by ajar_trace_world):
+// the shipped files are sound (check, every sample decodes from its schema), hold the drivers'
+// inputs and outputs the golden driver tests use, and tell their case apart from sim/truth and the
+// F/T outputs alone. The synthetic device emulators (ajar_trace_synth, the fallback of
+// regenerate.sh --synthetic) stay deterministic: two runs give the same samples, and their
+// scenario shows in the raw data. (tests/integration/trace_golden_driver_test.cpp replays the
+// shipped traces into the drivers.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,7 +30,7 @@ std::string golden(const std::string& scenario) {
   return root + "/hw_emulators/traces/" + scenario + ".mcap";
 }
 
-SynthOptions shipped_options(Scenario s) {  // as regenerate.sh
+SynthOptions shipped_options(Scenario s) {  // as regenerate.sh --synthetic
   SynthOptions o;
   o.scenario = s;
   o.duration_s = 6;
@@ -62,43 +64,74 @@ std::map<std::string, Series> decode(const std::string& path) {
 
 class GoldenTrace : public ::testing::TestWithParam<Scenario> {};
 
-TEST_P(GoldenTrace, IsSoundAndMatchesTheEmulators) {
+double max_of(const Series& s, const std::string& field) {
+  double m = -1e300;
+  for (const auto& v : s.values) m = std::max(m, v.at(field));
+  return m;
+}
+
+TEST_P(GoldenTrace, ShippedTraceIsSoundAndShowsItsCase) {
   const std::string path = golden(scenario_name(GetParam()));
-  if (std::getenv("AJAR_REGENERATE_GOLDEN")) {
-    write_synthetic_trace(path, shipped_options(GetParam()));
-    GTEST_SKIP() << "regenerated " << path;
-  }
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   McapReader r(path);
   CheckReport report = r.check();
   EXPECT_TRUE(report.ok) << (report.problems.empty() ? "" : report.problems.front());
   EXPECT_FALSE(r.summary().recovered);
-  EXPECT_EQ(r.summary().channels.size(), 4u);
+  auto shipped = decode(path);  // throws if a sample does not decode from its schema
+  for (const char* t : {"/hw/ft/raw", "/hw/tactile/raw", "/hw/gripper/state", "/hw/kinect/frame", "/arm/gripper_pose",
+                        "/tactile/frame", "/tactile/features", "/ft/wrench", "/ft/wrench_world", "/ft/status",
+                        "/sim/truth", "/task/status"}) {
+    ASSERT_TRUE(shipped.count(t)) << path << " has no " << t;
+  }
+  EXPECT_GT(shipped.at("/hw/ft/raw").values.size(), 10000u);  // > 10 s at 1 kHz
+  EXPECT_GT(shipped.at("/tactile/features").values.size(), 1000u);
+  EXPECT_GE(shipped.at("/hw/kinect/frame").raw.size(), 1u);
+  const Series& truth = shipped.at("/sim/truth");
+  double peak_force = 0;  // |F| on the gripper [N]
+  for (const auto& v : shipped.at("/ft/wrench_world").values) {
+    peak_force = std::max(peak_force, std::hypot(v.at("wrench.force.x"), v.at("wrench.force.y"), v.at("wrench.force.z")));
+  }
+  switch (GetParam()) {
+    case Scenario::kDoor:
+    case Scenario::kSlip:
+      EXPECT_GT(max_of(truth, "door_angle"), 0.5);  // opened (35 deg in the recorded run)
+      break;
+    case Scenario::kDrawer:
+      EXPECT_GT(max_of(truth, "drawer_travel"), 0.2);
+      break;
+    case Scenario::kLocked:
+      EXPECT_LT(max_of(truth, "door_angle"), 0.02);  // nothing opened
+      EXPECT_GT(peak_force, 40.0);                   // pulled up to the force limit
+      break;
+  }
+}
 
-  const auto tmp = std::filesystem::temp_directory_path() / ("ajar_golden_" + std::to_string(::getpid()) + ".mcap");
-  write_synthetic_trace(tmp.string(), shipped_options(GetParam()));
-  auto shipped = decode(path);
-  auto fresh = decode(tmp.string());
-  std::filesystem::remove(tmp);
-  ASSERT_EQ(shipped.size(), fresh.size());
-  for (const auto& [topic, s] : shipped) {
+TEST_P(GoldenTrace, SyntheticFallbackIsDeterministicAndShowsItsScenario) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto a = dir / ("ajar_synth_a_" + std::to_string(::getpid()) + ".mcap");
+  const auto b = dir / ("ajar_synth_b_" + std::to_string(::getpid()) + ".mcap");
+  write_synthetic_trace(a.string(), shipped_options(GetParam()));
+  write_synthetic_trace(b.string(), shipped_options(GetParam()));
+  auto first = decode(a.string());
+  auto second = decode(b.string());
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+  ASSERT_EQ(first.size(), 4u);
+  ASSERT_EQ(first.size(), second.size());
+  for (const auto& [topic, s] : first) {
     SCOPED_TRACE(topic);
-    const Series& f = fresh.at(topic);
+    const Series& f = second.at(topic);
     ASSERT_EQ(s.values.size(), f.values.size());
     ASSERT_EQ(s.raw.size(), f.raw.size());
-    for (size_t i = 0; i < s.values.size(); ++i) {
-      for (const auto& [field, v] : s.values[i]) {
-        ASSERT_NEAR(v, f.values[i].at(field), 1e-9) << "sample " << i << " " << field;
-      }
-    }
+    for (size_t i = 0; i < s.values.size(); ++i) ASSERT_EQ(s.values[i], f.values[i]) << "sample " << i;
     for (size_t i = 0; i < s.raw.size(); ++i) ASSERT_TRUE(s.raw[i] == f.raw[i]) << "frame " << i;
   }
 
   // The scenario shows in the data: pull force from F/T z (bias 1.2 N, gripper 0.97 * 8.83 N),
   // arm motion, tactile contact.
-  const Series& ft = shipped.at("/hw/ft/raw");
-  const Series& arm = shipped.at("/hw/arm/state");
-  const Series& tac = shipped.at("/hw/tactile/raw");
+  const Series& ft = first.at("/hw/ft/raw");
+  const Series& arm = first.at("/hw/arm/state");
+  const Series& tac = first.at("/hw/tactile/raw");
   double peak_pull = 0;
   for (const auto& v : ft.values) peak_pull = std::max(peak_pull, -(v.at("force_S[2]") - 1.2 + 0.97 * 0.9 * 9.81));
   double joint0_travel = std::fabs(arm.values.back().at("q[0]") - arm.values.front().at("q[0]"));

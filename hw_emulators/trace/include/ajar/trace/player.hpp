@@ -16,6 +16,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -38,6 +39,12 @@ struct PlayOptions {
   bool clock = false;
   double clock_rate_hz = 1000;
   uint32_t max_loops = 0;  // with loop: stop after this many passes (0 = until stopped)
+  // Publish every channel reliably, whatever was recorded (golden tests: with rate 0 and
+  // keep-all readers, every sample reaches the component under test, in order).
+  bool reliable = false;
+  // Called on the publishing thread after each write with the channel topic ("/hw/ft/raw"): a
+  // golden test paces the replay on the component's outputs through it. Empty = none.
+  std::function<void(const std::string&)> after_write;
 };
 
 struct PlayStats {
@@ -74,6 +81,9 @@ class Player {
   PlayStats run(const std::atomic<bool>& stop);
   // Readers matched with the writer of `topic` (channel topic, any spelling).
   size_t matched(const std::string& topic) const;
+  // Waits until the readers of `topic` acknowledged what was written (reliable writers). False on
+  // timeout or an unknown topic.
+  bool wait_for_acknowledgments(const std::string& topic, std::chrono::milliseconds timeout) const;
 
  private:
   struct Output;

@@ -15,3 +15,11 @@ if(TARGET ajar_trace_cli)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trace_npm/run.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(trace_npm_mcap_core_test PROPERTIES LABELS "integration;trace" TIMEOUT 600)
 endif()
+
+# Golden traces (domains 30-37): the real tactile and F/T driver processes fed with a shipped
+# trace's recorded inputs; outputs compared with those recorded (AJAR_REGENERATE_GOLDEN=1 rewrites).
+if(TARGET ajar_trace_dds AND TARGET ajar_tactile AND TARGET ajar_ft_sensor)
+  ajar_add_gtest(trace_golden_driver_test SOURCES trace_golden_driver_test.cpp
+    LIBS ajar_trace_dds ajar_msgs LABELS integration trace golden)
+  add_dependencies(trace_golden_driver_test ajar_tactile ajar_ft_sensor)
+endif()

@@ -208,7 +208,10 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   EXPECT_TRUE(seen) << "expected event kind " << int(c.must_see) << " on the way; events: " << kinds;
   EXPECT_GE(opened, c.min_open);
   EXPECT_LE(opened, c.max_open);
-  EXPECT_LE(fig.status_max_force, kForceLimit * 1.1) << "the planner saw more than the force limit";
+  // The limit itself (seed 001's 45 N), on the filtered wrench the planner acts on and as the
+  // test measured it on ft/wrench_world.
+  EXPECT_LE(fig.status_max_force, kForceLimit) << "the planner saw more than the force limit";
+  EXPECT_LE(fig.max_force, kForceLimit) << "ft/wrench_world exceeded the force limit";
 }
 
 const std::set<uint8_t> kAny = {K::SUCCESS, K::FAIL, K::PARTIAL, K::LOCKED, K::BLOCKED, K::SENSOR_LOST,
@@ -247,8 +250,10 @@ std::vector<WorldCase> cases() {
   v.push_back(locked);
   WorldCase slip = make_case("slippery", "slippery.pbtxt", 78);
   slip.expected = {K::SUCCESS}; slip.must_see = K::SLIP; slip.min_open = 0.5;
-  slip.known_issue = "slippery.pbtxt: the pads stay loaded when the handle turns slippery, so no SLIP "
-                     "(both finger totals below 0.5 N) is raised; the door opens without a retry";
+  slip.known_issue = "slippery.pbtxt: SLIP is raised (both pads below 0.5 N once the handle slides out at "
+                     "friction 0.01) and the planner retries, but the retry against the door closer turns the "
+                     "gripper less than 10 degrees in the first 20 cm, so the planner takes it for a drawer and "
+                     "stops at 25 cm with the door at about 0.33 rad (min_open 0.5)";
   v.push_back(slip);
   WorldCase blocked = make_case("blocked", "blocked.pbtxt", 79);
   blocked.expected = {K::BLOCKED}; blocked.min_open = 0.1; blocked.max_open = 0.27;

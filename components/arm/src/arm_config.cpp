@@ -99,7 +99,7 @@ ArmConfig resolve_arm_config(const ajar::config::ArmParameters& p, const ajar::c
     s.gains = {kp, kd};
   }
   s.command_timeout = positive_or(p.command_timeout(), 0.5, "command_timeout");
-  s.ik_rate_hz = positive_or(p.ik_rate_hz(), 10.0, "ik_rate_hz");
+  s.ik_rate_hz = positive_or(p.ik_rate_hz(), 100.0, "ik_rate_hz");
   s.max_joint_step = positive_or(p.max_joint_step(), 0.001, "max_joint_step");
   s.q_start = vector_or_empty(p.q_start(), n, "q_start");
   s.joint_limit_margin = positive_or(p.joint_limit_margin(), 0.02, "joint_limit_margin");

@@ -185,8 +185,11 @@ const ArmStepOutput& ArmController::step(const ArmStepInput& in) {
         event(ArmEvent::Level::kWarn, in.now,
               fmt("IK failed for the equilibrium point at (%.3f, %.3f, %.3f) m in W", ep_.X_WG.p.x(),
                   ep_.X_WG.p.y(), ep_.X_WG.p.z()) +
-                  fmt(" (best: %.4f m, %.4f rad off; unreachable or outside the joint limits): keeping the last q_eq",
-                      r.position_error, r.orientation_error) +
+                  (r.outside_limits
+                       ? fmt(" (reached only past the joint limits; nearest inside them %.4f m, %.4f rad off)",
+                             r.position_error, r.orientation_error)
+                       : fmt(" (unreachable: best %.4f m, %.4f rad off)", r.position_error, r.orientation_error)) +
+                  ": keeping the last q_eq" +
                   " [" + std::to_string(ik_failures_) + " failures]");
       }
     }

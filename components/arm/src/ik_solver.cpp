@@ -41,11 +41,18 @@ bool IkSolver::accept(const KDL::Frame& target, const Eigen::VectorXd& q, IkResu
   const double oe = rotation_distance(X.M, target.M);
   const bool inside = (q.array() >= lower_.array() - 1e-9).all() && (q.array() <= upper_.array() + 1e-9).all();
   const bool ok = inside && pe <= settings_.position_tolerance && oe <= settings_.orientation_tolerance;
-  // Keep the best attempt for diagnostics (weighted like the solver weighs errors).
+  // Keep the best attempt for diagnostics (weighted like the solver weighs errors), and the best
+  // one inside the limits for the at-limit answer.
   if (ok || r.q.size() == 0 || pe + 0.1 * oe < r.position_error + 0.1 * r.orientation_error) {
     r.q = q;
     r.position_error = pe;
     r.orientation_error = oe;
+    r.outside_limits = !inside;
+  }
+  if (inside && (best_inside_.size() == 0 || pe + 0.1 * oe < best_inside_pe_ + 0.1 * best_inside_oe_)) {
+    best_inside_ = q;
+    best_inside_pe_ = pe;
+    best_inside_oe_ = oe;
   }
   r.ok = ok;
   return ok;
@@ -53,6 +60,7 @@ bool IkSolver::accept(const KDL::Frame& target, const Eigen::VectorXd& q, IkResu
 
 IkResult IkSolver::solve(const KDL::Frame& target, const Eigen::VectorXd& seed) {
   IkResult r;
+  best_inside_.resize(0);
   const auto n = static_cast<unsigned int>(robot_.joint_count());
   KDL::JntArray q_init(n), q_out(n);
   std::vector<Eigen::VectorXd> seeds;
@@ -74,6 +82,31 @@ IkResult IkSolver::solve(const KDL::Frame& target, const Eigen::VectorXd& seed) 
       nr_jl_->CartToJnt(q_init, target, q_out);
       if (accept(target, q_out.data, r)) return r;
     }
+  }
+  // Nothing exact inside the limits: the nearest answer that is inside them (a limit-respecting
+  // attempt, or the best attempt pulled inside), if it is near enough.
+  std::vector<Eigen::VectorXd> near;
+  if (best_inside_.size() == seed.size()) near.push_back(best_inside_);
+  if (r.q.size() == seed.size() && r.q.allFinite()) near.push_back(clamp_inside(r.q));
+  for (const auto& q : near) {
+    const KDL::Frame X = robot_.tcp_pose(q);
+    const double pe = (X.p - target.p).Norm();
+    const double oe = rotation_distance(X.M, target.M);
+    if (pe <= settings_.at_limit_position_tolerance && oe <= settings_.at_limit_orientation_tolerance) {
+      r.q = q;
+      r.position_error = pe;
+      r.orientation_error = oe;
+      r.outside_limits = false;
+      r.at_limit = true;
+      r.ok = true;
+      return r;
+    }
+  }
+  // For the report: how near the arm can get inside its limits.
+  if (r.outside_limits && best_inside_.size() == seed.size()) {
+    r.q = best_inside_;
+    r.position_error = best_inside_pe_;
+    r.orientation_error = best_inside_oe_;
   }
   r.ok = false;
   return r;

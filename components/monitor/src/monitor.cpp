@@ -60,6 +60,7 @@ bool resolve_settings(const ajar::config::MonitorParameters& p, MonitorSettings&
         take(p.success_angle_deg(), "success_angle_deg", s.success_angle, error, deg) &&
         take(p.success_travel(), "success_travel", s.success_travel, error) &&
         take(p.sensor_deadline(), "sensor_deadline", s.sensor_deadline, error) &&
+        take(p.sensor_startup_deadline(), "sensor_startup_deadline", s.sensor_startup_deadline, error) &&
         take(p.slip_persistence(), "slip_persistence", s.slip_persistence, error) &&
         take(p.locked_force(), "locked_force", s.locked_force, error) &&
         take(p.motion_travel(), "motion_travel", s.motion_travel, error) &&
@@ -218,11 +219,15 @@ std::vector<Event> Monitor::step(const Inputs& in, double now) {
         {"tactile/features", in.last_tactile}, {"ft/wrench_world", in.last_wrench},
         {"arm/gripper_pose", in.last_gripper}};
     for (const auto& st : streams) {
-      const double since = st.last < 0.0 ? now - task_start_ : now - st.last;
-      if (since > s_.sensor_deadline) {
+      const bool never = st.last < 0.0;
+      const double since = never ? now - task_start_ : now - st.last;
+      const double deadline = never ? std::max(s_.sensor_deadline, s_.sensor_startup_deadline) : s_.sensor_deadline;
+      if (since > deadline) {
         out.push_back(make(EventKind::kSensorLost, true, st.name,
-                           std::string("no ") + st.name + " sample for " + fmt(since) +
-                               " s (sensor_deadline " + fmt(s_.sensor_deadline) + " s)"));
+                           std::string("no ") + st.name + " sample for " + fmt(since) + " s (" +
+                               (never ? "never since the task began; sensor_startup_deadline "
+                                      : "sensor_deadline ") +
+                               fmt(deadline) + " s)"));
         sensor_sent_ = final_sent_ = true;
         break;
       }

@@ -32,11 +32,13 @@ std::string box(double cx, double cy, double cz, double hx, double hy, double hz
   return s.str();
 }
 
+// Handle geoms: priority 1 so that their friction decides a contact with the pads (MuJoCo takes
+// the larger of two friction coefficients otherwise, and the slip test could never lower it).
 std::string capsule(const double a[3], const double b[3], double r, const char* rgba, double friction, const char* type = "capsule") {
   std::ostringstream s;
   s << "<geom type=\"" << type << "\" fromto=\"" << n(a[0]) << ' ' << n(a[1]) << ' ' << n(a[2]) << ' ' << n(b[0]) << ' '
     << n(b[1]) << ' ' << n(b[2]) << "\" size=\"" << n(r) << "\" rgba=\"" << rgba << "\" friction=\"" << n(friction)
-    << " 0.005 0.0001\"" << kEnv << "/>\n";
+    << " 0.005 0.0001\" priority=\"1\"" << kEnv << "/>\n";
   return s.str();
 }
 

@@ -175,7 +175,7 @@ TEST(ArmConfig, DefaultsAndBadParameters) {
   ajar::config::ArmParameters p;
   const ArmConfig c = resolve_arm_config(p, model);
   EXPECT_DOUBLE_EQ(c.settings.command_timeout, 0.5);
-  EXPECT_DOUBLE_EQ(c.settings.ik_rate_hz, 10.0);
+  EXPECT_DOUBLE_EQ(c.settings.ik_rate_hz, 100.0);
   EXPECT_EQ(c.settings.gains.kp.size(), 7);
   EXPECT_DOUBLE_EQ(c.gripper.max_width, 0.10);
   EXPECT_DOUBLE_EQ(c.gripper.max_force, 80);

@@ -79,3 +79,39 @@ TEST_F(IkSolverTest, SmallStepsStayCloseToTheSeed) {
 
 }  // namespace
 }  // namespace ajar::arm
+
+namespace ajar::arm {
+namespace {
+
+// An equilibrium point a few millimetres past the elbow limit (x = 0.70 m is about the closest
+// forward pose): the arm takes the nearest pose inside the limits rather than none, flagged
+// at_limit; far past it (x = 0.5 m, above) stays unreachable.
+TEST_F(IkSolverTest, JustPastAJointLimitGivesTheNearestPoseInsideFlaggedAtLimit) {
+  IkSolver ik(robot_, settings());
+  Eigen::VectorXd seed = ready_pose(model_);
+  bool saw_at_limit = false;
+  for (double x = 0.76; x >= 0.66; x -= 0.005) {
+    const KDL::Frame target(forward_fingers_horizontal(), KDL::Vector(x, 0.0, 1.0));
+    const IkResult r = ik.solve(target, seed);
+    if (!r.ok) {
+      EXPECT_GT(r.position_error + 0.1 * r.orientation_error, 1e-3) << "an exact answer was refused at x " << x;
+      break;
+    }
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_GE(r.q[i], robot_.limits().lower[i] + 0.02 - 1e-9);
+      EXPECT_LE(r.q[i], robot_.limits().upper[i] - 0.02 + 1e-9);
+    }
+    if (r.at_limit) {
+      saw_at_limit = true;
+      EXPECT_LE(r.position_error, ik.settings().at_limit_position_tolerance);
+      EXPECT_GT(r.position_error + 0.1 * r.orientation_error, 1e-4) << "at_limit means not exact";
+    } else {
+      EXPECT_LE(r.position_error, 1e-3);
+    }
+    seed = r.q;
+  }
+  EXPECT_TRUE(saw_at_limit) << "walking towards the robot passes through the at-limit band";
+}
+
+}  // namespace
+}  // namespace ajar::arm

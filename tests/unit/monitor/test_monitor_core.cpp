@@ -208,6 +208,29 @@ TEST(Monitor, SensorLostWhenASensorStopsDuringATask) {
   EXPECT_EQ(s.find(EventKind::kSensorLost)->source, "tactile/features");
 }
 
+TEST(Monitor, AStreamNotYetStartedGetsTheStartupDeadline) {
+  // In lockstep the world may run several times faster than the drivers start: 3 s of sim time
+  // without any ft/wrench_world is a driver still starting (the planner holds), 10 s is lost.
+  Script s;
+  s.task.phase = Phase::kGrasp;
+  s.in.status = s.task;
+  s.in.last_wrench = -1.0;  // never seen
+  for (int i = 0; i < 300; ++i) {
+    s.in.last_tactile = s.in.last_gripper = s.t;
+    for (auto& e : s.m.step(s.in, s.t)) s.events.push_back(e);
+    s.t += 0.01;
+  }
+  EXPECT_EQ(s.count(EventKind::kSensorLost), 0);
+  for (int i = 0; i < 800; ++i) {
+    s.in.last_tactile = s.in.last_gripper = s.t;
+    for (auto& e : s.m.step(s.in, s.t)) s.events.push_back(e);
+    s.t += 0.01;
+  }
+  ASSERT_EQ(s.count(EventKind::kSensorLost), 1);
+  EXPECT_EQ(s.find(EventKind::kSensorLost)->source, "ft/wrench_world");
+  EXPECT_NE(s.find(EventKind::kSensorLost)->evidence.find("never"), std::string::npos);
+}
+
 TEST(Monitor, ComponentLostOnLiveliness) {
   Script s;
   s.task.phase = Phase::kOpen;

@@ -37,7 +37,7 @@ const char* to_string(ArmMode mode);
 struct ArmSettings {
   EpcGains gains;
   double command_timeout = 0.5;      // [s]
-  double ik_rate_hz = 10.0;          // [Hz]
+  double ik_rate_hz = 100.0;         // [Hz] upper bound; each fresh EP is converted
   double max_joint_step = 0.001;     // [rad] per control step
   double joint_limit_margin = 0.02;  // [rad]
   double max_stiffness_scale = 1.5;

@@ -97,6 +97,7 @@ struct MonitorSettings {
   double blocked_progress = 0.005;
   double blocked_force = 25.0;
   double blocked_rise = 2.0;
+  double sensor_startup_deadline = 10.0;
   double wrong_direction_travel = 0.015;
   double partial_travel = 0.03;
   double push_success_travel = 0.25;

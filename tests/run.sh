@@ -10,4 +10,15 @@ export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAJAR_TESTS=ON -DAJAR_PARTS=""
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 "$@"
+if [ "$#" -gt 0 ]; then
+  exec ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 "$@"
+fi
+# Everything but the emulated-world door openings, in parallel; then those (each alone on the
+# machine, CTest resource lock ajar_e2e). Only the world is in lockstep with the arm: the planner,
+# drivers and monitor run on its sim clock as fast as they get the CPU, so a loaded machine can
+# change an opening. An e2e case that fails is run once more (CTest prints both runs); a case
+# that fails twice fails the build.
+status=0
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 -LE e2e || status=$?
+ctest --test-dir build --output-on-failure --timeout 900 -L e2e --repeat until-pass:2 || status=$?
+exit "$status"

@@ -20,6 +20,7 @@
 
 #include <chrono>
 #include <climits>
+#include <ctime>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +32,8 @@
 
 #include "ajar/runtime/participant.hpp"
 #include "ajar/runtime/time.hpp"
+#include "ajar/sim/kinect_model.hpp"
+#include "ajar/sim/kinect_renderer.hpp"
 #include "ajar/sim/world.hpp"
 #include "device/ArmStatePubSubTypes.h"
 #include "device/ArmTorqueCommandPubSubTypes.h"
@@ -136,6 +139,41 @@ double world_alone(const Options& o) {
   return o.seconds / wall;
 }
 
+// Cost of one Kinect frame on the render thread [ms]: the render (EGL or mj_ray) and the device
+// model (noise, quantisation, edges), averaged over `frames` frames.
+void kinect_cost(const Options& o, int frames, int downsample) {
+  auto w = ajar::sim::World::load(o.world, {});
+  ajar::sim::KinectRenderer r(*w, ajar::config::RENDER_AUTO, 2, downsample);
+  std::vector<float> depth;
+  std::vector<uint8_t> rgb;
+  std::vector<uint16_t> mm;
+  const ajar::sim::KinectNoiseModel model;
+  r.render(w->qpos(), depth, rgb);  // warm-up (shader compilation, buffers)
+  model.apply(depth, mm, 0, r.width(), r.height());
+  // CPU time of the whole process (Mesa's llvmpipe renders on threads of its own): on a loaded
+  // machine wall time says more about the neighbours than about the frame.
+  auto cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
+  double render_s = 0, model_s = 0, render_wall = 0;
+  for (int i = 0; i < frames; ++i) {
+    const double c0 = cpu();
+    const auto t0 = Clock::now();
+    r.render(w->qpos(), depth, rgb);
+    render_wall += std::chrono::duration<double>(Clock::now() - t0).count();
+    const double c1 = cpu();
+    model.apply(depth, mm, static_cast<uint64_t>(i), r.width(), r.height());
+    render_s += c1 - c0;
+    model_s += cpu() - c1;
+  }
+  std::printf("Kinect frame (%s, %d x %d), CPU: render %.1f ms (wall %.1f ms), device model %.1f ms   (%s)\n",
+              r.backend_name(), r.width(), r.height(), 1e3 * render_s / frames, 1e3 * render_wall / frames, 1e3 * model_s / frames,
+              load_average().c_str());
+  std::fflush(stdout);
+}
+
 int answer(int domain, const std::string& qos, const std::string& profile, const std::string& world) {
   auto model = ajar::sim::World::load(world, {});
   ajar::runtime::ParticipantOptions o;
@@ -178,13 +216,13 @@ std::string bindings(const Options& o) {
 }
 
 // RTF of lockstep: sim seconds advanced per wall second, measured on the `clock` topic.
-Run lockstep(const Options& o, int domain, double kinect_rate_hz, bool with_arm) {
+Run lockstep(const Options& o, int domain, double kinect_rate_hz, bool with_arm, int downsample = 0) {
   const std::string dep = "/tmp/bench_sim_" + std::to_string(getpid()) + "_" + std::to_string(domain) + ".pbtxt";
   {
     std::ofstream f(dep);
     f << "name: \"bench_sim\"\ndomain_id: " << domain << "\nqos_file: \"" << o.qos << "\"\nclock: CLOCK_SIM\n"
       << "components { name: \"world\" kind: \"sim\"" << bindings(o) << " sim { world: \"" << o.world
-      << "\" lockstep: true seed: 1 clock_every_steps: " << o.clock_every << " overrides { kinect_rate_hz: " << kinect_rate_hz << " } } }\n"
+      << "\" lockstep: true seed: 1 clock_every_steps: " << o.clock_every << " overrides { kinect_rate_hz: " << kinect_rate_hz << " kinect_downsample: " << downsample << " } } }\n"
       << "components { name: \"arm\" kind: \"arm\"" << bindings(o) << " arm { robot: \"" << source_dir()
       << "/deployments/robots/iiwa14.pbtxt\" } }\n";
   }
@@ -268,6 +306,9 @@ int main(int argc, char** argv) {
               o.seconds, sysconf(_SC_NPROCESSORS_ONLN));
   if (!o.control_profile.empty()) std::printf("hw/arm/state + hw/arm/torque_cmd on QoS profile '%s'\n", o.control_profile.c_str());
   figure("world alone (physics + sensor readings, no DDS)", world_alone(o));
+  if (o.kinect) {
+    for (int ds : {1, 2, 4}) kinect_cost(o, 20, ds);
+  }
   figure("lockstep, ajar_sim + ajar_arm processes, Kinect off", lockstep(o, 45, -1, true));
   if (o.clock_profile.empty()) {
     Options fast = o;
@@ -276,7 +317,11 @@ int main(int argc, char** argv) {
     fast.clock_every = 10;
     figure("  the same, and the clock every 10 steps", lockstep(fast, 43, -1, true));
   }
-  if (o.kinect) figure("lockstep, ajar_sim + ajar_arm processes, Kinect 30 Hz", lockstep(o, 46, 30, true));
+  if (o.kinect) {
+    figure("lockstep, ajar_sim + ajar_arm processes, Kinect 30 Hz", lockstep(o, 46, 30, true));
+    figure("  the same, Kinect rendered at 320 x 240 (downsample 2)", lockstep(o, 42, 30, true, 2));
+    figure("  the same, Kinect rendered at 160 x 120 (downsample 4)", lockstep(o, 41, 30, true, 4));
+  }
   if (o.answerer) {
     figure("lockstep, ajar_sim + minimal answerer, Kinect off", lockstep(o, 47, -1, false));
     if (o.kinect) figure("lockstep, ajar_sim + minimal answerer, Kinect 30 Hz", lockstep(o, 48, 30, false));

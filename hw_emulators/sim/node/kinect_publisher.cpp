@@ -66,8 +66,10 @@ void KinectPublisher::publish(const Job& job) {
 void KinectPublisher::render_loop(const World& world) {
   std::unique_ptr<KinectRenderer> renderer;
   try {
-    renderer = std::make_unique<KinectRenderer>(world, world.config().kinect().renderer());
-    ctx_.log().info("Kinect: {} ({}), {} Hz", renderer->backend_name(), renderer->note(), world.config().kinect().rate_hz());
+    const int ds = static_cast<int>(std::max<uint32_t>(1, world.config().kinect().downsample()));
+    renderer = std::make_unique<KinectRenderer>(world, world.config().kinect().renderer(), 2, ds);
+    ctx_.log().info("Kinect: {} ({}), {} Hz, rendered at {} x {}", renderer->backend_name(), renderer->note(),
+                    world.config().kinect().rate_hz(), renderer->width(), renderer->height());
   } catch (const std::exception& e) {
     ctx_.log().error("Kinect renderer unavailable, no hw/kinect/frame: {}", e.what());
   }
@@ -79,6 +81,9 @@ void KinectPublisher::render_loop(const World& world) {
   cv_.notify_all();
   if (!renderer) return;
   std::vector<float> depth_m;
+  std::vector<uint16_t> coarse_mm;   // downsampled render: modelled at its own size, then spread
+  std::vector<uint8_t> coarse_rgb;
+  const int factor = KinectIntrinsics::kWidth / renderer->width();
   const KinectNoiseModel model = [&] {
     KinectNoiseModel m;
     m.noise = noise_;
@@ -93,8 +98,16 @@ void KinectPublisher::render_loop(const World& world) {
     todo_.reset();
     Job& job = *rendering_;
     lock.unlock();
-    renderer->render(job.qpos, depth_m, rgb_);
-    model.apply(depth_m, depth_mm_, seed_ * 0x9E3779B97F4A7C15ull + job.sequence);
+    const uint64_t key = seed_ * 0x9E3779B97F4A7C15ull + job.sequence;
+    if (factor == 1) {
+      renderer->render(job.qpos, depth_m, rgb_);
+      model.apply(depth_m, depth_mm_, key);
+    } else {
+      renderer->render(job.qpos, depth_m, coarse_rgb);
+      model.apply(depth_m, coarse_mm, key, renderer->width(), renderer->height());
+      upsample(coarse_mm, renderer->width(), renderer->height(), 1, factor, depth_mm_);
+      upsample(coarse_rgb, renderer->width(), renderer->height(), 3, factor, rgb_);
+    }
     if (!lockstep_) publish(job);
     lock.lock();
     if (lockstep_) {

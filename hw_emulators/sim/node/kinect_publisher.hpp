@@ -1,5 +1,7 @@
 // Kinect frames of the sim node on `hw/kinect/frame` (device::msg::KinectFrame, depth in mm,
 // 0 = invalid; QoS "camera_frame": data sharing, loaned samples, no copy of the 1.2 MB frame).
+// With the world's kinect.downsample > 1 the frame is rendered and modelled coarser and each
+// value spread over downsample x downsample pixels of the 640 x 480 frame.
 //
 // Rendering runs on a thread of its own (which owns the EGL context). Lockstep: the physics
 // thread exposes a frame at step k and publishes it, after waiting for the render if need be, at

@@ -44,6 +44,7 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   truth_every_ = every(w.truth_rate_hz(), dt);
   kinect_every_ = every(w.kinect().rate_hz(), dt);
   clock_every_ = std::max<uint64_t>(1, params_.clock_every_steps());
+  max_rtf_ = std::max(0.0, params_.lockstep_max_real_time_factor());
 
   arm_state_ = ctx.make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control_fast");
   ft_ = ctx.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
@@ -209,6 +210,12 @@ void SimNode::on_torque_command(const device::msg::ArmTorqueCommand& m) {
   apply_pending_commands_locked();
   world_->step();
   ++answered_;
+  if (max_rtf_ > 0) {
+    // Paced: sim time since the first step may not run ahead of max_rtf_ times the wall time.
+    const auto due = lockstep_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(answered_ * world_->timestep() / max_rtf_));
+    if (due > std::chrono::steady_clock::now()) std::this_thread::sleep_until(due);
+  }
   publish_step_locked();
 }
 
@@ -223,6 +230,9 @@ void SimNode::run_lockstep_watchdog() {
   std::unique_lock<std::mutex> lock(mutex_);
   if (stop_) return;
   lockstep_started_ = true;
+  lockstep_start_ = std::chrono::steady_clock::now() -
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(
+                        max_rtf_ > 0 ? answered_ * world_->timestep() / max_rtf_ : 0.0));
   // Step 0, or the step a re-activation stopped at.
   publish_step_locked();
   while (!stop_) {

@@ -26,6 +26,8 @@
 // state/answer pair travels without acknowledgements. A watchdog thread publishes the state and
 // the clock of a step again when it is not answered within resend_after_ms (a best-effort reader
 // may have missed it, or the driver is not matched yet).
+// lockstep_max_real_time_factor caps the pace (only the arm driver gates the world: a component
+// that reacts on wall time falls behind in sim time when the world runs fast).
 // Real time: steps paced by the wall clock (times real_time_factor) with the latest command.
 #pragma once
 
@@ -97,6 +99,8 @@ class SimNode : public ajar::runtime::Node {
   std::optional<std::array<double, 3>> base_pending_;
   bool lockstep_started_ = false;  // the state of step_count() is out, an answer may step
   uint64_t answered_ = 0;          // lockstep steps taken (the watchdog sees progress)
+  double max_rtf_ = 0;             // SimParameters.lockstep_max_real_time_factor
+  std::chrono::steady_clock::time_point lockstep_start_;
 
   // Per-step samples, filled in place (see the header comment).
   device::msg::ArmState state_msg_;

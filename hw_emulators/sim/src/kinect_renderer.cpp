@@ -22,7 +22,8 @@ struct KinectRenderer::Impl {
   mjData* d = nullptr;
   int camera = -1;
   int ray_threads = 2;
-  KinectIntrinsics K;
+  int W = KinectIntrinsics::kWidth, H = KinectIntrinsics::kHeight;  // rendered size
+  KinectIntrinsics K;  // of the rendered size
 #if AJAR_SIM_HAVE_EGL
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
@@ -84,7 +85,7 @@ struct KinectRenderer::Impl {
     cam.type = mjCAMERA_FIXED;
     cam.fixedcamid = camera;
     mjv_defaultOption(&opt);
-    gl_depth.resize(static_cast<size_t>(KinectIntrinsics::kWidth) * KinectIntrinsics::kHeight);
+    gl_depth.resize(static_cast<size_t>(W) * H);
     gl_rgb.resize(gl_depth.size() * 3);
     return "";
 #else
@@ -93,7 +94,6 @@ struct KinectRenderer::Impl {
   }
 
   void render_gl(std::vector<float>& depth, std::vector<uint8_t>& rgb) {
-    constexpr int W = KinectIntrinsics::kWidth, H = KinectIntrinsics::kHeight;
     mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scene);
     // The cheapest passes: no shadows, reflections, skybox or anti-aliasing.
     scene.flags[mjRND_SHADOW] = 0;
@@ -118,7 +118,6 @@ struct KinectRenderer::Impl {
   }
 
   void render_rays(std::vector<float>& depth, std::vector<uint8_t>& rgb) {
-    constexpr int W = KinectIntrinsics::kWidth, H = KinectIntrinsics::kHeight;
     depth.assign(static_cast<size_t>(W) * H, 0.0f);
     rgb.assign(depth.size() * 3, 0);
     const mjtNum* p = d->cam_xpos + 3 * camera;
@@ -149,8 +148,18 @@ struct KinectRenderer::Impl {
   }
 };
 
-KinectRenderer::KinectRenderer(const World& world, ajar::config::Renderer choice, int ray_threads)
+KinectRenderer::KinectRenderer(const World& world, ajar::config::Renderer choice, int ray_threads, int downsample)
     : impl_(std::make_unique<Impl>()) {
+  if (downsample != 1 && downsample != 2 && downsample != 4) {
+    throw std::invalid_argument("Kinect renderer: downsample " + std::to_string(downsample) + " (use 1, 2 or 4)");
+  }
+  impl_->W = KinectIntrinsics::kWidth / downsample;
+  impl_->H = KinectIntrinsics::kHeight / downsample;
+  // Pixel centres of the coarse image: the same field of view, fx / downsample.
+  impl_->K.fx /= downsample;
+  impl_->K.fy /= downsample;
+  impl_->K.cx = (impl_->W - 1) / 2.0;
+  impl_->K.cy = (impl_->H - 1) / 2.0;
   impl_->m = world.model();
   impl_->d = mj_makeData(impl_->m);
   impl_->camera = mj_name2id(impl_->m, mjOBJ_CAMERA, names::kCamera);
@@ -173,6 +182,9 @@ KinectRenderer::KinectRenderer(const World& world, ajar::config::Renderer choice
 }
 
 KinectRenderer::~KinectRenderer() = default;
+
+int KinectRenderer::width() const { return impl_->W; }
+int KinectRenderer::height() const { return impl_->H; }
 
 void KinectRenderer::render(const std::vector<double>& qpos, std::vector<float>& depth_m, std::vector<uint8_t>& rgb) {
   auto& I = *impl_;

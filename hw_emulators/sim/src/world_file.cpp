@@ -167,6 +167,7 @@ void apply_defaults(World& w) {
   if (!n.has_joint_position_sigma()) n.set_joint_position_sigma(1e-5);
   if (!n.has_joint_velocity_sigma()) n.set_joint_velocity_sigma(1e-3);
   w.mutable_kinect()->set_rate_hz(or_default(w.kinect().rate_hz(), 30.0));
+  if (w.kinect().downsample() == 0) w.mutable_kinect()->set_downsample(1);
   w.set_timestep(or_default(w.timestep(), 0.001));
   if (w.slip().at() > 0) w.mutable_slip()->set_friction(or_default(w.slip().friction(), 0.05));
   w.set_tactile_rate_hz(or_default(w.tactile_rate_hz(), 100.0));
@@ -186,6 +187,7 @@ void apply_overrides(World& w, const ajar::config::WorldOverrides& o) {
   if (o.kinect_rate_hz() > 0) w.mutable_kinect()->set_rate_hz(o.kinect_rate_hz());
   if (o.kinect_rate_hz() < 0) w.mutable_kinect()->set_renderer(ajar::config::RENDER_OFF);
   if (o.renderer() != ajar::config::RENDER_AUTO) w.mutable_kinect()->set_renderer(o.renderer());
+  if (o.kinect_downsample() != 0) w.mutable_kinect()->set_downsample(o.kinect_downsample());
   if (o.noise_off()) {
     auto& n = *w.mutable_noise();
     n.set_ft_force_sigma(0);
@@ -248,6 +250,10 @@ void validate(const World& w, const std::string& where) {
   check(where, "noise.tactile_sigma_counts", n.tactile_sigma_counts(), 0.0, 200.0);
   check(where, "timestep", w.timestep(), 1e-4, 0.005);
   check(where, "kinect.rate_hz", w.kinect().rate_hz(), 0.1, 60.0);
+  const uint32_t ds = w.kinect().downsample();
+  if (ds != 1 && ds != 2 && ds != 4) {
+    throw WorldError(where + ": kinect.downsample: " + std::to_string(ds) + " (use 1 for 640 x 480, 2 or 4)");
+  }
   check(where, "tactile_rate_hz", w.tactile_rate_hz(), 1.0, 1.0 / w.timestep());
   check(where, "gripper_rate_hz", w.gripper_rate_hz(), 1.0, 1.0 / w.timestep());
   check(where, "truth_rate_hz", w.truth_rate_hz(), 1.0, 1.0 / w.timestep());

@@ -77,6 +77,33 @@ TEST(KinectRender, EglAndRayAgreeOnDepth) {
   EXPECT_LT(diff[diff.size() * 95 / 100], 0.01) << "95th percentile [m] (edges differ by a pixel)";
 }
 
+TEST(KinectRender, DownsampledRenderSeesTheSameSceneCoarser) {
+  auto w = test::load("default");
+  KinectRenderer full(*w, ajar::config::RENDER_AUTO);
+  KinectRenderer half(*w, ajar::config::RENDER_AUTO, 2, 2);
+  ASSERT_EQ(half.width(), W / 2);
+  ASSERT_EQ(half.height(), H / 2);
+  std::vector<float> d_full, d_half;
+  std::vector<uint8_t> rgb_full, rgb_half;
+  full.render(w->qpos(), d_full, rgb_full);
+  half.render(w->qpos(), d_half, rgb_half);
+  ASSERT_EQ(d_half.size(), static_cast<size_t>(W * H / 4));
+  ASSERT_EQ(rgb_half.size(), d_half.size() * 3);
+  // The coarse pixel (u, v) covers full pixels 2u..2u+1, 2v..2v+1: same depth on smooth surfaces.
+  std::vector<double> diff;
+  for (int v = 0; v < H / 2; ++v) {
+    for (int u = 0; u < W / 2; ++u) {
+      const float a = d_half[static_cast<size_t>(v) * (W / 2) + u], b = d_full[static_cast<size_t>(2 * v) * W + 2 * u];
+      if (a > 0 && b > 0) diff.push_back(std::abs(a - b));
+    }
+  }
+  ASSERT_GT(diff.size(), d_half.size() * 9 / 10);
+  std::nth_element(diff.begin(), diff.begin() + diff.size() / 2, diff.end());
+  EXPECT_LT(diff[diff.size() / 2], 0.01) << "median depth difference [m]";
+  EXPECT_NEAR(d_half[20 * (W / 2) + 160], door_face_depth(*w, 320, 40), 0.02) << "the door face";
+  EXPECT_THROW(KinectRenderer(*w, ajar::config::RENDER_RAY, 2, 3), std::invalid_argument);
+}
+
 TEST(KinectRender, FrameThroughTheNoiseModelIsValidOnTheDoor) {
   auto w = test::load("default");
   KinectRenderer r(*w, ajar::config::RENDER_AUTO);

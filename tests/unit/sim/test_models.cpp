@@ -84,6 +84,42 @@ TEST(KinectModel, NoisyPlaneHasTheRightMeanAndSpread) {
   EXPECT_EQ(mm, again) << "same seed, same frame";
 }
 
+TEST(KinectModel, PixelDrawsAreStandardNormalIndependentAndKeyedByFrame) {
+  constexpr int N = 200000;
+  double mean = 0, sq = 0, lag1 = 0, cross = 0, beyond3 = 0;
+  double prev = KinectNoiseModel::standard_normal(5, 0);
+  for (int i = 1; i <= N; ++i) {
+    const double x = KinectNoiseModel::standard_normal(5, static_cast<uint64_t>(i));
+    mean += x / N;
+    sq += x * x / N;
+    lag1 += x * prev / N;  // neighbouring pixels
+    cross += x * KinectNoiseModel::standard_normal(6, static_cast<uint64_t>(i)) / N;  // next frame
+    beyond3 += std::abs(x) > 3.0 ? 1.0 / N : 0.0;
+    prev = x;
+  }
+  EXPECT_NEAR(mean, 0.0, 0.01);
+  EXPECT_NEAR(std::sqrt(sq - mean * mean), 1.0, 0.01);
+  EXPECT_NEAR(lag1, 0.0, 0.01) << "neighbouring pixels correlated";
+  EXPECT_NEAR(cross, 0.0, 0.01) << "the same pixel in two frames correlated";
+  EXPECT_NEAR(beyond3, 0.0027, 0.0006) << "Gaussian tails (P(|x| > 3) = 0.27 %)";
+  EXPECT_EQ(KinectNoiseModel::standard_normal(5, 17), KinectNoiseModel::standard_normal(5, 17));
+}
+
+TEST(KinectModel, UpsampleSpreadsEachValueOverAFactorSquare) {
+  const std::vector<uint16_t> in = {1, 2, 3, 4, 5, 6};  // 3 x 2
+  std::vector<uint16_t> out;
+  upsample(in, 3, 2, 1, 2, out);
+  ASSERT_EQ(out.size(), 24u);
+  const std::vector<uint16_t> want = {1, 1, 2, 2, 3, 3, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 4, 4, 5, 5, 6, 6};
+  EXPECT_EQ(out, want);
+  const std::vector<uint8_t> rgb = {10, 20, 30, 40, 50, 60};  // 2 x 1, 3 channels
+  std::vector<uint8_t> big;
+  upsample(rgb, 2, 1, 3, 2, big);
+  const std::vector<uint8_t> want_rgb = {10, 20, 30, 10, 20, 30, 40, 50, 60, 40, 50, 60,
+                                         10, 20, 30, 10, 20, 30, 40, 50, 60, 40, 50, 60};
+  EXPECT_EQ(big, want_rgb);
+}
+
 TEST(KinectModel, OutOfRangeAndFarSideOfEdgesAreInvalid) {
   KinectNoiseModel m;
   m.noise = false;

@@ -111,6 +111,22 @@ TEST(WorldFile, OverridesMakeTheHandleSlipperyAndTheSensorsIdeal) {
   EXPECT_EQ(w.noise().ft_force_bias(0), 0.0);
 }
 
+TEST(WorldFile, KinectDownsampleDefaultsToFullResolutionAndIsChecked) {
+  auto w = load_world(world_path("default"));
+  EXPECT_EQ(w.kinect().downsample(), 1u);
+  ajar::config::WorldOverrides o;
+  o.set_kinect_downsample(2);
+  apply_overrides(w, o);
+  EXPECT_EQ(w.kinect().downsample(), 2u);
+  const auto path = write_temp("ds3.pbtxt", "kinect { downsample: 3 }\n");
+  try {
+    load_world(path);
+    FAIL() << "expected a WorldError";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("kinect.downsample"), std::string::npos) << e.what();
+  }
+}
+
 TEST(WorldFile, ExternalDoorModelIsSplicedAndDriven) {
   const auto mjcf = write_temp("ext_door.xml", R"(<mujoco>
   <body name="my_door" pos="0 -0.8 0">

@@ -5,6 +5,7 @@
 // Frame: optical C (x right, y down, z forward); depth is z in C, not range along the ray.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,9 +27,36 @@ struct KinectNoiseModel {
   static double sigma_z(double z_m) { return 0.0012 + 0.0019 * (z_m - 0.4) * (z_m - 0.4); }
   /// Nearest depth the 11-bit disparity can represent.
   static double quantise(double z_m);
-  /// depth_m: 640 x 480 true z [m], 0 = no surface. Output [mm], 0 = invalid. The noise is drawn
-  /// from a generator seeded with `seed` (deterministic per frame).
-  void apply(const std::vector<float>& depth_m, std::vector<uint16_t>& depth_mm, uint64_t seed) const;
+  /// The N(0, 1) draw of `pixel` in the frame keyed by `seed`: a function of both only (a hash
+  /// picking one of 65536 equiprobable quantiles), so frames repeat exactly and pixels are
+  /// independent.
+  static double standard_normal(uint64_t seed, uint64_t pixel);
+  /// depth_m: 640 x 480 true z [m], 0 = no surface. Output [mm], 0 = invalid. The noise of pixel
+  /// i is standard_normal(seed, i) (deterministic per frame).
+  void apply(const std::vector<float>& depth_m, std::vector<uint16_t>& depth_mm, uint64_t seed) const {
+    apply(depth_m, depth_mm, seed, KinectIntrinsics::kWidth, KinectIntrinsics::kHeight);
+  }
+  /// The same for a width x height image (a downsampled render, KinectSettings.downsample).
+  void apply(const std::vector<float>& depth_m, std::vector<uint16_t>& depth_mm, uint64_t seed, int width,
+             int height) const;
 };
+
+/// Nearest-neighbour upsampling by `factor` of a width x height image of `channels` values per
+/// pixel (row-major): each value covers factor x factor pixels of the output.
+template <class T>
+void upsample(const std::vector<T>& in, int width, int height, int channels, int factor, std::vector<T>& out) {
+  const size_t ow = static_cast<size_t>(width) * factor;
+  out.resize(ow * height * factor * channels);
+  for (int v = 0; v < height; ++v) {
+    T* row = out.data() + static_cast<size_t>(v) * factor * ow * channels;
+    const T* src = in.data() + static_cast<size_t>(v) * width * channels;
+    for (int u = 0; u < width; ++u) {
+      for (int k = 0; k < factor; ++k) {
+        for (int c = 0; c < channels; ++c) row[(static_cast<size_t>(u) * factor + k) * channels + c] = src[u * channels + c];
+      }
+    }
+    for (int k = 1; k < factor; ++k) std::copy_n(row, ow * channels, row + k * ow * channels);
+  }
+}
 
 }  // namespace ajar::sim

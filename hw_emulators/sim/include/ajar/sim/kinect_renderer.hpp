@@ -1,5 +1,5 @@
 // Renders the Kinect's view of a world state: true depth [m] (z in the optical frame C, 0 = no
-// surface) and RGB from the geoms' colours, 640 x 480, row-major, row 0 at the top.
+// surface) and RGB from the geoms' colours, 640 x 480 (or downsampled), row-major, row 0 at the top.
 //
 // Backends: MuJoCo's OpenGL renderer in an offscreen EGL context (EGL_PLATFORM=surfaceless, no
 // display, Mesa's llvmpipe without a GPU), or mj_ray per pixel (no OpenGL, slower, flat colours).
@@ -21,12 +21,15 @@ namespace ajar::sim {
 class KinectRenderer {
  public:
   enum class Backend { kEgl, kRay };
-  KinectRenderer(const World& world, ajar::config::Renderer choice, int ray_threads = 2);
+  /// `downsample` (1, 2, 4): render at 640 / downsample x 480 / downsample, same field of view.
+  KinectRenderer(const World& world, ajar::config::Renderer choice, int ray_threads = 2, int downsample = 1);
   ~KinectRenderer();
   Backend backend() const { return backend_; }
   const char* backend_name() const { return backend_ == Backend::kEgl ? "egl" : "mj_ray"; }
   const std::string& note() const { return note_; }
-  /// Renders the state `qpos` (World::qpos()).
+  int width() const;   // of the rendered images [px]
+  int height() const;
+  /// Renders the state `qpos` (World::qpos()) at width() x height().
   void render(const std::vector<double>& qpos, std::vector<float>& depth_m, std::vector<uint8_t>& rgb);
 
  private:

@@ -47,13 +47,18 @@ TEST_P(ShippedWorld, LoadsBuildsAndStartsLatchedOrFree) {
   const double standoff = w->config().has_door() ? w->config().door().handle().standoff() : w->config().drawer().handle().standoff();
   const double wrist[3] = {h.p[0] - standoff - 0.286, h.p[1], h.p[2]};
   const double d = std::hypot(wrist[0] - shoulder.p[0], wrist[1] - shoulder.p[1], wrist[2] - shoulder.p[2]);
+  if (w->robot().has_base()) {
+    // A far start (seed 001): out of the arm's reach until the base drives up.
+    EXPECT_GT(d, 0.80) << GetParam();
+    return;
+  }
   EXPECT_GT(d, 0.42) << GetParam();
   EXPECT_LT(d, 0.80) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorld,
                          ::testing::Values("default", "lever_pull", "lever_push", "knob_pull", "drawer", "locked",
-                                           "blocked", "slippery"));
+                                           "blocked", "slippery", "lever_pull_far"));
 
 TEST(WorldFile, DefaultsFillAnEmptyWorld) {
   ajar::config::World w;

@@ -72,21 +72,23 @@ class SimLockstepTest : public ::testing::Test {
     gripper_cmd_ = p_->make_writer<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command");
     readers_.push_back(p_->make_reader<device::msg::ArmStatePubSubType>(
         "hw/arm/state", "control", [this](const device::msg::ArmState& s) { on_state(s); }));
-    readers_.push_back(p_->make_reader<rosgraph_msgs::msg::ClockPubSubType>(
+    clock_reader_ = p_->make_reader<rosgraph_msgs::msg::ClockPubSubType>(
         "clock", "clock", [this](const rosgraph_msgs::msg::Clock& c) {
           std::lock_guard<std::mutex> lock(mutex_);
           const int64_t ns = ajar::runtime::from_msg(c.clock()).time_since_epoch().count();
-          // The world publishes the clock once per step, increasing. Seen here: a reliable
-          // keep-last-1 reader's callbacks now and then deliver step k - 1 just after k (two
-          // DDS threads taking samples; reported to the runtime), so only a larger step back
-          // fails, and the newest time is kept.
+          // The world publishes the clock once per step, increasing (a step it waits on may go
+          // again: the same time). This reader once saw step k + 1 before k now and then: data
+          // sharing lent it the writer's slot of step k - 1 after the writer had reused it for
+          // k + 1. The runtime's Reader now drops reused slots (is_sample_valid), so no sample
+          // may arrive out of order.
           if (ns < last_clock_ns_) {
             ++clock_backwards_;
             max_back_ns_ = std::max(max_back_ns_, last_clock_ns_ - ns);
           }
           last_clock_ns_ = std::max(last_clock_ns_, ns);
           count("clock");
-        }));
+        });
+    readers_.push_back(clock_reader_);
     readers_.push_back(p_->make_reader<device::msg::RawWrenchPubSubType>(
         "hw/ft/raw", "sensor_1khz", [this](const device::msg::RawWrench& w) {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -127,6 +129,7 @@ class SimLockstepTest : public ::testing::Test {
   void TearDown() override {
     sim_.reset();
     readers_.clear();
+    clock_reader_.reset();
     cmd_.reset();
     gripper_cmd_.reset();
     p_.reset();
@@ -171,6 +174,7 @@ class SimLockstepTest : public ::testing::Test {
   std::shared_ptr<ajar::runtime::Writer<device::msg::ArmTorqueCommandPubSubType>> cmd_;
   std::shared_ptr<ajar::runtime::Writer<device::msg::GripperCommandPubSubType>> gripper_cmd_;
   std::vector<std::shared_ptr<ajar::runtime::ReaderBase>> readers_;
+  std::shared_ptr<ajar::runtime::Reader<rosgraph_msgs::msg::ClockPubSubType>> clock_reader_;
   std::unique_ptr<ChildProcess> sim_;
   std::mutex mutex_;
   std::condition_variable cv_;
@@ -224,8 +228,9 @@ TEST_F(SimLockstepTest, PublishesEveryDeviceTopicAndAdvancesOnlyWhenAnswered) {
   // Resends of step 400 are answered by on_state; nudge it once in case the resend was missed.
   ASSERT_TRUE(wait(60s, [&] { return last_step_ >= 1200; }));
   EXPECT_TRUE(wait(5s, [&] { return std::abs(width_ - 0.04) < 0.003; })) << "width " << width_;
-  EXPECT_LE(max_back_ns_, 1000000) << clock_backwards_ << " clock samples out of order";
-  if (clock_backwards_ > 0) std::fprintf(stderr, "note: %d clock samples delivered out of order\n", clock_backwards_);
+  EXPECT_EQ(clock_backwards_, 0) << "clock samples out of order, by up to " << max_back_ns_ << " ns";
+  std::fprintf(stderr, "note: %zu clock samples dropped by the runtime (data-sharing slot reused before delivery)\n",
+               clock_reader_->overwritten_count());
 }
 
 }  // namespace

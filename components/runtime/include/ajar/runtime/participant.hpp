@@ -139,14 +139,32 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
 
 /// Delivers each valid sample to a callback on the DDS listener thread. Samples are taken as
 /// loans, so with data sharing a sample is read in place, never copied.
+///
+/// Data sharing lends the writer's own memory, and a writer reuses a slot of its pool for a newer
+/// sample when the reader lags (its history is only so deep): a loaned sample can change under the
+/// reader, which then saw step k + 1 in the slot of step k - 1 and k after it (the clock went back
+/// by a step). So a sample whose slot was reused is dropped (DataReader::is_sample_valid), and a
+/// small plain sample (<= kCopyBytes, what data sharing carries at 1 kHz) is copied and checked
+/// after the copy, so the callback never sees a value change under it. Large samples (camera
+/// frames) are checked before the callback and read in place, as before.
 template <class PubSubT>
 class Reader final : public ReaderBase {
  public:
   using Msg = typename PubSubT::type;
   using Callback = std::function<void(const Msg&)>;
-  explicit Reader(Callback cb) : callback_(std::move(cb)) {}
+  static constexpr size_t kCopyBytes = 16 * 1024;
+  explicit Reader(Callback cb) : callback_(std::move(cb)), copy_small_(sizeof(Msg) <= kCopyBytes && is_plain()) {}
+  /// Samples dropped because the writer had reused their data-sharing slot before delivery.
+  size_t overwritten_count() const { return overwritten_.load(); }
 
  private:
+  static bool is_plain() {
+#ifdef TOPIC_DATA_TYPE_API_HAS_IS_PLAIN
+    return PubSubT().is_plain();
+#else
+    return false;
+#endif
+  }
   void on_data_available(dds::DataReader* reader) override {
     // Several transports (shared memory, UDP, data sharing) have receive threads of their own and
     // may call this at once; taking under one lock keeps callbacks in order, one at a time.
@@ -156,12 +174,32 @@ class Reader final : public ReaderBase {
     dds::SampleInfoSeq infos;
     while (reader->take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
-        if (infos[i].valid_data && callback_) callback_(data[i]);
+        if (infos[i].valid_data && callback_) deliver(reader, data[i], infos[i]);
       }
       reader->return_loan(data, infos);
     }
   }
+  void deliver(dds::DataReader* reader, const Msg& m, const dds::SampleInfo& info) {
+    if (copy_small_) {
+      if (!copy_) copy_ = std::make_unique<Msg>();  // once: generated constructors are not free
+      *copy_ = m;
+      if (!reader->is_sample_valid(&m, &info)) {
+        ++overwritten_;
+        return;
+      }
+      callback_(*copy_);
+      return;
+    }
+    if (!reader->is_sample_valid(&m, &info)) {
+      ++overwritten_;
+      return;
+    }
+    callback_(m);
+  }
   Callback callback_;
+  const bool copy_small_;
+  std::unique_ptr<Msg> copy_;
+  std::atomic<size_t> overwritten_{0};
   std::mutex take_mutex_;
 };
 

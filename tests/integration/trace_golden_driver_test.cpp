@@ -191,6 +191,7 @@ TEST_P(GoldenDriverTest, ReplayedInputsGiveTheRecordedOutputs) {
   // pose recorded before it, as in the recorded run, however fast or loaded the machine is.
   const std::string raw = spec_.inputs.front();
   const std::string first = output_topics().front();  // one output per raw sample (tactile/frame, ft/wrench)
+  std::map<uint64_t, size_t> raw_index;  // raw stamp -> its position in the replay (filled below)
   size_t raw_sent = 0;
   size_t warmup = 0;  // raw samples the driver took before its first output (F/T: filter windows)
   bool outputs_started = false;
@@ -199,11 +200,15 @@ TEST_P(GoldenDriverTest, ReplayedInputsGiveTheRecordedOutputs) {
     if (topic == raw) {
       ++raw_sent;
       if (!outputs_started) {
+        // Until the first output is seen (the driver's writer may find the test's reader after
+        // it wrote: transient local brings those later), pace on acknowledgements; the first
+        // output's stamp then says how many raw samples came before it.
         if (!player_->wait_for_acknowledgments(topic, 5s)) ++stalls;
-        const size_t n = got_.count(first);
-        if (n > 0) {
+        const std::vector<golden::Flat> seen = got_.samples(first);
+        if (!seen.empty()) {
           outputs_started = true;
-          warmup = raw_sent - n;
+          auto it = raw_index.find(seen.front().stamp_ns);
+          warmup = it == raw_index.end() ? 0 : it->second;
         }
       } else if (!got_.wait_for_count(first, raw_sent - warmup, 5s)) {
         ++stalls;
@@ -216,6 +221,13 @@ TEST_P(GoldenDriverTest, ReplayedInputsGiveTheRecordedOutputs) {
   golden::retime_inputs(*trace_, spec_.inputs, inputs_path);
   inputs_ = std::make_unique<tr::McapReader>(inputs_path);
   std::filesystem::remove(inputs_path);  // the map stays valid
+  {
+    tr::MessageFilter rf;
+    rf.topics = {raw};
+    auto cur = inputs_->messages(rf);
+    tr::MessageView v;
+    for (size_t i = 0; cur.next(v); ++i) raw_index.emplace(golden::raw_stamp_ns(v.data, v.size), i);
+  }
   player_ = std::make_unique<tr::Player>(*player_participant_, *inputs_, o);
   ASSERT_EQ(player_->topics().size(), spec_.inputs.size()) << c.trace << " lacks an input of " << c.driver;
   ASSERT_TRUE(player_->wait_for_readers(20s)) << "the driver did not subscribe to its inputs:\n" << driver_->log();

@@ -80,7 +80,7 @@ TEST_P(GoldenTrace, ShippedTraceIsSoundAndShowsItsCase) {
   auto shipped = decode(path);  // throws if a sample does not decode from its schema
   for (const char* t : {"/hw/ft/raw", "/hw/tactile/raw", "/hw/gripper/state", "/hw/kinect/frame", "/arm/gripper_pose",
                         "/tactile/frame", "/tactile/features", "/ft/wrench", "/ft/wrench_world", "/ft/status",
-                        "/sim/truth", "/task/status"}) {
+                        "/sim/truth", "/task/status", "/task/event"}) {
     ASSERT_TRUE(shipped.count(t)) << path << " has no " << t;
   }
   EXPECT_GT(shipped.at("/hw/ft/raw").values.size(), 10000u);  // > 10 s at 1 kHz
@@ -93,9 +93,15 @@ TEST_P(GoldenTrace, ShippedTraceIsSoundAndShowsItsCase) {
   }
   switch (GetParam()) {
     case Scenario::kDoor:
-    case Scenario::kSlip:
       EXPECT_GT(max_of(truth, "door_angle"), 0.5);  // opened (35 deg in the recorded run)
       break;
+    case Scenario::kSlip: {
+      EXPECT_GT(max_of(truth, "door_angle"), 0.2);  // opened after the retry (19 deg in the recorded run)
+      bool slip = false;
+      for (const auto& v : shipped.at("/task/event").values) slip = slip || v.at("kind") == 3;  // SLIP
+      EXPECT_TRUE(slip) << "no SLIP on task/event";
+      break;
+    }
     case Scenario::kDrawer:
       EXPECT_GT(max_of(truth, "drawer_travel"), 0.2);
       break;

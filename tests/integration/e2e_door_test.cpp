@@ -5,7 +5,7 @@
 // world's geometry (so the test checks opening, not detection; the Kinect is off, which keeps the
 // wall time small). It asserts the outcome from task/event, the door angle or drawer travel from
 // sim/truth, and the largest contact force on ft/wrench_world against the 45 N limit.
-// Each world runs in its own domain (73-79); the strategy runs share the pull door's domain and
+// Each world runs in its own domain (72-79); the strategy runs share the pull door's domain and
 // the CTest resource lock "ajar_e2e" keeps every e2e run alone on the machine.
 #include <chrono>
 #include <cstdio>
@@ -45,6 +45,7 @@ struct WorldCase {
   int domain;
   std::string strategy = "fused";
   double robot_x = -0.8, robot_y = 0.25;
+  std::string robot = "deployments/robots/iiwa14.pbtxt";  // for the arm driver (the world names its own)
   std::string type = "lever";  // lever, knob, bar
   bool hinge_right = true;
   double height = 1.0, standoff = 0.06, length = 0.12;
@@ -112,7 +113,7 @@ std::string write_deployment(const WorldCase& c) {
     << "clock: CLOCK_SIM\n"
     << "components { name: \"sim\" kind: \"sim\" sim { world: \"" << src << "/hw_emulators/worlds/" << c.world
     << "\" lockstep: true seed: 1 overrides { kinect_rate_hz: -1 } } }\n"
-    << "components { name: \"arm\" kind: \"arm\" arm { robot: \"" << src << "/deployments/robots/iiwa14.pbtxt\" } }\n"
+    << "components { name: \"arm\" kind: \"arm\" arm { robot: \"" << src << "/" << c.robot << "\" } }\n"
     << "components { name: \"tactile\" kind: \"tactile\" source: SOURCE_BUS tactile { } }\n"
     << "components { name: \"ft_sensor\" kind: \"ft_sensor\" source: SOURCE_BUS ft_sensor { tare_on_start: true } }\n"
     << "components { name: \"planner\" kind: \"planner\" planner { designated_point_W: [" << gx << ", " << gy << ", "
@@ -142,8 +143,12 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   Box box;
   Figures fig;
   auto obs_writer = p->make_writer<msg::DoorObservationPubSubType>("door/observation", "state");
+  // Perception's answers: to each goal, and again while the planner perceives (after a base
+  // approach it waits for an observation newer than its move), stamped with the world's time.
+  builtin_interfaces::msg::Time sim_now;
+  double last_answer = -1.0;
   auto goals = p->make_reader<msg::TaskGoalPubSubType>("task/goal", "event", [&](const msg::TaskGoal& g) {
-    obs_writer->publish(observation(c, g.task_id()));  // perception's answer to the goal
+    obs_writer->publish(observation(c, g.task_id()));
   });
   auto events = p->make_reader<msg::SemanticEventPubSubType>("task/event", "event", [&](const msg::SemanticEvent& e) {
     box.update([&] { fig.events.push_back(e); });
@@ -154,6 +159,7 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
       fig.max_travel = std::max(fig.max_travel, t.drawer_travel());
       fig.last_angle = t.door_angle();
       fig.last_travel = t.drawer_travel();
+      sim_now = t.header().stamp();
     });
   });
   auto wrench = p->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
@@ -163,10 +169,20 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
         box.update([&] { fig.max_force = std::max(fig.max_force, n); });
       });
   auto status = p->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [&](const msg::TaskStatus& s) {
+    bool answer = false;
+    msg::DoorObservation o;
     box.update([&] {
       fig.status_max_force = std::max(fig.status_max_force, s.max_force());
       if (!s.outcome().empty()) fig.outcome = s.outcome();
+      const double now = sim_now.sec() + 1e-9 * sim_now.nanosec();
+      if (s.phase() == msg::TaskStatus_Constants::PERCEIVE && now > last_answer + 0.1) {
+        last_answer = now;
+        o = observation(c, s.task_id());
+        o.header().stamp(sim_now);
+        answer = true;
+      }
     });
+    if (answer) obs_writer->publish(o);
   });
 
   const std::string deployment = write_deployment(c);
@@ -231,6 +247,14 @@ std::vector<WorldCase> cases() {
   pull.robot_y = -0.25; pull.hinge_right = false;
   pull.expected = {K::SUCCESS}; pull.min_open = 0.5;
   v.push_back(pull);
+  // Seed 001's start about 1.5 m away: the planner drives the base to within reach first.
+  WorldCase far = pull;
+  far.name = "lever_pull_far";
+  far.world = "lever_pull_far.pbtxt";
+  far.robot = "hw_emulators/worlds/robots/iiwa14_mobile.pbtxt";
+  far.domain = 72;
+  far.robot_x = -1.55;
+  v.push_back(far);
   WorldCase push = make_case("lever_push", "lever_push.pbtxt", 73);
   push.robot_x = -0.75; push.robot_y = 0.15; push.length = 0.13;
   push.expected = {K::SUCCESS}; push.min_open = 0.2;
@@ -249,11 +273,8 @@ std::vector<WorldCase> cases() {
   locked.expected = {K::LOCKED}; locked.max_open = 0.02;
   v.push_back(locked);
   WorldCase slip = make_case("slippery", "slippery.pbtxt", 78);
+  // The closer shuts the door once the robot lets go: max_open, not the final angle, is checked.
   slip.expected = {K::SUCCESS}; slip.must_see = K::SLIP; slip.min_open = 0.5;
-  slip.known_issue = "slippery.pbtxt: SLIP is raised (both pads below 0.5 N once the handle slides out at "
-                     "friction 0.01) and the planner retries, but the retry against the door closer turns the "
-                     "gripper less than 10 degrees in the first 20 cm, so the planner takes it for a drawer and "
-                     "stops at 25 cm with the door at about 0.33 rad (min_open 0.5)";
   v.push_back(slip);
   WorldCase blocked = make_case("blocked", "blocked.pbtxt", 79);
   blocked.expected = {K::BLOCKED}; blocked.min_open = 0.1; blocked.max_open = 0.27;

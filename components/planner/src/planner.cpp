@@ -202,7 +202,7 @@ void Planner::do_perceive(const Inputs& in, double now) {
     }
   }
   // Seed 001 V: approach with the base until the handle is in the arm's workspace.
-  const double dist = (door_.grasp_point_W - s_.shoulder_W).norm();
+  const double dist = (door_.grasp_point_W - shoulder_W()).norm();
   if (dist > s_.reach) {
     if (approach_count_ >= 2) {
       end_task(Phase::kFailed, "out_of_reach", "handle still out of reach after approaching");
@@ -221,15 +221,25 @@ void Planner::do_approach(const Inputs& in, double now, double dt) {
   status_.progress = 0.1;
   // Drive straight at the handle, open loop on the commanded speed, until the handle would sit at
   // 0.1 m inside the reach; then look again (the observation is in the frame the arm reports in).
-  Eigen::Vector3d d = door_.grasp_point_W - s_.shoulder_W;
-  d.z() = 0.0;
-  const double needed = std::max(0.0, (door_.grasp_point_W - s_.shoulder_W).norm() - (s_.reach - 0.1));
-  const double duration = needed / s_.base_speed;
+  // The base drives without turning, so B keeps W's axes and the commanded velocity is in W. The
+  // base displacement is dead-reckoned from the commands (the shoulder moves with it) and the
+  // equilibrium point rides along, so the arm keeps its pose on the base instead of reaching back.
+  if (approach_start_ != phase_start_) {
+    approach_start_ = phase_start_;
+    Eigen::Vector3d d = door_.grasp_point_W - shoulder_W();
+    d.z() = 0.0;
+    const double needed = std::max(0.0, (door_.grasp_point_W - shoulder_W()).norm() - (s_.reach - 0.1));
+    approach_dir_ = d.norm() > 1e-6 ? Eigen::Vector3d(d / d.norm()) : Eigen::Vector3d::Zero();
+    approach_duration_ = needed / s_.base_speed;
+  }
   BaseCmd c;
-  if (now - phase_start_ < duration && d.norm() > 1e-6) {
-    c.vx = s_.base_speed * d.x() / d.norm();
-    c.vy = s_.base_speed * d.y() / d.norm();
+  if (now - phase_start_ < approach_duration_ && approach_dir_.norm() > 0.5) {
+    c.vx = s_.base_speed * approach_dir_.x();
+    c.vy = s_.base_speed * approach_dir_.y();
     out_.base = c;
+    const Eigen::Vector3d step = s_.base_speed * dt * approach_dir_;
+    base_offset_W_ += step;
+    ep_.translation() += step;
     return;
   }
   out_.base = c;  // stop

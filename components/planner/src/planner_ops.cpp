@@ -283,7 +283,12 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
   status_.angle = angle;
   open_travel_ = travel;
   if (travel >= s_.check_travel) motion_seen_ = true;
-  // Seed 000 VII-A: door or drawer, decided once after door_decision_travel.
+  // A latch handle (lever, knob) is on a door (seed 002's pattern per handle type). Otherwise seed
+  // 000 VII-A: door or drawer, decided once after door_decision_travel by the gripper's turn.
+  if (status_.object_kind == ObjectKind::kUnknown &&
+      (door_.type == HandleType::kLever || door_.type == HandleType::kKnob)) {
+    status_.object_kind = ObjectKind::kDoor;
+  }
   if (status_.object_kind == ObjectKind::kUnknown && travel >= s_.door_decision_travel) {
     status_.object_kind = angle > s_.door_decision_angle ? ObjectKind::kDoor : ObjectKind::kDrawer;
   }

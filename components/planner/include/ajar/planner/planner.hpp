@@ -94,6 +94,13 @@ class Planner {
   uint32_t max_attempts_ = 3;
   double phase_start_ = 0.0;
   int approach_count_ = 0;
+  // Base approach (seed 001 V): displacement dead-reckoned from the commanded base velocity, in W
+  // (the base does not turn), kept across tasks since W is the base frame at start.
+  Eigen::Vector3d base_offset_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d approach_dir_ = Eigen::Vector3d::Zero();
+  double approach_duration_ = 0.0;
+  double approach_start_ = -1.0;
+  Eigen::Vector3d shoulder_W() const { return s_.shoulder_W + base_offset_W_; }
   bool need_fresh_observation_ = false;
   double last_observation_stamp_ = -1.0;
 

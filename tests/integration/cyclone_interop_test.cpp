@@ -57,6 +57,22 @@ TEST(CycloneInterop, CycloneReaderReceivesAjarWrenchStamped) {
     // Cyclone acknowledges it (Fast DDS's default writer keeps only the last one).
     auto writer = ajar_participant.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench", "event");
     ASSERT_TRUE(writer->wait_for_matched(1, std::chrono::seconds(30))) << "Cyclone reader never matched";
+    // Matching is seen by each side on its own: a sample written before Cyclone has matched the
+    // writer is dropped by its volatile reader (seen under load: 9 of 10). Wait for both sides.
+    {
+      dds_set_status_mask(reader, DDS_SUBSCRIPTION_MATCHED_STATUS);
+      const dds_entity_t matched_ws = dds_create_waitset(participant);
+      dds_waitset_attach(matched_ws, reader, 0);
+      dds_subscription_matched_status_t st{};
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+      while (dds_get_subscription_matched_status(reader, &st) == DDS_RETCODE_OK && st.current_count < 1 &&
+             std::chrono::steady_clock::now() < until) {
+        dds_waitset_wait(matched_ws, nullptr, 0, DDS_MSECS(200));
+      }
+      dds_delete(matched_ws);
+      ASSERT_GE(st.current_count, 1u) << "Cyclone's reader never matched the Fast DDS writer";
+      dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
+    }
 
     const dds_entity_t waitset = dds_create_waitset(participant);
     const dds_entity_t cond = dds_create_readcondition(reader, DDS_ANY_STATE);

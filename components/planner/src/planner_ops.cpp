@@ -283,10 +283,11 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
   status_.angle = angle;
   open_travel_ = travel;
   if (travel >= s_.check_travel) motion_seen_ = true;
-  // A latch handle (lever, knob) is on a door (seed 002's pattern per handle type). Otherwise seed
-  // 000 VII-A: door or drawer, decided once after door_decision_travel by the gripper's turn.
-  if (status_.object_kind == ObjectKind::kUnknown &&
-      (door_.type == HandleType::kLever || door_.type == HandleType::kKnob)) {
+  // A lever is on a door (seed 002's pattern per handle type). Otherwise seed 000 VII-A: door or
+  // drawer, decided once after door_decision_travel by the gripper's turn. (A knob keeps the turn
+  // test: its grasp turns about the knob, so the gripper's yaw lags the door and the pull would
+  // go on past the 35 degrees; seen: the knob slipped out and the retry hit 83 N.)
+  if (status_.object_kind == ObjectKind::kUnknown && door_.type == HandleType::kLever) {
     status_.object_kind = ObjectKind::kDoor;
   }
   if (status_.object_kind == ObjectKind::kUnknown && travel >= s_.door_decision_travel) {

@@ -5,7 +5,7 @@
 // world's geometry (so the test checks opening, not detection; the Kinect is off, which keeps the
 // wall time small). It asserts the outcome from task/event, the door angle or drawer travel from
 // sim/truth, and the largest contact force on ft/wrench_world against the 45 N limit.
-// Each world runs in its own domain (72-79); the strategy runs share the pull door's domain and
+// Each world runs in its own domain (72-81, the strategy runs included) and
 // the CTest resource lock "ajar_e2e" keeps every e2e run alone on the machine.
 #include <chrono>
 #include <cstdio>
@@ -280,9 +280,13 @@ std::vector<WorldCase> cases() {
   blocked.expected = {K::BLOCKED}; blocked.min_open = 0.1; blocked.max_open = 0.27;
   v.push_back(blocked);
   // Seed 000's comparison: each strategy runs the pull door to an outcome within the limits.
+  // Each its own domain (80, 81): a run that follows another on the same domain was seen to
+  // crash a driver (SEGFAULT in ft_sensor) while the previous run's processes went away.
+  int strategy_domain = 80;
   for (const char* s : {"ft_only", "tactile_only"}) {
     WorldCase st = pull;
     st.name = std::string("lever_pull_") + s;
+    st.domain = strategy_domain++;
     st.strategy = s;
     st.expected = kAny;
     st.min_open = 0.0;

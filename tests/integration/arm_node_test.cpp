@@ -3,9 +3,6 @@
 // torque command of the same step), that an equilibrium point moves q_eq (seen in
 // arm/gripper_pose's X_WG_eq), that stopping the EPs makes the driver hold (X_WG_eq returns to
 // the measured X_WG), and that joint states carry the model's joint names.
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cmath>
@@ -14,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/child_process.hpp"
 #include "../support/process.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
@@ -22,36 +20,14 @@
 #include "device/ArmTorqueCommandPubSubTypes.h"
 #include "sensor_msgs/JointStatePubSubTypes.h"
 
-extern char** environ;
-
 namespace {
 
 using namespace std::chrono_literals;
 using ajar::test::bin;
+using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
 constexpr int kDomain = 50;
-
-/// The driver process; SIGTERM (a clean stop) and reaped on destruction.
-class ChildProcess {
- public:
-  explicit ChildProcess(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~ChildProcess() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  bool running() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-};
 
 struct Pose {
   double x = 0, y = 0, z = 0;
@@ -89,7 +65,7 @@ class ArmNodeTest : public ::testing::Test {
     arm_ = std::make_unique<ChildProcess>(std::vector<std::string>{
         bin("ajar_arm"), "--deployment", source_dir() + "/tests/integration/data/arm_node.pbtxt", "--component",
         "arm", "--domain", std::to_string(kDomain)});
-    ASSERT_TRUE(arm_->running());
+    ASSERT_TRUE(arm_->started());
     ASSERT_TRUE(state_writer_->wait_for_matched(1, 30s)) << "ajar_arm did not subscribe hw/arm/state";
     ASSERT_TRUE(torque_reader_->wait_for_matched(1, 30s)) << "ajar_arm did not offer hw/arm/torque_cmd";
     ASSERT_TRUE(ep_writer_->wait_for_matched(1, 30s));

@@ -4,9 +4,6 @@
 //  2. it tracks seed 001's equilibrium point line, 0.5 cm every 100 ms for 10 cm (in the door
 //     plane, 20 deg from vertical, up and to the left, away from the handle), and the tracking
 //     error is printed.
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cmath>
@@ -16,40 +13,20 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/child_process.hpp"
 #include "../support/process.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
 #include "ajar/runtime/participant.hpp"
 
-extern char** environ;
-
 namespace {
 
 using namespace std::chrono_literals;
 using ajar::test::bin;
+using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
 constexpr int kDomain = 51;
-
-class ChildProcess {
- public:
-  explicit ChildProcess(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~ChildProcess() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  bool running() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-};
 
 struct Sample {
   double t = -1;                 // [s] sim time
@@ -90,7 +67,7 @@ class ArmSimClosedLoop : public ::testing::Test {
         bin("ajar_arm"), "--deployment", deployment, "--component", "arm", "--domain", domain});
     sim_ = std::make_unique<ChildProcess>(std::vector<std::string>{
         bin("ajar_sim"), "--deployment", deployment, "--component", "sim", "--domain", domain});
-    ASSERT_TRUE(arm_->running() && sim_->running());
+    ASSERT_TRUE(arm_->started() && sim_->started());
     ASSERT_TRUE(pose_reader_->wait_for_matched(1, 30s));
     ASSERT_TRUE(ep_writer_->wait_for_matched(1, 30s));
   }

@@ -2,9 +2,6 @@
 // plays the arm driver, answering each hw/arm/state with a gravity-compensating torque command of
 // the same step. Checks that every device topic is published at its rate in sim time, that the
 // clock advances one step per answer, and that the world does not advance without an answer.
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -14,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/child_process.hpp"
 #include "../support/process.hpp"
 #include "ajar/SimTruthPubSubTypes.h"
 #include "ajar/runtime/participant.hpp"
@@ -28,35 +26,14 @@
 #include "device/TactileRawPubSubTypes.h"
 #include "rosgraph_msgs/ClockPubSubTypes.h"
 
-extern char** environ;
-
 namespace {
 
 using namespace std::chrono_literals;
 using ajar::test::bin;
+using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
 constexpr int kDomain = 40;
-
-class ChildProcess {
- public:
-  explicit ChildProcess(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~ChildProcess() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  bool running() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-};
 
 class SimLockstepTest : public ::testing::Test {
  protected:
@@ -120,7 +97,7 @@ class SimLockstepTest : public ::testing::Test {
     sim_ = std::make_unique<ChildProcess>(std::vector<std::string>{
         bin("ajar_sim"), "--deployment", source_dir() + "/tests/integration/data/sim_lockstep.pbtxt", "--component",
         "world", "--domain", std::to_string(kDomain)});
-    ASSERT_TRUE(sim_->running());
+    ASSERT_TRUE(sim_->started());
   }
 
   // Callbacks run on DDS threads and write into the members below: stop the world, then drop the

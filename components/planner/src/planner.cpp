@@ -209,6 +209,12 @@ void Planner::do_perceive(const Inputs& in, double now) {
       return;
     }
     ++approach_count_;
+    // Drive straight at the handle, open loop on the commanded speed, until the handle would sit
+    // 0.1 m inside the reach; then look again.
+    Eigen::Vector3d d = door_.grasp_point_W - shoulder_W();
+    d.z() = 0.0;
+    approach_dir_ = d.norm() > 1e-6 ? Eigen::Vector3d(d / d.norm()) : Eigen::Vector3d::Zero();
+    approach_duration_ = (dist - (s_.reach - 0.1)) / s_.base_speed;
     enter(Phase::kApproach, now, "approach", "handle out of reach");
     return;
   }
@@ -219,19 +225,11 @@ void Planner::do_perceive(const Inputs& in, double now) {
 
 void Planner::do_approach(const Inputs& in, double now, double dt) {
   status_.progress = 0.1;
-  // Drive straight at the handle, open loop on the commanded speed, until the handle would sit at
-  // 0.1 m inside the reach; then look again (the observation is in the frame the arm reports in).
-  // The base drives without turning, so B keeps W's axes and the commanded velocity is in W. The
-  // base displacement is dead-reckoned from the commands (the shoulder moves with it) and the
-  // equilibrium point rides along, so the arm keeps its pose on the base instead of reaching back.
-  if (approach_start_ != phase_start_) {
-    approach_start_ = phase_start_;
-    Eigen::Vector3d d = door_.grasp_point_W - shoulder_W();
-    d.z() = 0.0;
-    const double needed = std::max(0.0, (door_.grasp_point_W - shoulder_W()).norm() - (s_.reach - 0.1));
-    approach_dir_ = d.norm() > 1e-6 ? Eigen::Vector3d(d / d.norm()) : Eigen::Vector3d::Zero();
-    approach_duration_ = needed / s_.base_speed;
-  }
+  // The direction and duration were set on entering the phase (the observation is in W, the frame
+  // the arm reports in). The base drives without turning, so B keeps W's axes and the commanded
+  // velocity is in W. The base displacement is dead-reckoned from the commands (the shoulder moves
+  // with it) and the equilibrium point rides along, so the arm keeps its pose on the base instead
+  // of reaching back.
   BaseCmd c;
   if (now - phase_start_ < approach_duration_ && approach_dir_.norm() > 0.5) {
     c.vx = s_.base_speed * approach_dir_.x();

@@ -99,7 +99,6 @@ class Planner {
   Eigen::Vector3d base_offset_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d approach_dir_ = Eigen::Vector3d::Zero();
   double approach_duration_ = 0.0;
-  double approach_start_ = -1.0;
   Eigen::Vector3d shoulder_W() const { return s_.shoulder_W + base_offset_W_; }
   bool need_fresh_observation_ = false;
   double last_observation_stamp_ = -1.0;

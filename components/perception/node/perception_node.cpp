@@ -113,12 +113,11 @@ void PerceptionNode::detect_step(runtime::Time now) {
   if (changed) repeats_ = 0;
   last_found_ = obs.found;
   last_logged_task_ = task_id;
-  if (!log_it) {
-  } else if (obs.found) {
+  if (log_it && obs.found) {
     ctx_.log().info("{}: {} at ({:.3f}, {:.3f}, {:.3f}) in {:.1f} ms", task_id, obs.handle_type,
                     obs.X_WH.translation().x(), obs.X_WH.translation().y(), obs.X_WH.translation().z(),
                     obs.processing_time * 1e3);
-  } else {
+  } else if (log_it) {
     ctx_.log().info("{}: not found{}: {}", task_id, changed ? "" : " (still)", obs.reason);
   }
   (void)now;

@@ -356,6 +356,12 @@ void Planner::do_retreat(const Inputs& in, double now, double dt) {
       if (force_norm(in) > s_.force_limit - s_.force_stop_margin) {
         ep_ = in.gripper->X_WG;
         if (door_.found) ep_.translation() += s_.back_off * door_.normal_W;
+        // The task ends anyway: stop here, released and backed off, rather than press past a door
+        // that now stands open in the way home (seen: 58.7 N after a partial opening).
+        if (after_ == After::kFail) {
+          end_task(Phase::kFailed, after_outcome_, after_reason_ + "; stopped short of the initial pose (bump)");
+          return;
+        }
         break;
       }
       if (step_towards(ep_, X_home_, s_.coarse_speed, s_.coarse_angular_speed, dt)) {

@@ -59,6 +59,9 @@ struct WorldCase {
   std::string known_issue;
 };
 
+// gtest prints a parameter by its bytes otherwise, and CTest shows that in every test name.
+void PrintTo(const WorldCase& c, std::ostream* os) { *os << c.world << " (" << c.strategy << ")"; }
+
 msg::DoorObservation observation(const WorldCase& c, const std::string& task_id) {
   msg::DoorObservation o;
   o.task_id(task_id);

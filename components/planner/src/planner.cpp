@@ -228,8 +228,9 @@ void Planner::do_approach(const Inputs& in, double now, double dt) {
   // The direction and duration were set on entering the phase (the observation is in W, the frame
   // the arm reports in). The base drives without turning, so B keeps W's axes and the commanded
   // velocity is in W. The base displacement is dead-reckoned from the commands (the shoulder moves
-  // with it) and the equilibrium point rides along, so the arm keeps its pose on the base instead
-  // of reaching back.
+  // with it) and the equilibrium point and the home pose ride along, so the arm keeps its pose on
+  // the base instead of reaching back (seen: the way home after a hook, 0.7 m behind, caught the
+  // lever and pulled the door 16 degrees open).
   BaseCmd c;
   if (now - phase_start_ < approach_duration_ && approach_dir_.norm() > 0.5) {
     c.vx = s_.base_speed * approach_dir_.x();
@@ -238,6 +239,7 @@ void Planner::do_approach(const Inputs& in, double now, double dt) {
     const Eigen::Vector3d step = s_.base_speed * dt * approach_dir_;
     base_offset_W_ += step;
     ep_.translation() += step;
+    X_home_.translation() += step;  // home is a pose on the base: else the way home reaches back
     return;
   }
   out_.base = c;  // stop
@@ -332,9 +334,16 @@ void Planner::do_retreat(const Inputs& in, double now, double dt) {
     case 1:
       if (now - stage_start_ >= 0.5) {
         op_ep0_ = ep_;
-        // Straight away from the door (its normal points to the robot) when it is known, so the
-        // way home never sweeps through the handle; else back along the approach axis.
-        const Eigen::Vector3d away = door_.found ? Eigen::Vector3d(door_.normal_W) : Eigen::Vector3d(-ep_.linear().col(2));
+        // Out of a grasp: back along the gripper's own approach axis (measured), which follows
+        // the handle as the door turns; along the closed door's normal the open fingers drag the
+        // handle of a door pulled open (seen: 242 N at 33 degrees). After a hook or a push:
+        // straight away from the door (its normal points to the robot) so the way home never
+        // sweeps through the handle.
+        const auto& ops = variant().ops;
+        const bool grasped = std::find(ops.begin(), ops.end(), SubOp::kGrasp) != ops.end();
+        const Eigen::Vector3d away = grasped || !door_.found
+                                         ? Eigen::Vector3d(-in.gripper->X_WG.linear().col(2))
+                                         : Eigen::Vector3d(door_.normal_W);
         op_ep0_.translation() += s_.retreat_distance * away;
         stage_ = 2;
         status_.sub_operation = "back_off";
@@ -344,20 +353,23 @@ void Planner::do_retreat(const Inputs& in, double now, double dt) {
       if (step_towards(ep_, op_ep0_, s_.fine_speed * 2.0, s_.coarse_angular_speed, dt)) {
         stage_ = 3;
         status_.sub_operation = "initial_pose";
-        if (after_ == After::kDone) {
-          end_task(Phase::kDone, after_outcome_, after_reason_);
+        // A task that ends on a door it moved stays here, released and backed off: the way home
+        // may cross the door left open (seen: 109 N on a door a pull left at 31 degrees). A door
+        // that never moved leaves the way home clear.
+        if (after_ == After::kDone || (after_ == After::kFail && motion_seen_)) {
+          end_task(after_ == After::kDone ? Phase::kDone : Phase::kFailed, after_outcome_,
+                   after_reason_);
           return;
         }
       }
       break;
     case 3:
-      // A bump on the way home (the handle, the door edge): stop there and step away from the
-      // door before going on, rather than pressing through it.
+      // Home before the next variant, a retry or the end of a task that did not move the door.
+      // A bump on the way (the handle, the door edge): stop there and step away from the door
+      // before going on, rather than press through it; a task that ends anyway ends there.
       if (force_norm(in) > s_.force_limit - s_.force_stop_margin) {
         ep_ = in.gripper->X_WG;
         if (door_.found) ep_.translation() += s_.back_off * door_.normal_W;
-        // The task ends anyway: stop here, released and backed off, rather than press past a door
-        // that now stands open in the way home (seen: 58.7 N after a partial opening).
         if (after_ == After::kFail) {
           end_task(Phase::kFailed, after_outcome_, after_reason_ + "; stopped short of the initial pose (bump)");
           return;
@@ -365,21 +377,14 @@ void Planner::do_retreat(const Inputs& in, double now, double dt) {
         break;
       }
       if (step_towards(ep_, X_home_, s_.coarse_speed, s_.coarse_angular_speed, dt)) {
-        switch (after_) {
-          case After::kFail:
-            end_task(Phase::kFailed, after_outcome_, after_reason_);
-            return;
-          case After::kNextVariant:
-            ++variant_index_;
-            [[fallthrough]];
-          case After::kRetry:
-            motion_seen_ = false;
-            enter(Phase::kPerceive, now, "perceive", after_reason_);
-            return;
-          case After::kDone:
-            end_task(Phase::kDone, after_outcome_, after_reason_);
-            return;
+        if (after_ == After::kFail) {
+          end_task(Phase::kFailed, after_outcome_, after_reason_);
+          return;
         }
+        if (after_ == After::kNextVariant) ++variant_index_;
+        motion_seen_ = false;
+        enter(Phase::kPerceive, now, "perceive", after_reason_);
+        return;
       }
       break;
   }

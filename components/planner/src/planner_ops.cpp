@@ -272,6 +272,8 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
     pull_.reset();
     status_.object_kind = ObjectKind::kUnknown;
     open_travel_ = 0.0;
+    progress_p_ = g.X_WG.translation();
+    progress_t_ = now;
     return OpResult::kRunning;
   }
   const double travel = (g.X_WG.translation() - op_X0_.translation()).norm();
@@ -317,6 +319,17 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
     }
   } else {
     limit_since_ = -1.0;
+  }
+  if ((g.X_WG.translation() - progress_p_).norm() >= s_.pull_stall_distance) {
+    progress_p_ = g.X_WG.translation();
+    progress_t_ = now;
+  } else if (now - progress_t_ >= s_.pull_stall_time) {
+    // The check decides what it was: partial if the door had moved, else this variant failed.
+    ep_ = g.X_WG;
+    status_.reason = "the pull stalled (the gripper did not advance " +
+                     std::to_string(static_cast<int>(s_.pull_stall_distance * 1000.0)) + " mm in " +
+                     std::to_string(static_cast<int>(s_.pull_stall_time)) + " s)";
+    return OpResult::kDone;
   }
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.
   const bool runaway = (ep_.translation() - g.X_WG.translation()).norm() > 0.08;

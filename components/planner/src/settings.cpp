@@ -71,6 +71,8 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.door_done_angle_deg(), "door_done_angle_deg", s.door_done_angle, error, kDeg) &&
             take(p.drawer_done_travel(), "drawer_done_travel", s.drawer_done_travel, error) &&
             take(p.pull_speed(), "pull_speed", s.pull_speed, error) &&
+            take(p.pull_stall_time(), "pull_stall_time", s.pull_stall_time, error) &&
+            take(p.pull_stall_distance(), "pull_stall_distance", s.pull_stall_distance, error) &&
             take(p.ft_position_gain(), "ft_position_gain", s.ft_position_gain, error) &&
             take(p.tactile_position_gain(), "tactile_position_gain", s.tactile_position_gain, error) &&
             take(p.ft_orientation_gain(), "ft_orientation_gain", s.ft_orientation_gain, error) &&

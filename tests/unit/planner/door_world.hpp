@@ -48,6 +48,9 @@ class GraspWorld {
   double K_rot = 15.0;    // [N m/rad] handle against gripper rotation
   double resist = 4.0;    // [N] door friction at the handle
   double q = 0.0;         // door angle [rad] or drawer travel [m]
+  // The arm's reach: an equilibrium point nearer the robot than this x is held at it (the arm
+  // driver keeps the last reachable q_eq), so the gripper stops while the planner pulls on.
+  double reach_min_x = -1e9;
   double width = 0.09;
   bool force_mode = false;
   bool grasped = false;
@@ -72,7 +75,8 @@ class GraspWorld {
       if (!force_mode) width = std::clamp(out.gripper->width, 0.0, 0.1);
       if (!force_mode && width > 2 * handle_radius + 0.01) grasped = false;
     }
-    const Pose ep = out.X_WG_eq;
+    Pose ep = out.X_WG_eq;
+    ep.translation().x() = std::max(ep.translation().x(), reach_min_x);
     Inputs in;
     TactileView t;
     WrenchView w;

@@ -187,6 +187,52 @@ TEST_P(PullDoor, DecidesDoorAfter20cmAndStopsAt35Degrees) {
 INSTANTIATE_TEST_SUITE_P(Strategies, PullDoor,
                          ::testing::Values(Strategy::kFused, Strategy::kFtOnly, Strategy::kTactileOnly));
 
+TEST(PlannerCore, APullStalledAtTheArmsReachEndsPartialAndStaysBackedOff) {
+  PlannerSettings s;
+  Planner p(s);
+  GraspWorld w;
+  w.reach_min_x = 0.55;  // the door stops at about 15 degrees, short of the 35
+  double stalled_at = -1.0;
+  Eigen::Vector3d stalled_p = Eigen::Vector3d::Zero();
+  RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 120.0,
+                    [&](double t, Inputs& in, const Planner& pl) {
+                      if (stalled_at < 0 && pl.status().reason.find("stalled") != std::string::npos) {
+                        stalled_at = t;
+                        stalled_p = in.gripper->X_WG.translation();
+                      }
+                    });
+  ASSERT_EQ(p.phase(), Phase::kFailed) << p.status().reason;
+  EXPECT_EQ(p.status().outcome, "partial");
+  ASSERT_GT(stalled_at, 0.0) << "the pull never reported a stall";
+  EXPECT_LT(r.t, stalled_at + 5.0);             // well before phase_timeout
+  EXPECT_GT(w.q, 5.0 * M_PI / 180.0);           // the door did move
+  EXPECT_LT(w.max_force, s.force_limit);
+  // The task ended released and backed off, not on the way home through the open door.
+  EXPECT_LT((r.out.X_WG_eq.translation() - stalled_p).norm(), s.retreat_distance + 0.03);
+  EXPECT_GT((r.out.X_WG_eq.translation() - test::start_pose().translation()).norm(), 0.05);
+}
+
+TEST(PlannerCore, AfterABaseApproachTheWayHomeEndsAtTheStartPoseCarriedByTheBase) {
+  PlannerSettings s;
+  Planner p(s);
+  GraspWorld w;  // a locked door 1.5 m away: approach, grasp, pull to the limit, retreat home
+  w.locked = true;
+  w.handle0 = Eigen::Vector3d(1.5, 0.0, 1.0);
+  w.hinge = Eigen::Vector3d(1.5, 0.59, 1.0);
+  Eigen::Vector3d driven = Eigen::Vector3d::Zero();  // the base displacement commanded
+  RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 200.0,
+                    [&](double t, Inputs& in, const Planner&) { in.observation->stamp = t; });
+  for (const Outputs& o : r.history)
+    if (o.base) driven += kDt * Eigen::Vector3d(o.base->vx, o.base->vy, 0.0);
+  ASSERT_EQ(p.phase(), Phase::kFailed) << p.status().reason;
+  EXPECT_EQ(p.status().outcome, "locked");
+  ASSERT_GT(driven.x(), 0.5) << "the base never approached";
+  const Eigen::Vector3d home = test::start_pose().translation() + driven;
+  EXPECT_LT((r.out.X_WG_eq.translation() - home).norm(), 0.01)
+      << "ended at " << r.out.X_WG_eq.translation().transpose() << ", home on the base " << home.transpose();
+  EXPECT_LT(w.max_force, s.force_limit);
+}
+
 TEST(PlannerCore, DrawerIsDecidedByTheSmallOrientationChangeAndDoneAt25cm) {
   Planner p(PlannerSettings{});
   GraspWorld w;

@@ -122,6 +122,8 @@ class Planner {
   bool open_success_ = false;   // pull / push reached its goal
   bool motion_seen_ = false;    // door/motion or travel proved motion during this variant
   double open_travel_ = 0.0;
+  Eigen::Vector3d progress_p_ = Eigen::Vector3d::Zero();  // pull: where the gripper last advanced
+  double progress_t_ = 0.0;                               // and when
 
   // Retreat.
   After after_ = After::kRetry;

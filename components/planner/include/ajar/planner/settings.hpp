@@ -37,6 +37,10 @@ struct PlannerSettings {
   double door_done_angle = 35.0 * M_PI / 180.0;
   double drawer_done_travel = 0.25;
   double pull_speed = 0.04;
+  // A pull whose gripper has not moved pull_stall_distance in pull_stall_time is over (the arm's
+  // reach, an obstacle): pulling on only winds the equilibrium point up.
+  double pull_stall_time = 5.0;
+  double pull_stall_distance = 0.01;
   double ft_position_gain = 0.003;
   double tactile_position_gain = 0.003;
   double ft_orientation_gain = 0.5;

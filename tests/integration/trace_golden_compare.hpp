@@ -21,6 +21,7 @@
 #include "ajar/TactileFeaturesPubSubTypes.h"
 #include "ajar/TactileFramePubSubTypes.h"
 #include "ajar/WrenchStatusPubSubTypes.h"
+#include "ajar/trace/golden_sampling.hpp"
 #include "ajar/trace/mcap_reader.hpp"
 #include "ajar/trace/mcap_writer.hpp"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
@@ -192,14 +193,7 @@ inline std::set<uint64_t> same_pose_stamps(const Expected& recorded_status, cons
 }
 
 // The stamp (builtin_interfaces/Time, the first member) of a raw device sample.
-inline uint64_t raw_stamp_ns(const uint8_t* cdr, uint64_t size) {
-  if (size < 12) return 0;
-  int32_t sec;
-  uint32_t nsec;
-  std::memcpy(&sec, cdr + 4, 4);
-  std::memcpy(&nsec, cdr + 8, 4);
-  return static_cast<uint64_t>(sec) * 1000000000ull + nsec;
-}
+inline uint64_t raw_stamp_ns(const uint8_t* cdr, uint64_t size) { return ajar::trace::leading_stamp_ns(cdr, size); }
 
 inline std::set<uint64_t> raw_stamps(const ajar::trace::McapReader& r, const std::string& raw_topic) {
   std::set<uint64_t> out;
@@ -351,7 +345,10 @@ inline void rewrite_outputs(const std::string& path, const ajar::trace::McapRead
     std::map<std::string, std::vector<Flat>> keep;
     for (const auto& t : topics) {
       if (!out_channel.count(t)) continue;
-      keep[t] = received.samples(t);
+      // The shipped sampling (golden_sampling.hpp): the F/T outputs at 100 Hz.
+      for (Flat& f : received.samples(t)) {
+        if (ajar::trace::golden_keeps(t, f.stamp_ns)) keep[t].push_back(std::move(f));
+      }
       uint32_t seq = 0;
       for (const Flat& f : keep[t]) {
         auto it = log_of_stamp.lower_bound(f.stamp_ns);

@@ -25,8 +25,8 @@
 // recorded and replayed ft/status say the same pose was used (pose_age equal): the golden run's
 // driver sometimes met a pose late (its two readers run on their own threads on a loaded
 // machine), which no replay can know; at most 35 % of the samples may be left out so (measured per trace:
-// door 16 %, drawer 28 %, slip 23 %, locked 24 %; about the same on every replay: a property of the
-// recorded run). The same holds for ft/status (its pose_age, tare and bias follow the pose). Counts: at
+// door 29 %, drawer 20 %, slip 32 %, locked 22 %; the same on every replay: a property of the
+// recorded run). The traces hold the F/T outputs at 100 Hz (golden_sampling.hpp): those are compared. The same holds for ft/status (its pose_age, tare and bias follow the pose). Counts: at
 // least 99 % of the recorded outputs whose raw sample the trace holds are found in the replay, and
 // at most 1 % of the compared ones exceed a tolerance (the first ~20 ms, before the first pose,
 // can differ in when the pose arrived). Measured on the shipped traces: tactile/frame bitwise equal, the rest see the

@@ -161,6 +161,8 @@ void apply_defaults(World& w) {
   auto& n = *w.mutable_noise();
   if (!n.has_ft_force_sigma()) n.set_ft_force_sigma(0.05);
   if (!n.has_ft_torque_sigma()) n.set_ft_torque_sigma(0.002);
+  if (!n.has_ft_force_resolution()) n.set_ft_force_resolution(0.01);
+  if (!n.has_ft_torque_resolution()) n.set_ft_torque_resolution(0.0005);
   if (n.ft_force_bias_size() == 0) for (double b : {0.8, -0.5, 1.2}) n.add_ft_force_bias(b);
   if (n.ft_torque_bias_size() == 0) for (double b : {0.02, 0.01, -0.015}) n.add_ft_torque_bias(b);
   if (!n.has_tactile_sigma_counts()) n.set_tactile_sigma_counts(2.0);
@@ -192,6 +194,8 @@ void apply_overrides(World& w, const ajar::config::WorldOverrides& o) {
     auto& n = *w.mutable_noise();
     n.set_ft_force_sigma(0);
     n.set_ft_torque_sigma(0);
+    n.set_ft_force_resolution(0);
+    n.set_ft_torque_resolution(0);
     for (int i = 0; i < 3; ++i) {
       n.set_ft_force_bias(i, 0);
       n.set_ft_torque_bias(i, 0);
@@ -247,6 +251,8 @@ void validate(const World& w, const std::string& where) {
   }
   check(where, "noise.ft_force_sigma", n.ft_force_sigma(), 0.0, 10.0);
   check(where, "noise.ft_torque_sigma", n.ft_torque_sigma(), 0.0, 1.0);
+  check(where, "noise.ft_force_resolution", n.ft_force_resolution(), 0.0, 1.0);
+  check(where, "noise.ft_torque_resolution", n.ft_torque_resolution(), 0.0, 0.1);
   check(where, "noise.tactile_sigma_counts", n.tactile_sigma_counts(), 0.0, 200.0);
   check(where, "timestep", w.timestep(), 1e-4, 0.005);
   check(where, "kinect.rate_hz", w.kinect().rate_hz(), 0.1, 60.0);

@@ -45,9 +45,14 @@ Wrench World::ft() {
   const auto& n = world_.noise();
   const mjtNum* f_S = d_->sensordata + ids_->ft_force_adr;
   const mjtNum* t_S = d_->sensordata + ids_->ft_torque_adr;
+  // A reading is a whole number of resolution steps, as the device's counts through its
+  // calibration are.
+  auto counts = [](double v, double resolution) {
+    return resolution > 0.0 ? std::round(v / resolution) * resolution : v;
+  };
   for (int i = 0; i < 3; ++i) {
-    w.force[i] = kFtSign * f_S[i] + n.ft_force_bias(i) + gauss(n.ft_force_sigma());
-    w.torque[i] = kFtSign * t_S[i] + n.ft_torque_bias(i) + gauss(n.ft_torque_sigma());
+    w.force[i] = counts(kFtSign * f_S[i] + n.ft_force_bias(i) + gauss(n.ft_force_sigma()), n.ft_force_resolution());
+    w.torque[i] = counts(kFtSign * t_S[i] + n.ft_torque_bias(i) + gauss(n.ft_torque_sigma()), n.ft_torque_resolution());
   }
   return w;
 }

@@ -1,6 +1,7 @@
 // ajar_trace_world: records a golden trace from the emulated world (hw_emulators/traces/*.mcap).
 //   ajar_trace_world --case door|drawer|slip|locked -o FILE [--bin DIR] [--source DIR]
 //                    [--domain N] [--kinect-hz HZ] [--max-seconds S] [--timeout S]
+//   ajar_trace_world --reencode FILE     (an existing trace: the shipped sampling, zstd 19)
 //
 // Runs `ajar launch` of a deployment it writes: the MuJoCo world in lockstep (seed 1) with the
 // case's world file, the arm, tactile (bus) and F/T (bus, tare on start) drivers, the planner
@@ -12,7 +13,8 @@
 //                 (not the arm's 1 kHz joint link hw/arm/state and hw/arm/torque_cmd: 8 MB a
 //                 door opening after compression; the arm's effect is in arm/gripper_pose)
 //   drivers       tactile/frame, tactile/features (tactile), ft/wrench, ft/wrench_world, ft/status
-//                 (ft_sensor), arm/gripper_pose (arm: the F/T driver's pose input)
+//                 (ft_sensor; kept at 100 Hz, golden_sampling.hpp), arm/gripper_pose (arm: the
+//                 F/T driver's pose input)
 //   task          task/goal, task/status, task/event, door/observation, sim/truth
 // until the planner ends the launch (or --max-seconds of wall time: the trace then holds the
 // first part of the task). Kinect frames at --kinect-hz (default 0.1, the world's least: a few frames) so a trace
@@ -37,6 +39,7 @@
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/runtime/graph.hpp"
 #include "ajar/runtime/participant.hpp"
+#include "ajar/trace/golden_sampling.hpp"
 #include "ajar/trace/mcap_reader.hpp"
 #include "ajar/trace/mcap_writer.hpp"
 #include "ajar/trace/recorder.hpp"
@@ -55,16 +58,19 @@ struct Case {
   std::string type = "lever";  // lever, knob, bar
   bool hinge_right = true;
   double height = 1.0, standoff = 0.06, length = 0.12;
+  // The task's direction: "pull" where the trace is of a pull (a door with auto direction tries
+  // the push first, which doubles the trace); "auto" for the locked door, which tries both.
+  std::string direction = "auto";
 };
 
 Case case_named(const std::string& name) {
   Case c;
   if (name == "door") {  // lever door pulled open, hinge on the robot's left
-    c.world = "lever_pull.pbtxt"; c.robot_y = -0.25; c.hinge_right = false;
+    c.world = "lever_pull.pbtxt"; c.robot_y = -0.25; c.hinge_right = false; c.direction = "pull";
   } else if (name == "drawer") {
-    c.world = "drawer.pbtxt"; c.type = "bar"; c.robot_x = -0.92; c.robot_y = 0.3; c.height = 0.8; c.length = 0.14;
+    c.world = "drawer.pbtxt"; c.direction = "pull"; c.type = "bar"; c.robot_x = -0.92; c.robot_y = 0.3; c.height = 0.8; c.length = 0.14;
   } else if (name == "slip") {  // the default door whose handle turns slippery
-    c.world = "slippery.pbtxt";
+    c.world = "slippery.pbtxt"; c.direction = "pull";
   } else if (name == "locked") {
     c.world = "locked.pbtxt";
   } else {
@@ -125,7 +131,8 @@ std::string write_deployment(const std::string& path, const Case& c, const std::
     << "components { name: \"tactile\" kind: \"tactile\" source: SOURCE_BUS tactile { } }\n"
     << "components { name: \"ft_sensor\" kind: \"ft_sensor\" source: SOURCE_BUS ft_sensor { tare_on_start: true } }\n"
     << "components { name: \"planner\" kind: \"planner\" planner { designated_point_W: [" << gx << ", " << gy << ", "
-    << gz << "] default_strategy: \"fused\" exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
+    << gz << "] default_strategy: \"fused\" direction: \"" << c.direction
+    << "\" exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
     << "components { name: \"monitor\" kind: \"monitor\" monitor { sensor_deadline: 2.0 } }\n"
     << "until_exit_of: \"planner\"\n";
   if (!f) throw std::runtime_error("cannot write the deployment " + path);
@@ -134,7 +141,8 @@ std::string write_deployment(const std::string& path, const Case& c, const std::
 
 // Re-encodes `in` into `out`: zstd level 19 in 8 MiB chunks (a shipped trace is written once and
 // read often; the recorder itself compresses fast to keep up), channels and schemas in the same
-// order, messages in log_time order.
+// order, messages in log_time order, with the shipped sampling (golden_sampling.hpp: the F/T
+// driver's outputs at 100 Hz).
 void recompress(const std::string& in, const std::string& out) {
   ajar::trace::McapReader r(in);
   ajar::trace::WriterOptions wo;
@@ -150,7 +158,10 @@ void recompress(const std::string& in, const std::string& out) {
   }
   auto cursor = r.messages();
   ajar::trace::MessageView m;
-  while (cursor.next(m)) w.write(channel_ids.at(m.channel->id), m.sequence, m.log_time, m.publish_time, m.data, m.size);
+  while (cursor.next(m)) {
+    if (!ajar::trace::golden_keeps(m.channel->topic, ajar::trace::leading_stamp_ns(m.data, m.size))) continue;
+    w.write(channel_ids.at(m.channel->id), m.sequence, m.log_time, m.publish_time, m.data, m.size);
+  }
   w.close();
 }
 
@@ -164,7 +175,11 @@ int main(int argc, char** argv) {
   int domain = 39;
   double kinect_hz = 0.1, max_seconds = 0, timeout_s = 600;
   app.add_option("--case", name, "door, drawer, slip or locked")->check(CLI::IsMember({"door", "drawer", "slip", "locked"}));
-  app.add_option("-o,--output", out, "trace to write (.mcap)")->required();
+  std::string reencode;
+  app.add_option("-o,--output", out, "trace to write (.mcap)");
+  app.add_option("--reencode", reencode,
+                 "re-encode this trace in place with the shipped sampling and compression, then exit "
+                 "(no run: for a trace recorded before a sampling change)");
   app.add_option("--bin", bin_dir, "folder of the ajar binaries (default: this tool's folder)");
   app.add_option("--source", src, "source root (worlds, robots, QoS)");
   app.add_option("--domain", domain, "DDS domain of the run (default 39)");
@@ -172,6 +187,22 @@ int main(int argc, char** argv) {
   app.add_option("--max-seconds", max_seconds, "stop recording after this wall time (0 = when the task ends)");
   app.add_option("--timeout", timeout_s, "give up after this wall time [s]");
   CLI11_PARSE(app, argc, argv);
+  if (!reencode.empty()) {
+    try {
+      const std::string tmp = reencode + ".reencoding";
+      recompress(reencode, tmp);
+      std::filesystem::rename(tmp, reencode);
+      std::cout << reencode << ": " << std::filesystem::file_size(reencode) << " bytes\n";
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "ajar_trace_world: --reencode " << reencode << ": " << e.what() << "\n";
+      return 1;
+    }
+  }
+  if (out.empty()) {
+    std::cerr << "ajar_trace_world: -o FILE is required (the trace to record), or --reencode FILE\n";
+    return 2;
+  }
   if (bin_dir.empty()) bin_dir = std::filesystem::path(argv[0]).parent_path().string();
   try {
     const Case c = case_named(name);

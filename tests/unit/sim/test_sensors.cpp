@@ -67,6 +67,28 @@ TEST(FtSensor, AverageReadingIsWeightPlusBiasAndNoiseHasTheWorldsSigma) {
   }
 }
 
+TEST(FtSensor, ReadingsAreWholeStepsOfTheSensorsResolution) {
+  auto w = test::load("default");
+  const auto& n = w->config().noise();
+  ASSERT_DOUBLE_EQ(n.ft_force_resolution(), 0.01);  // the default: ATI Mini40, FACTS.md
+  ASSERT_DOUBLE_EQ(n.ft_torque_resolution(), 0.0005);
+  const auto q = test::start_q(*w);
+  int distinct_steps = 0;
+  double last = 0.0;
+  for (int s = 0; s < 200; ++s) {
+    hold_step(*w, q);
+    const Wrench r = w->ft();
+    for (int i = 0; i < 3; ++i) {
+      const double kf = r.force[i] / n.ft_force_resolution(), kt = r.torque[i] / n.ft_torque_resolution();
+      ASSERT_NEAR(kf, std::round(kf), 1e-6) << "force axis " << i << " reads " << r.force[i];
+      ASSERT_NEAR(kt, std::round(kt), 1e-6) << "torque axis " << i << " reads " << r.torque[i];
+    }
+    if (r.force[0] != last) ++distinct_steps;
+    last = r.force[0];
+  }
+  EXPECT_GT(distinct_steps, 50) << "the noise (sigma 0.05 N) still shows through 0.01 N steps";
+}
+
 // A fixed bar (capsule along S's x, across the pads' columns) at the centre of the upper modules,
 // between the open fingers.
 std::string probe_at_upper_modules(const World& w, double radius) {

@@ -5,6 +5,7 @@ add_library(ajar_planner_core STATIC
   src/pattern.cpp
   src/knowledge_patterns.cpp
   src/controllers.cpp
+  src/door_path.cpp
   src/planner.cpp
   src/planner_ops.cpp)
 target_include_directories(ajar_planner_core PUBLIC include)

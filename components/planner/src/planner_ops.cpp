@@ -274,13 +274,19 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
     open_travel_ = 0.0;
     progress_p_ = g.X_WG.translation();
     progress_t_ = now;
+    door_path_.reset(g.X_WG.translation());
     return OpResult::kRunning;
   }
   const double travel = (g.X_WG.translation() - op_X0_.translation()).norm();
-  // The door turns about a vertical hinge: its angle is the gripper's turn about the vertical
-  // (the approach axis projected on the floor), not the whole relative rotation, which also holds
-  // the compliant twist of the grasp about the handle.
-  const double angle = yaw_change(op_X0_.linear().col(2), g.X_WG.linear().col(2));
+  // Seed 000's measure: the gripper's turn about the vertical (the approach axis projected on
+  // the floor), not the whole relative rotation, which also holds the compliant twist of the
+  // grasp about the handle. It decides door or drawer. The door's angle, once the handle's path
+  // is long enough, is the angle that path swept about its circle (door_path.hpp): the gripper's
+  // yaw leads or lags a compliant grasp.
+  const double yaw = yaw_change(op_X0_.linear().col(2), g.X_WG.linear().col(2));
+  door_path_.add(g.X_WG.translation());
+  const std::optional<double> swept = door_path_.swept_angle(s_.door_decision_travel);
+  const double angle = status_.object_kind == ObjectKind::kDoor && swept ? *swept : yaw;
   status_.travel = travel;
   status_.angle = angle;
   open_travel_ = travel;
@@ -293,7 +299,7 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
     status_.object_kind = ObjectKind::kDoor;
   }
   if (status_.object_kind == ObjectKind::kUnknown && travel >= s_.door_decision_travel) {
-    status_.object_kind = angle > s_.door_decision_angle ? ObjectKind::kDoor : ObjectKind::kDrawer;
+    status_.object_kind = yaw > s_.door_decision_angle ? ObjectKind::kDoor : ObjectKind::kDrawer;
   }
   const double goal_fraction =
       status_.object_kind == ObjectKind::kDoor ? angle / s_.door_done_angle

@@ -233,6 +233,21 @@ TEST(PlannerCore, AfterABaseApproachTheWayHomeEndsAtTheStartPoseCarriedByTheBase
   EXPECT_LT(w.max_force, s.force_limit);
 }
 
+TEST(PlannerCore, TheDoorIsDoneAt35DegreesOfItsOwnEvenWhenTheGrippersYawLags) {
+  PlannerSettings s;
+  s.tactile_orientation_gain = 1.0;  // half the default: the gripper's yaw lags the door
+  Planner p(s);
+  GraspWorld w;
+  RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull, Strategy::kTactileOnly), 60.0);
+  ASSERT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+  EXPECT_EQ(p.status().object_kind, ObjectKind::kDoor);
+  const Eigen::Vector3d z = r.out.X_WG_eq.linear().col(2);
+  const double yaw = std::abs(std::atan2(z.y(), z.x()));
+  EXPECT_GT(w.q - yaw, 3.0 * M_PI / 180.0) << "the yaw did not lag: this test shows nothing";
+  EXPECT_NEAR(w.q * 180.0 / M_PI, 35.0, 1.5);  // the door's own angle, from the handle's path
+  EXPECT_LT(w.max_force, s.force_limit);
+}
+
 TEST(PlannerCore, DrawerIsDecidedByTheSmallOrientationChangeAndDoneAt25cm) {
   Planner p(PlannerSettings{});
   GraspWorld w;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ajar/planner/controllers.hpp"
+#include "ajar/planner/door_path.hpp"
 #include "ajar/planner/pattern.hpp"
 #include "ajar/planner/settings.hpp"
 #include "ajar/planner/types.hpp"
@@ -124,6 +125,7 @@ class Planner {
   double open_travel_ = 0.0;
   Eigen::Vector3d progress_p_ = Eigen::Vector3d::Zero();  // pull: where the gripper last advanced
   double progress_t_ = 0.0;                               // and when
+  DoorPath door_path_;                                    // pull: the handle's path (door angle)
 
   // Retreat.
   After after_ = After::kRetry;

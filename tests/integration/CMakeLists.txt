@@ -82,7 +82,7 @@ endif()
 if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
    AND TARGET ajar_ft_sensor)
   add_executable(e2e_door_test e2e_door_test.cpp)
-  target_link_libraries(e2e_door_test PRIVATE ajar_runtime ajar_msgs GTest::gtest GTest::gtest_main Threads::Threads)
+  target_link_libraries(e2e_door_test PRIVATE ajar_runtime ajar_msgs ajar_sim_observed_door GTest::gtest GTest::gtest_main Threads::Threads)
   set_target_properties(e2e_door_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(e2e_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")

@@ -21,6 +21,7 @@
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/TaskStatusPubSubTypes.h"
 #include "ajar/runtime/participant.hpp"
+#include "ajar/sim/observed_door.hpp"
 #include "e2e_support.hpp"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
 
@@ -63,44 +64,8 @@ struct WorldCase {
 void PrintTo(const WorldCase& c, std::ostream* os) { *os << c.world << " (" << c.strategy << ")"; }
 
 msg::DoorObservation observation(const WorldCase& c, const std::string& task_id) {
-  msg::DoorObservation o;
-  o.task_id(task_id);
-  o.status(msg::DoorObservation_Constants::FOUND);
-  o.strategy("e2e test (world geometry)");
-  o.door_normal_W().x(-1.0);
-  o.door_offset(c.robot_x);  // plane n . p + offset = 0 with the face at x = -robot_x
-  const double x = -c.robot_x - c.standoff, y0 = -c.robot_y, z = c.height;
-  o.handle_height(z);
-  o.handle_length(c.length);
-  o.handle_type(c.type);
-  o.confidence(1.0);
-  o.approach_W().x(1.0);
-  o.X_WH().position().x(x); o.X_WH().position().y(y0); o.X_WH().position().z(z);
-  if (c.type == "lever") {
-    o.hinge_side(c.hinge_right ? msg::DoorObservation_Constants::HINGE_RIGHT : msg::DoorObservation_Constants::HINGE_LEFT);
-    const double toward_hinge = c.hinge_right ? -1.0 : 1.0;
-    const double y_end = y0 + toward_hinge * c.length;
-    o.tip_left_W().x(x); o.tip_left_W().y(std::max(y0, y_end)); o.tip_left_W().z(z);
-    o.tip_right_W().x(x); o.tip_right_W().y(std::min(y0, y_end)); o.tip_right_W().z(z);
-    // Seed 002 type 2: grasp at alpha = 0.3 of the length from the free end.
-    o.grasp_point_W().x(x); o.grasp_point_W().y(y0 + 0.7 * toward_hinge * c.length); o.grasp_point_W().z(z);
-    // x_H along the handle (pivot to free end), z_H out of the door: columns x_H = (0, t, 0),
-    // y_H = z_H x x_H = (0, 0, -t), z_H = (-1, 0, 0); quaternion 0.5 (1, -t, -1, t).
-    const double t = toward_hinge;
-    const double w = 0.5, qx = -0.5 * t, qy = -0.5, qz = 0.5 * t;
-    o.X_WH().orientation().w(w); o.X_WH().orientation().x(qx); o.X_WH().orientation().y(qy);
-    o.X_WH().orientation().z(qz);
-  } else {
-    o.hinge_side(c.type == "bar" ? msg::DoorObservation_Constants::HINGE_UNKNOWN
-                                 : (c.hinge_right ? msg::DoorObservation_Constants::HINGE_RIGHT
-                                                  : msg::DoorObservation_Constants::HINGE_LEFT));
-    o.X_WH().orientation().w(1.0);
-    o.tip_left_W().x(x); o.tip_left_W().y(y0 + c.length / 2); o.tip_left_W().z(z);
-    o.tip_right_W().x(x); o.tip_right_W().y(y0 - c.length / 2); o.tip_right_W().z(z);
-    o.grasp_point_W().x(x); o.grasp_point_W().y(y0); o.grasp_point_W().z(z);
-    o.knob_center_W().x(x); o.knob_center_W().y(y0); o.knob_center_W().z(z);
-  }
-  return o;
+  return ajar::sim::observed_door({c.robot_x, c.robot_y, c.type, c.hinge_right, c.height, c.standoff, c.length},
+                                  task_id, "e2e test (world geometry)");
 }
 
 // The deployment of e2e_default.pbtxt for another world and strategy, written to a temporary file

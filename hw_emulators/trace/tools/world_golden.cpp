@@ -38,6 +38,7 @@
 #include "ajar/DoorObservationPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/runtime/graph.hpp"
+#include "ajar/sim/observed_door.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/trace/golden_sampling.hpp"
 #include "ajar/trace/mcap_reader.hpp"
@@ -80,41 +81,8 @@ Case case_named(const std::string& name) {
 }
 
 msg::DoorObservation observation(const Case& c, const std::string& task_id) {
-  msg::DoorObservation o;
-  o.task_id(task_id);
-  o.status(msg::DoorObservation_Constants::FOUND);
-  o.strategy("ajar_trace_world (world geometry)");
-  o.door_normal_W().x(-1.0);
-  o.door_offset(c.robot_x);
-  const double x = -c.robot_x - c.standoff, y0 = -c.robot_y, z = c.height;
-  o.handle_height(z);
-  o.handle_length(c.length);
-  o.handle_type(c.type);
-  o.confidence(1.0);
-  o.approach_W().x(1.0);
-  o.X_WH().position().x(x);
-  o.X_WH().position().y(y0);
-  o.X_WH().position().z(z);
-  if (c.type == "lever") {
-    o.hinge_side(c.hinge_right ? msg::DoorObservation_Constants::HINGE_RIGHT : msg::DoorObservation_Constants::HINGE_LEFT);
-    const double t = c.hinge_right ? -1.0 : 1.0;  // along y towards the hinge
-    const double y_end = y0 + t * c.length;
-    o.tip_left_W().x(x); o.tip_left_W().y(std::max(y0, y_end)); o.tip_left_W().z(z);
-    o.tip_right_W().x(x); o.tip_right_W().y(std::min(y0, y_end)); o.tip_right_W().z(z);
-    o.grasp_point_W().x(x); o.grasp_point_W().y(y0 + 0.7 * t * c.length); o.grasp_point_W().z(z);
-    o.X_WH().orientation().w(0.5); o.X_WH().orientation().x(-0.5 * t);
-    o.X_WH().orientation().y(-0.5); o.X_WH().orientation().z(0.5 * t);
-  } else {
-    o.hinge_side(c.type == "bar" ? msg::DoorObservation_Constants::HINGE_UNKNOWN
-                                 : (c.hinge_right ? msg::DoorObservation_Constants::HINGE_RIGHT
-                                                  : msg::DoorObservation_Constants::HINGE_LEFT));
-    o.X_WH().orientation().w(1.0);
-    o.tip_left_W().x(x); o.tip_left_W().y(y0 + c.length / 2); o.tip_left_W().z(z);
-    o.tip_right_W().x(x); o.tip_right_W().y(y0 - c.length / 2); o.tip_right_W().z(z);
-    o.grasp_point_W().x(x); o.grasp_point_W().y(y0); o.grasp_point_W().z(z);
-    o.knob_center_W().x(x); o.knob_center_W().y(y0); o.knob_center_W().z(z);
-  }
-  return o;
+  return ajar::sim::observed_door({c.robot_x, c.robot_y, c.type, c.hinge_right, c.height, c.standoff, c.length},
+                                  task_id, "ajar_trace_world (world geometry)");
 }
 
 std::string write_deployment(const std::string& path, const Case& c, const std::string& src, int domain,

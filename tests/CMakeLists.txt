@@ -14,7 +14,9 @@ function(ajar_add_gtest name)
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
   # A list inside PROPERTIES must keep its semicolons escaped, or only the first label survives.
   string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
-  gtest_discover_tests(${name}
+  # NO_PRETTY_VALUES: a named parameter's printed value (" # GetParam() = ...", bytes unless the
+  # type has a PrintTo) stays out of the CTest name.
+  gtest_discover_tests(${name} NO_PRETTY_VALUES
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES LABELS "${labels}"
     DISCOVERY_TIMEOUT 30)

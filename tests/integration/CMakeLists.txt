@@ -87,6 +87,6 @@ if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET aj
   target_compile_definitions(e2e_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
   add_dependencies(e2e_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor)
-  gtest_discover_tests(e2e_door_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  gtest_discover_tests(e2e_door_test NO_PRETTY_VALUES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 400 LABELS e2e DISCOVERY_TIMEOUT 30)
 endif()

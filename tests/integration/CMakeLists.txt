@@ -50,6 +50,10 @@ if(TARGET ajar_planner)
     LABELS integration planner)
   add_dependencies(planner_node_test ajar_planner)
 endif()
+if(TARGET ajar_runtime)
+  ajar_add_gtest(runtime_reader_test SOURCES runtime_reader_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration runtime)
+endif()
 if(TARGET ajar_monitor)
   ajar_add_gtest(monitor_node_test SOURCES monitor_node_test.cpp LIBS ajar_runtime ajar_msgs
     LABELS integration monitor)

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/child_process.hpp"
+#include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
@@ -36,11 +37,7 @@ struct Pose {
 class ArmNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ajar::runtime::ParticipantOptions o;
-    o.domain_id = kDomain;
-    o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-    o.name = "arm_node_test";
-    participant_ = std::make_unique<ajar::runtime::Participant>(o);
+    participant_ = ajar::test::test_participant(kDomain, "arm_node_test");
     state_writer_ = participant_->make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control");
     ep_writer_ = participant_->make_writer<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
     torque_reader_ = participant_->make_reader<device::msg::ArmTorqueCommandPubSubType>(

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/child_process.hpp"
+#include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
@@ -42,11 +43,7 @@ double dist(const double* a, const double* b) {
 class ArmSimClosedLoop : public ::testing::Test {
  protected:
   void SetUp() override {
-    ajar::runtime::ParticipantOptions o;
-    o.domain_id = kDomain;
-    o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-    o.name = "arm_sim_closed_loop_test";
-    participant_ = std::make_unique<ajar::runtime::Participant>(o);
+    participant_ = ajar::test::test_participant(kDomain, "arm_sim_closed_loop_test");
     ep_writer_ = participant_->make_writer<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
     pose_reader_ = participant_->make_reader<ajar::msg::GripperPosePubSubType>(
         "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& g) {

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/DoorObservationPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
@@ -103,11 +104,7 @@ class E2eTest : public ::testing::TestWithParam<WorldCase> {};
 
 TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   const WorldCase c = GetParam();
-  ajar::runtime::ParticipantOptions o;
-  o.domain_id = c.domain;
-  o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-  o.name = "e2e_" + c.name;
-  auto p = std::make_unique<ajar::runtime::Participant>(o);
+  auto p = ajar::test::test_participant(static_cast<uint32_t>(c.domain), "e2e_" + c.name);
   Box box;
   Figures fig;
   auto obs_writer = p->make_writer<msg::DoorObservationPubSubType>("door/observation", "state");

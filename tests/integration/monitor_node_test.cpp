@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/DoorMotionPubSubTypes.h"
 #include "ajar/EquilibriumPointPubSubTypes.h"
@@ -34,18 +35,10 @@ namespace P = ajar::msg::TaskStatus_Constants;
 
 constexpr int kDomain = 72;
 
-std::unique_ptr<ajar::runtime::Participant> participant(const std::string& name) {
-  ajar::runtime::ParticipantOptions o;
-  o.domain_id = kDomain;
-  o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-  o.name = name;
-  return std::make_unique<ajar::runtime::Participant>(o);
-}
-
 class MonitorNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    p_ = participant("monitor_node_test");
+    p_ = ajar::test::test_participant(kDomain, "monitor_node_test");
     status_ = p_->make_writer<msg::TaskStatusPubSubType>("task/status", "state");
     tactile_ = p_->make_writer<msg::TactileFeaturesPubSubType>("tactile/features", "sensor");
     wrench_ = p_->make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz");
@@ -160,7 +153,7 @@ TEST_F(MonitorNodeTest, SlipSensorLostSuccessAndComponentLostWithEvidence) {
   EXPECT_GE(e.max_force(), 8.0);
 
   // m3: the planner (its equilibrium point writer) vanishes during the task.
-  auto planner = participant("fake_planner");
+  auto planner = ajar::test::test_participant(kDomain, "fake_planner");
   auto ep = planner->make_writer<msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
   ASSERT_TRUE(ep->wait_for_matched(1, 30s)) << "the monitor does not watch arm/equilibrium_point";
   ep->publish(msg::EquilibriumPoint{});

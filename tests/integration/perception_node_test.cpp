@@ -4,48 +4,23 @@
 // reason. Waits on matching and samples with timeouts, never sleeps.
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <condition_variable>
 #include <cstdlib>
 #include <mutex>
 #include <optional>
 
+#include "../support/child_process.hpp"
+#include "../support/participant.hpp"
 #include "ajar/CameraFramePubSubTypes.h"
 #include "ajar/DoorObservationPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/perception/kb_builder.hpp"
 #include "ajar/runtime/participant.hpp"
 
-extern char** environ;
-
 namespace {
 
-std::string source_dir() { const char* s = std::getenv("AJAR_SOURCE_DIR"); return s ? s : "."; }
-std::string build_dir() { const char* s = std::getenv("AJAR_BUILD_DIR"); return s ? s : "build"; }
-
-class Child {
- public:
-  explicit Child(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      int status = 0;
-      waitpid(pid_, &status, 0);
-    }
-  }
-  bool started() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-};
+using ajar::test::bin;
+using ajar::test::ChildProcess;
 
 class Observations {
  public:
@@ -93,15 +68,13 @@ void fill(ajar::msg::CameraFrame& m, const ajar::perception::Frame& f, std::uint
 }
 
 TEST(PerceptionNode, SyntheticFrameAndGoalGiveFoundObservation) {
-  Child node({build_dir() + "/bin/ajar_perception", "--deployment",
-              source_dir() + "/tests/integration/data/perception_node.pbtxt", "--component", "perception"});
+  ChildProcess node({bin("ajar_perception"), "--deployment",
+                     ajar::test::source_dir() + "/tests/integration/data/perception_node.pbtxt", "--component",
+                     "perception"});
   ASSERT_TRUE(node.started());
 
-  ajar::runtime::ParticipantOptions o;
-  o.domain_id = 60;
-  o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-  o.name = "perception_node_test";
-  ajar::runtime::Participant participant(o);
+  auto owned = ajar::test::test_participant(60, "perception_node_test");
+  ajar::runtime::Participant& participant = *owned;
   auto frame_writer = participant.make_writer<ajar::msg::CameraFramePubSubType>("camera/frame", "camera_frame");
   auto goal_writer = participant.make_writer<ajar::msg::TaskGoalPubSubType>("task/goal", "state");
   Observations observations;

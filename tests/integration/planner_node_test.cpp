@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/DoorObservationPubSubTypes.h"
 #include "ajar/EquilibriumPointPubSubTypes.h"
@@ -34,14 +35,6 @@ namespace msg = ajar::msg;
 
 constexpr uint8_t kHold = msg::EquilibriumPoint_Constants::HOLD;
 constexpr uint8_t kTrack = msg::EquilibriumPoint_Constants::TRACK;
-
-std::unique_ptr<ajar::runtime::Participant> participant(int domain, const std::string& name) {
-  ajar::runtime::ParticipantOptions o;
-  o.domain_id = domain;
-  o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-  o.name = name;
-  return std::make_unique<ajar::runtime::Participant>(o);
-}
 
 msg::DoorObservation lever_door(const std::string& task_id) {
   msg::DoorObservation o;
@@ -68,7 +61,7 @@ class PlannerNodeTest : public ::testing::Test {
   static constexpr int kDomain = 70;
 
   void SetUp() override {
-    p_ = participant(kDomain, "planner_node_test");
+    p_ = ajar::test::test_participant(kDomain, "planner_node_test");
     goal_ = p_->make_writer<msg::TaskGoalPubSubType>("task/goal", "event");
     observation_ = p_->make_writer<msg::DoorObservationPubSubType>("door/observation", "state");
     pose_ = p_->make_writer<msg::GripperPosePubSubType>("arm/gripper_pose", "state");
@@ -212,7 +205,7 @@ TEST_F(PlannerNodeTest, GraspsWithTrackPointsHoldsOnStaleInputsAndEndsOnLocked) 
 
 TEST(PlannerExitTest, TaskFromParametersPublishesItsGoalAndExitsThreeOnFailure) {
   constexpr int kDomain = 71;
-  auto p = participant(kDomain, "planner_exit_test");
+  auto p = ajar::test::test_participant(kDomain, "planner_exit_test");
   Box box;
   std::string goal_id, outcome;
   auto goals = p->make_reader<msg::TaskGoalPubSubType>("task/goal", "event", [&](const msg::TaskGoal& g) {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/child_process.hpp"
+#include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/SimTruthPubSubTypes.h"
 #include "ajar/runtime/participant.hpp"
@@ -40,11 +41,7 @@ class SimLockstepTest : public ::testing::Test {
   void SetUp() override {
     // The answerer's model: the same world file, for gravity compensation at the received q.
     model_ = ajar::sim::World::load(source_dir() + "/hw_emulators/worlds/default.pbtxt", {});
-    ajar::runtime::ParticipantOptions o;
-    o.domain_id = kDomain;
-    o.qos_file = source_dir() + "/deployments/qos/ajar_qos.xml";
-    o.name = "sim_lockstep_test";
-    p_ = std::make_unique<ajar::runtime::Participant>(o);
+    p_ = ajar::test::test_participant(kDomain, "sim_lockstep_test");
     cmd_ = p_->make_writer<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control");
     gripper_cmd_ = p_->make_writer<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command");
     readers_.push_back(p_->make_reader<device::msg::ArmStatePubSubType>(

@@ -167,8 +167,22 @@ class Reader final : public ReaderBase {
   }
   void on_data_available(dds::DataReader* reader) override {
     // Several transports (shared memory, UDP, data sharing) have receive threads of their own and
-    // may call this at once; taking under one lock keeps callbacks in order, one at a time.
-    std::lock_guard<std::mutex> lock(take_mutex_);
+    // may call this at once, and drain() calls it from the component's thread: taking under one
+    // lock keeps callbacks in order, one at a time. Fast DDS calls this listener with the RTPS
+    // reader's mutex held, and take() needs that mutex: a listener that waited for take_mutex_
+    // while drain() held it and waited in take() deadlocked (seen: ajar_monitor hung in its
+    // activation for 15 min). So nobody waits here: a caller that finds the lock taken leaves a
+    // note (pending_), and the holder takes again before it leaves, so no sample waits unseen.
+    pending_.store(true);
+    for (;;) {
+      std::unique_lock<std::mutex> lock(take_mutex_, std::try_to_lock);
+      if (!lock.owns_lock()) return;
+      while (pending_.exchange(false)) take_all(reader);
+      lock.unlock();
+      if (!pending_.load()) return;  // raised between the last take and the unlock: go again
+    }
+  }
+  void take_all(dds::DataReader* reader) {
     if (!gate_open()) return;
     dds::LoanableSequence<Msg> data;
     dds::SampleInfoSeq infos;
@@ -201,6 +215,7 @@ class Reader final : public ReaderBase {
   std::unique_ptr<Msg> copy_;
   std::atomic<size_t> overwritten_{0};
   std::mutex take_mutex_;
+  std::atomic<bool> pending_{false};
 };
 
 class Participant {

@@ -1,5 +1,5 @@
 // The monitor as a separate process (build/bin/ajar_monitor) against this test playing the
-// planner and the sensors (domain 72). One task per scenario, in sequence:
+// planner and the sensors (domain 87; the e2e cases hold 72-81). One task per scenario, in sequence:
 //   m1  grasped while pulling, both pads below 0.5 N: SLIP (a mistake, not final) with the finger
 //       forces as evidence; then every sensor goes silent: SENSOR_LOST (final) naming the stream.
 //   m2  a door pulled to 37 degrees, then DONE: SUCCESS with the opening angle.
@@ -33,7 +33,7 @@ namespace msg = ajar::msg;
 namespace K = ajar::msg::SemanticEvent_Constants;
 namespace P = ajar::msg::TaskStatus_Constants;
 
-constexpr int kDomain = 72;
+constexpr int kDomain = 87;
 
 class MonitorNodeTest : public ::testing::Test {
  protected:

@@ -1,4 +1,4 @@
-// Record-then-replay round trip over DDS (domain 31), player and recorder in separate
+// Record-then-replay round trip over DDS (domain 41; the golden driver tests hold 30-37), player and recorder in separate
 // processes: a synthetic device trace A is played by `ajar_trace_cli play --rate 1` (its own
 // process) and recorded here into trace B. B must hold the same samples (bytes), in the same
 // order, with the same offered QoS (what DDS discovery announces), and the inter-arrival times
@@ -30,7 +30,7 @@ extern char** environ;
 namespace ajar::trace {
 namespace {
 
-constexpr uint32_t kDomain = 31;
+constexpr uint32_t kDomain = 41;
 
 std::string build_dir() {
   if (const char* b = std::getenv("AJAR_BUILD_DIR")) return b;

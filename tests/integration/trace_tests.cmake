@@ -5,7 +5,7 @@ if(TARGET ajar_trace_cli)
   target_link_libraries(ajar_trace_cli_bin PRIVATE ajar_trace_cli)
   set_target_properties(ajar_trace_cli_bin PROPERTIES OUTPUT_NAME ajar_trace_cli RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
-  # Record-then-replay round trip (domain 31): samples, order, QoS, --rate 1 timing.
+  # Record-then-replay round trip (domain 41): samples, order, QoS, --rate 1 timing.
   ajar_add_gtest(trace_round_trip_test SOURCES trace_round_trip_test.cpp
     LIBS ajar_trace_dds ajar_trace_synth_lib LABELS integration trace)
   add_dependencies(trace_round_trip_test ajar_trace_cli_bin ajar_play)

@@ -46,11 +46,8 @@ struct WorldCase {
   std::string world;      // file under hw_emulators/worlds/
   int domain;
   std::string strategy = "fused";
-  double robot_x = -0.8, robot_y = 0.25;
+  ajar::sim::DoorGeometry door;  // what the test's perception reports (observed_door.hpp)
   std::string robot = "deployments/robots/iiwa14.pbtxt";  // for the arm driver (the world names its own)
-  std::string type = "lever";  // lever, knob, bar
-  bool hinge_right = true;
-  double height = 1.0, standoff = 0.06, length = 0.12;
   std::set<uint8_t> expected;  // acceptable final verdicts / exceptions
   uint8_t must_see = 255;      // an event that must be raised on the way (e.g. SLIP), 255 none
   double min_open = 0.0;       // sim/truth door angle [rad] or drawer travel [m] at least
@@ -65,8 +62,7 @@ struct WorldCase {
 void PrintTo(const WorldCase& c, std::ostream* os) { *os << c.world << " (" << c.strategy << ")"; }
 
 msg::DoorObservation observation(const WorldCase& c, const std::string& task_id) {
-  return ajar::sim::observed_door({c.robot_x, c.robot_y, c.type, c.hinge_right, c.height, c.standoff, c.length},
-                                  task_id, "e2e test (world geometry)");
+  return ajar::sim::observed_door(c.door, task_id, "e2e test (world geometry)");
 }
 
 // The deployment of e2e_default.pbtxt for another world and strategy, written to a temporary file
@@ -74,7 +70,7 @@ msg::DoorObservation observation(const WorldCase& c, const std::string& task_id)
 std::string write_deployment(const WorldCase& c) {
   const std::string src = source_dir();
   const std::string path = testing::TempDir() + "ajar_e2e_" + c.name + ".pbtxt";
-  const double gx = -c.robot_x - c.standoff, gy = -c.robot_y, gz = c.height;
+  const double gx = -c.door.robot_x - c.door.standoff, gy = -c.door.robot_y, gz = c.door.height;
   std::ofstream f(path);
   f << "name: \"e2e_" << c.name << "\"\n"
     << "domain_id: " << c.domain << "\n"
@@ -174,11 +170,11 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
     if (e.final() && final_event == nullptr) final_event = &e;
     if (e.kind() == c.must_see) seen = true;
   }
-  const double opened = c.type == "bar" ? fig.max_travel : fig.max_angle;
+  const double opened = c.door.type == "bar" ? fig.max_travel : fig.max_angle;
   std::printf("E2E %s world=%s strategy=%s exit=%d outcome=%s events=[%s] max_open=%.3f final_open=%.3f "
               "max_force=%.1fN planner_max_force=%.1fN wall=%.1fs\n",
               c.name.c_str(), c.world.c_str(), c.strategy.c_str(), code, fig.outcome.c_str(), kinds.c_str(),
-              opened, c.type == "bar" ? fig.last_travel : fig.last_angle, fig.max_force, fig.status_max_force, wall);
+              opened, c.door.type == "bar" ? fig.last_travel : fig.last_angle, fig.max_force, fig.status_max_force, wall);
   RecordProperty("outcome", fig.outcome);
   RecordProperty("max_force", std::to_string(fig.max_force));
   RecordProperty("wall_s", std::to_string(wall));
@@ -209,7 +205,7 @@ WorldCase make_case(const std::string& name, const std::string& world, int domai
 std::vector<WorldCase> cases() {
   std::vector<WorldCase> v;
   WorldCase pull = make_case("lever_pull", "lever_pull.pbtxt", 74);
-  pull.robot_y = -0.25; pull.hinge_right = false;
+  pull.door.robot_y = -0.25; pull.door.hinge_right = false;
   pull.expected = {K::SUCCESS}; pull.min_open = 0.5;
   v.push_back(pull);
   // Seed 001's start about 1.5 m away: the planner drives the base to within reach first.
@@ -218,20 +214,20 @@ std::vector<WorldCase> cases() {
   far.world = "lever_pull_far.pbtxt";
   far.robot = "hw_emulators/worlds/robots/iiwa14_mobile.pbtxt";
   far.domain = 72;
-  far.robot_x = -1.55;
+  far.door.robot_x = -1.55;
   v.push_back(far);
   WorldCase push = make_case("lever_push", "lever_push.pbtxt", 73);
-  push.robot_x = -0.75; push.robot_y = 0.15; push.length = 0.13;
+  push.door.robot_x = -0.75; push.door.robot_y = 0.15; push.door.length = 0.13;
   push.expected = {K::SUCCESS}; push.min_open = 0.2;
   v.push_back(push);
   WorldCase knob = make_case("knob_pull", "knob_pull.pbtxt", 75);
-  knob.type = "knob"; knob.height = 0.98; knob.standoff = 0.065; knob.length = 0.03;
-  // The planner's door angle is the gripper's turn about the vertical; a round knob lets the pads
-  // turn about it, so the door is less open (about 0.33 rad) than the 35 degrees the planner saw.
+  knob.door.type = "knob"; knob.door.height = 0.98; knob.door.standoff = 0.065; knob.door.length = 0.03;
+  // A round knob's door opens less than the lever's (0.33-0.39 rad seen): the grasp turns about
+  // the knob, and the pull ends at the planner's 35 degrees of the handle's path.
   knob.expected = {K::SUCCESS}; knob.min_open = 0.3;
   v.push_back(knob);
   WorldCase drawer = make_case("drawer", "drawer.pbtxt", 76);
-  drawer.type = "bar"; drawer.robot_x = -0.92; drawer.robot_y = 0.3; drawer.height = 0.8; drawer.length = 0.14;
+  drawer.door.type = "bar"; drawer.door.robot_x = -0.92; drawer.door.robot_y = 0.3; drawer.door.height = 0.8; drawer.door.length = 0.14;
   drawer.expected = {K::SUCCESS}; drawer.min_open = 0.2;
   v.push_back(drawer);
   WorldCase locked = make_case("locked", "locked.pbtxt", 77);

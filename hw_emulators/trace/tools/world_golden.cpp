@@ -55,10 +55,7 @@ namespace msg = ajar::msg;
 // W is the robot base at (robot_x, robot_y), yaw 0).
 struct Case {
   std::string world;
-  double robot_x = -0.8, robot_y = 0.25;
-  std::string type = "lever";  // lever, knob, bar
-  bool hinge_right = true;
-  double height = 1.0, standoff = 0.06, length = 0.12;
+  ajar::sim::DoorGeometry door;  // what the played perception reports (observed_door.hpp)
   // The task's direction: "pull" where the trace is of a pull (a door with auto direction tries
   // the push first, which doubles the trace); "auto" for the locked door, which tries both.
   std::string direction = "auto";
@@ -67,9 +64,9 @@ struct Case {
 Case case_named(const std::string& name) {
   Case c;
   if (name == "door") {  // lever door pulled open, hinge on the robot's left
-    c.world = "lever_pull.pbtxt"; c.robot_y = -0.25; c.hinge_right = false; c.direction = "pull";
+    c.world = "lever_pull.pbtxt"; c.door.robot_y = -0.25; c.door.hinge_right = false; c.direction = "pull";
   } else if (name == "drawer") {
-    c.world = "drawer.pbtxt"; c.direction = "pull"; c.type = "bar"; c.robot_x = -0.92; c.robot_y = 0.3; c.height = 0.8; c.length = 0.14;
+    c.world = "drawer.pbtxt"; c.direction = "pull"; c.door.type = "bar"; c.door.robot_x = -0.92; c.door.robot_y = 0.3; c.door.height = 0.8; c.door.length = 0.14;
   } else if (name == "slip") {  // the default door whose handle turns slippery
     c.world = "slippery.pbtxt"; c.direction = "pull";
   } else if (name == "locked") {
@@ -81,13 +78,12 @@ Case case_named(const std::string& name) {
 }
 
 msg::DoorObservation observation(const Case& c, const std::string& task_id) {
-  return ajar::sim::observed_door({c.robot_x, c.robot_y, c.type, c.hinge_right, c.height, c.standoff, c.length},
-                                  task_id, "ajar_trace_world (world geometry)");
+  return ajar::sim::observed_door(c.door, task_id, "ajar_trace_world (world geometry)");
 }
 
 std::string write_deployment(const std::string& path, const Case& c, const std::string& src, int domain,
                              double kinect_hz) {
-  const double gx = -c.robot_x - c.standoff, gy = -c.robot_y, gz = c.height;
+  const double gx = -c.door.robot_x - c.door.standoff, gy = -c.door.robot_y, gz = c.door.height;
   std::ofstream f(path);
   f << "name: \"golden\"\n"
     << "domain_id: " << domain << "\n"

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 
 #include "ajar/sim/random_world.hpp"
 #include "ajar/sim/world.hpp"
@@ -25,6 +26,16 @@ std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
+}
+
+// Loading `path` throws a WorldError whose message holds each of `parts`.
+void expect_world_error(const std::string& path, std::initializer_list<const char*> parts) {
+  try {
+    load_world(path);
+    FAIL() << "expected a WorldError";
+  } catch (const WorldError& e) {
+    for (const char* part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
 }
 
 class ShippedWorld : public ::testing::TestWithParam<std::string> {};
@@ -82,23 +93,12 @@ TEST(WorldFile, ExplicitZeroIsKeptForOptionalFields) {
 
 TEST(WorldFile, SyntaxErrorNamesFileLineAndColumn) {
   const auto path = write_temp("typo.pbtxt", "name: \"x\"\ndoor {\n  widht: 0.9\n}\n");
-  try {
-    load_world(path);
-    FAIL() << "expected a WorldError";
-  } catch (const WorldError& e) {
-    EXPECT_NE(std::string(e.what()).find("typo.pbtxt:3:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("widht"), std::string::npos) << e.what();
-  }
+  expect_world_error(path, {"typo.pbtxt:3:", "widht"});
 }
 
 TEST(WorldFile, OutOfRangeValueNamesTheField) {
   const auto path = write_temp("wide.pbtxt", "door { width: 3.0 }\n");
-  try {
-    load_world(path);
-    FAIL() << "expected a WorldError";
-  } catch (const WorldError& e) {
-    EXPECT_NE(std::string(e.what()).find("door.width"), std::string::npos) << e.what();
-  }
+  expect_world_error(path, {"door.width"});
 }
 
 TEST(WorldFile, MissingFileSaysSo) {
@@ -124,12 +124,7 @@ TEST(WorldFile, KinectDownsampleDefaultsToFullResolutionAndIsChecked) {
   apply_overrides(w, o);
   EXPECT_EQ(w.kinect().downsample(), 2u);
   const auto path = write_temp("ds3.pbtxt", "kinect { downsample: 3 }\n");
-  try {
-    load_world(path);
-    FAIL() << "expected a WorldError";
-  } catch (const WorldError& e) {
-    EXPECT_NE(std::string(e.what()).find("kinect.downsample"), std::string::npos) << e.what();
-  }
+  expect_world_error(path, {"kinect.downsample"});
 }
 
 TEST(WorldFile, ExternalDoorModelIsSplicedAndDriven) {

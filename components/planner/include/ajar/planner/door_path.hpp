@@ -27,7 +27,8 @@ class DoorPath {
   // none while the path is shorter than `min_chord` or its circle is not a door's (a straight
   // drawer path has an infinite radius).
   std::optional<double> swept_angle(double min_chord) const;
-  // The circle's centre (the hinge axis estimate) of the last swept_angle, in W (z of the start).
+  // The centre of the path's circle (the hinge axis estimate), in W at the start's height; none
+  // as for swept_angle.
   std::optional<Eigen::Vector3d> centre() const;
 
  private:

@@ -13,6 +13,7 @@ packages=(
   libzstd-dev liblz4-dev libspdlog-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
+  stress-ng
 )
 
 missing=()

@@ -96,7 +96,7 @@ set(sensor_msgs_IDL JointState PointField PointCloud2 LaserScan Image)
 set(device_IDL KinectFrame TactileRaw RawWrench ArmState ArmTorqueCommand GripperState
   GripperCommand BaseVelocity)
 set(ajar_IDL CameraFrame TactileFrame TactileFeatures DoorObservation DoorMotion EquilibriumPoint
-  GripperPose TaskGoal TaskStatus SemanticEvent Trigger SimTruth WrenchStatus)
+  GripperPose TaskGoal TaskStatus SemanticEvent Trigger SimTruth WrenchStatus LockstepReport)
 
 # Which packages each package's IDL may include.
 set(rosgraph_msgs_DEPENDS builtin_interfaces)

@@ -155,6 +155,10 @@ int launch(const LaunchOptions& options) {
   std::vector<Child> children;
   for (const auto& comp : deployment.components()) {
     if (!options.host.empty() && !comp.host().empty() && comp.host() != options.host) continue;
+    if (comp.external()) {
+      std::cout << "[launch] " << comp.name() << " is external (started by a test or a tool, not here)\n";
+      continue;
+    }
     Child c;
     c.config = comp;
     const std::string exe = bin + "/ajar_" + comp.kind();

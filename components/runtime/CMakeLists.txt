@@ -6,7 +6,8 @@ add_library(ajar_runtime STATIC
   src/log.cpp
   src/participant.cpp
   src/node.cpp
-  src/graph.cpp)
+  src/graph.cpp
+  src/lockstep_reporter.cpp)
 target_include_directories(ajar_runtime PUBLIC include)
 target_link_libraries(ajar_runtime PUBLIC ajar_msgs ajar_config fastrtps fastcdr spdlog::spdlog
   CLI11::CLI11 Threads::Threads)

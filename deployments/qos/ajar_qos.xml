@@ -26,6 +26,9 @@
   clock_fast    sim time for readers that need speed more than every single step: writer
                 reliable (matches "clock" readers), reader best effort; the world re-sends the
                 clock of a step it is waiting on, so a reader never ends behind.
+  lockstep      sim/lockstep progress reports (every component to the world): reliable,
+                transient local (a world that starts later still gets each component's last
+                report), keep last 1 (only the latest matters), data sharing on the same host.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -159,6 +162,18 @@
     <data_reader profile_name="clock_fast">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="lockstep">
+      <qos><durability><kind>TRANSIENT_LOCAL</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <data_sharing><kind>OFF</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="lockstep">
+      <qos><durability><kind>TRANSIENT_LOCAL</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <data_sharing><kind>OFF</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
   </profiles>
 </dds>

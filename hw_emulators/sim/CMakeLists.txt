@@ -29,13 +29,16 @@ target_include_directories(ajar_sim_cli PUBLIC include)
 target_link_libraries(ajar_sim_cli PUBLIC CLI11::CLI11 PRIVATE ajar_sim_core)
 
 if(TARGET ajar_runtime)
+  # The lockstep judge (no DDS: the runtime's progress structs only).
+  add_library(ajar_sim_lockstep STATIC src/lockstep_barrier.cpp)
+  target_include_directories(ajar_sim_lockstep PUBLIC include ${PROJECT_SOURCE_DIR}/components/runtime/include)
   # The door/observation of a perfect perception, for tests and the golden-trace recorder.
   add_library(ajar_sim_observed_door STATIC src/observed_door.cpp)
   target_include_directories(ajar_sim_observed_door PUBLIC include)
   target_link_libraries(ajar_sim_observed_door PUBLIC ajar_msgs)
   add_library(ajar_sim_node STATIC node/sim_node.cpp node/kinect_publisher.cpp)
   target_include_directories(ajar_sim_node PUBLIC node)
-  target_link_libraries(ajar_sim_node PUBLIC ajar_runtime ajar_msgs ajar_sim_core)
+  target_link_libraries(ajar_sim_node PUBLIC ajar_runtime ajar_msgs ajar_sim_core ajar_sim_lockstep)
   add_executable(ajar_sim node/main.cpp)
   target_link_libraries(ajar_sim PRIVATE ajar_sim_node)
 endif()

@@ -51,6 +51,8 @@ if(TARGET ajar_planner)
   add_dependencies(planner_node_test ajar_planner)
 endif()
 if(TARGET ajar_runtime)
+  ajar_add_gtest(runtime_lockstep_test SOURCES runtime_lockstep_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration runtime)
   ajar_add_gtest(runtime_reader_test SOURCES runtime_reader_test.cpp LIBS ajar_runtime ajar_msgs
     LABELS integration runtime)
 endif()
@@ -84,13 +86,42 @@ endif()
 # End to end: `ajar launch` of world + drivers + planner + monitor per world (domains 73-79), one
 # CTest test per world and strategy, serialised by a resource lock (each uses the whole machine).
 if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
-   AND TARGET ajar_ft_sensor)
+   AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
+  # The recognition strategy's knowledge base for the knob case, made at build time by `ajar kb build`.
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/kb/e2e_handles.pb
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/kb
+    COMMAND ${CMAKE_BINARY_DIR}/bin/ajar kb build -o ${CMAKE_BINARY_DIR}/kb/e2e_handles.pb > ${CMAKE_BINARY_DIR}/kb/e2e_handles.log
+    DEPENDS ajar COMMENT "ajar kb build: the e2e knob case's knowledge base" VERBATIM)
+  add_custom_target(e2e_knowledge_base DEPENDS ${CMAKE_BINARY_DIR}/kb/e2e_handles.pb)
   add_executable(e2e_door_test e2e_door_test.cpp)
   target_link_libraries(e2e_door_test PRIVATE ajar_runtime ajar_msgs ajar_sim_observed_door GTest::gtest GTest::gtest_main Threads::Threads)
   set_target_properties(e2e_door_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(e2e_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
-  add_dependencies(e2e_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor)
+  add_dependencies(e2e_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor
+    ajar_camera ajar_perception e2e_knowledge_base)
   gtest_discover_tests(e2e_door_test NO_PRETTY_VALUES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 400 LABELS e2e DISCOVERY_TIMEOUT 30)
+endif()
+
+# --- lockstep (issue 10): domains 88-90 (tests/support/domains.hpp) ---------------------------
+# deployments/sim.pbtxt as it is (the README's first command), and twice more (once under
+# stress-ng) for the same sequence of phases and events at the same sim times.
+if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
+   AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
+  add_test(NAME sim_deployment_opens_the_default_door
+    COMMAND ${CMAKE_BINARY_DIR}/bin/ajar launch deployments/sim.pbtxt --domain 90
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(sim_deployment_opens_the_default_door PROPERTIES
+    RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;lockstep")
+  add_executable(lockstep_determinism_test lockstep_determinism_test.cpp)
+  target_link_libraries(lockstep_determinism_test PRIVATE ajar_runtime ajar_msgs GTest::gtest GTest::gtest_main
+    Threads::Threads)
+  set_target_properties(lockstep_determinism_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(lockstep_determinism_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(lockstep_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
+    ajar_ft_sensor ajar_camera ajar_perception)
+  gtest_discover_tests(lockstep_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e;lockstep" DISCOVERY_TIMEOUT 30)
 endif()

@@ -1,12 +1,19 @@
-// End to end in the emulated world (issue 7, "must show"): `ajar launch` of a deployment with the
-// MuJoCo world in lockstep, the arm, tactile and F/T drivers, the planner (task from its
-// parameters, exit_when_done) and the monitor, every one a separate process. This test plays
-// perception: on the planner's task/goal it publishes the door/observation computed from the
-// world's geometry (so the test checks opening, not detection; the Kinect is off, which keeps the
-// wall time small). It asserts the outcome from task/event, the door angle or drawer travel from
-// sim/truth, and the largest contact force on ft/wrench_world against the 45 N limit.
-// Each world runs in its own domain (72-81, the strategy runs included) and
-// the CTest resource lock "ajar_e2e" keeps every e2e run alone on the machine.
+// End to end in the emulated world: `ajar launch` of a deployment with the MuJoCo world in
+// lockstep with every component (hw_emulators/sim/include/ajar/sim/lockstep_barrier.hpp), the arm,
+// tactile and F/T drivers, the planner (task from its parameters, exit_when_done) and the monitor,
+// every one a separate process. Each world runs twice:
+//   <world>                     the robot's own eyes: the Kinect rendered by the world, the camera
+//                               driver and perception (geometric, or recognition with the knowledge
+//                               base built at build time for the knob), as on a robot;
+//   <world>_perfect_perception  perception played by this test from the world's geometry
+//                               (ajar::sim::observed_door), the Kinect off: the opening alone.
+// The test joins each run as the deployment's external component "observer"
+// (lockstep_observer.hpp), so it takes every sample and its perfect perception answers at the same
+// sim time on every run. It asserts the outcome from task/event, the true opening from sim/truth
+// where it asserts SUCCESS (door at least 35 degrees, drawer at least 25 cm), and the largest
+// contact force on ft/wrench_world against the 45 N limit.
+// Domains 100-139 (tests/support/domains.hpp); the CTest resource lock "ajar_e2e" keeps every e2e
+// run alone on the machine (a run is the same on a loaded one, but slower).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -14,23 +21,16 @@
 
 #include <gtest/gtest.h>
 
-#include "../support/participant.hpp"
+#include "../support/domains.hpp"
 #include "../support/process.hpp"
 #include "ajar/DoorObservationPubSubTypes.h"
-#include "ajar/SemanticEventPubSubTypes.h"
-#include "ajar/SimTruthPubSubTypes.h"
-#include "ajar/TaskGoalPubSubTypes.h"
-#include "ajar/TaskStatusPubSubTypes.h"
-#include "ajar/runtime/participant.hpp"
 #include "ajar/sim/observed_door.hpp"
-#include "e2e_support.hpp"
-#include "geometry_msgs/WrenchStampedPubSubTypes.h"
+#include "lockstep_observer.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 using ajar::test::bin;
-using ajar::test::Box;
 using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 namespace msg = ajar::msg;
@@ -41,17 +41,24 @@ constexpr double kForceLimit = 45.0;
 // What the test knows of a world file (hw_emulators/worlds/*.pbtxt), enough to play perception.
 // World frame of the file: door face at x = 0, handle mount at y = 0; the robot stands at
 // (robot_x, robot_y) with yaw 0, so W (the robot base) is the world shifted by -robot.
+enum class Eyes { kCamera, kPerfect };
+
 struct WorldCase {
   std::string name;       // test name and world file stem
   std::string world;      // file under hw_emulators/worlds/
   int domain;
   std::string strategy = "fused";
+  Eyes eyes = Eyes::kCamera;
+  std::string perception = "geometric";  // perception strategy (camera runs)
   ajar::sim::DoorGeometry door;  // what the test's perception reports (observed_door.hpp)
   std::string robot = "deployments/robots/iiwa14.pbtxt";  // for the arm driver (the world names its own)
   std::set<uint8_t> expected;  // acceptable final verdicts / exceptions
   uint8_t must_see = 255;      // an event that must be raised on the way (e.g. SLIP), 255 none
   double min_open = 0.0;       // sim/truth door angle [rad] or drawer travel [m] at least
   double max_open = 1e9;       // and at most
+  // Where SUCCESS is said, sim/truth must show at least this much opening then: seed 001's 35
+  // degrees of door (the planner's target) less a 5 degree tolerance, or 25 cm of drawer less 3 cm.
+  double success_open = 0.524;
   int timeout_s = 300;
   // Set for a case whose assertions fail for a reason outside the planner and monitor: the run
   // still happens and prints its figures, then the test is skipped with this reason.
@@ -65,88 +72,69 @@ msg::DoorObservation observation(const WorldCase& c, const std::string& task_id)
   return ajar::sim::observed_door(c.door, task_id, "e2e test (world geometry)");
 }
 
-// The deployment of e2e_default.pbtxt for another world and strategy, written to a temporary file
-// with absolute paths (the test generates it; nothing absolute is committed).
+// The deployment of a world, strategy and perception, written to a temporary file with absolute
+// paths (the test generates it; nothing absolute is committed). The observer is this test.
 std::string write_deployment(const WorldCase& c) {
   const std::string src = source_dir();
   const std::string path = testing::TempDir() + "ajar_e2e_" + c.name + ".pbtxt";
   const double gx = -c.door.robot_x - c.door.standoff, gy = -c.door.robot_y, gz = c.door.height;
+  const bool camera = c.eyes == Eyes::kCamera;
   std::ofstream f(path);
   f << "name: \"e2e_" << c.name << "\"\n"
     << "domain_id: " << c.domain << "\n"
     << "qos_file: \"" << src << "/deployments/qos/ajar_qos.xml\"\n"
     << "clock: CLOCK_SIM\n"
     << "components { name: \"sim\" kind: \"sim\" sim { world: \"" << src << "/hw_emulators/worlds/" << c.world
-    << "\" lockstep: true seed: 1 overrides { kinect_rate_hz: -1 } } }\n"
+    << "\" lockstep: true seed: 1 overrides { "
+    // The camera's frames at 320 x 240 (spread to 640 x 480): a quarter of the render and noise
+    // model, about the Kinect v1's independent depth values anyway.
+    << (camera ? "kinect_downsample: 2" : "kinect_rate_hz: -1") << " } } }\n"
     << "components { name: \"arm\" kind: \"arm\" arm { robot: \"" << src << "/" << c.robot << "\" } }\n"
     << "components { name: \"tactile\" kind: \"tactile\" source: SOURCE_BUS tactile { } }\n"
     << "components { name: \"ft_sensor\" kind: \"ft_sensor\" source: SOURCE_BUS ft_sensor { tare_on_start: true } }\n"
     << "components { name: \"planner\" kind: \"planner\" planner { designated_point_W: [" << gx << ", " << gy << ", "
     << gz << "] default_strategy: \"" << c.strategy << "\" exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
     << "components { name: \"monitor\" kind: \"monitor\" monitor { sensor_deadline: 2.0 } }\n"
+    << "components { name: \"" << ajar::test::kObserverName << "\" kind: \"observer\" external: true }\n"
     << "until_exit_of: \"planner\"\n";
+  if (camera) {
+    f << "components { name: \"camera\" kind: \"camera\" source: SOURCE_BUS camera { robot: \"" << src << "/"
+      << c.robot << "\" scan_height: 0.9 } }\n"
+      << "components { name: \"perception\" kind: \"perception\" perception { strategy: \"" << c.perception << "\"";
+    if (c.perception == "recognition") f << " knowledge_base: \"" << ajar::test::build_dir() << "/kb/e2e_handles.pb\"";
+    f << " } }\n";
+  }
   return path;
 }
-
-struct Figures {
-  std::vector<msg::SemanticEvent> events;
-  double max_angle = 0.0, max_travel = 0.0, last_angle = 0.0, last_travel = 0.0;
-  double max_force = 0.0;       // |F| on ft/wrench_world [N]
-  double status_max_force = 0;  // the planner's own figure
-  std::string outcome;
-};
 
 class E2eTest : public ::testing::TestWithParam<WorldCase> {};
 
 TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   const WorldCase c = GetParam();
-  auto p = ajar::test::test_participant(static_cast<uint32_t>(c.domain), "e2e_" + c.name);
-  Box box;
-  Figures fig;
-  auto obs_writer = p->make_writer<msg::DoorObservationPubSubType>("door/observation", "state");
-  // Perception's answers: to each goal, and again while the planner perceives (after a base
-  // approach it waits for an observation newer than its move), stamped with the world's time.
-  builtin_interfaces::msg::Time sim_now;
-  double last_answer = -1.0;
-  auto goals = p->make_reader<msg::TaskGoalPubSubType>("task/goal", "event", [&](const msg::TaskGoal& g) {
-    obs_writer->publish(observation(c, g.task_id()));
-  });
-  auto events = p->make_reader<msg::SemanticEventPubSubType>("task/event", "event", [&](const msg::SemanticEvent& e) {
-    box.update([&] { fig.events.push_back(e); });
-  });
-  auto truth = p->make_reader<msg::SimTruthPubSubType>("sim/truth", "sensor", [&](const msg::SimTruth& t) {
-    box.update([&] {
-      fig.max_angle = std::max(fig.max_angle, t.door_angle());
-      fig.max_travel = std::max(fig.max_travel, t.drawer_travel());
-      fig.last_angle = t.door_angle();
-      fig.last_travel = t.drawer_travel();
-      sim_now = t.header().stamp();
-    });
-  });
-  auto wrench = p->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench_world", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& w) {
-        const auto& f = w.wrench().force();
-        const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
-        box.update([&] { fig.max_force = std::max(fig.max_force, n); });
-      });
-  auto status = p->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [&](const msg::TaskStatus& s) {
-    bool answer = false;
-    msg::DoorObservation o;
-    box.update([&] {
-      fig.status_max_force = std::max(fig.status_max_force, s.max_force());
-      if (!s.outcome().empty()) fig.outcome = s.outcome();
-      const double now = sim_now.sec() + 1e-9 * sim_now.nanosec();
-      if (s.phase() == msg::TaskStatus_Constants::PERCEIVE && now > last_answer + 0.1) {
-        last_answer = now;
-        o = observation(c, s.task_id());
-        o.header().stamp(sim_now);
-        answer = true;
-      }
-    });
-    if (answer) obs_writer->publish(o);
-  });
-
+  ajar::test::domain::Claim claim(c.domain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const std::string deployment = write_deployment(c);
+  ajar::test::Observer observer(deployment, c.domain);
+  std::shared_ptr<ajar::runtime::Writer<msg::DoorObservationPubSubType>> obs_writer;
+  if (c.eyes == Eyes::kPerfect) {
+    // Perception's answers: to each goal, and again while the planner perceives (after a base
+    // approach it waits for an observation newer than its move), stamped with the world's time.
+    obs_writer = observer.context().make_writer<msg::DoorObservationPubSubType>("door/observation", "state");
+    auto last_answer = std::make_shared<double>(-1.0);
+    observer.start(
+        [&c, obs_writer](const msg::TaskGoal& g) { obs_writer->publish(observation(c, g.task_id())); },
+        [&c, obs_writer, last_answer](const msg::TaskStatus& s, double sim_now) {
+          if (s.phase() != msg::TaskStatus_Constants::PERCEIVE || sim_now <= *last_answer + 0.1) return;
+          *last_answer = sim_now;
+          auto o = observation(c, s.task_id());
+          o.header().stamp().sec(static_cast<int32_t>(sim_now));
+          o.header().stamp().nanosec(static_cast<uint32_t>(std::llround((sim_now - std::floor(sim_now)) * 1e9) % 1000000000));
+          obs_writer->publish(o);
+        });
+  } else {
+    observer.start();
+  }
+
   const auto t0 = std::chrono::steady_clock::now();
   ChildProcess launch({bin("ajar"), "launch", deployment, "--domain", std::to_string(c.domain)});
   ASSERT_TRUE(launch.started());
@@ -156,25 +144,29 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   if (!ended) launch.stop();
   ASSERT_TRUE(ended) << c.name << ": the launch did not end within " << c.timeout_s << " s";
   // The verdict comes with the planner's end; wait for it to be delivered here too.
-  const bool have_final = box.wait([&] {
-    for (const auto& e : fig.events) if (e.final()) return true;
-    return false;
-  }, 10s);
-  goals.reset(); events.reset(); truth.reset(); wrench.reset(); status.reset();
+  const bool have_final = observer.wait_for_final(10s);
+  const ajar::test::RunRecord fig = observer.finish();
 
   std::string kinds;
-  const msg::SemanticEvent* final_event = nullptr;
   bool seen = c.must_see == 255;
-  for (const auto& e : fig.events) {
+  for (const auto& e : fig.event_samples) {
     kinds += (kinds.empty() ? "" : ", ") + e.kind_name();
-    if (e.final() && final_event == nullptr) final_event = &e;
     if (e.kind() == c.must_see) seen = true;
   }
-  const double opened = c.door.type == "bar" ? fig.max_travel : fig.max_angle;
-  std::printf("E2E %s world=%s strategy=%s exit=%d outcome=%s events=[%s] max_open=%.3f final_open=%.3f "
-              "max_force=%.1fN planner_max_force=%.1fN wall=%.1fs\n",
-              c.name.c_str(), c.world.c_str(), c.strategy.c_str(), code, fig.outcome.c_str(), kinds.c_str(),
-              opened, c.door.type == "bar" ? fig.last_travel : fig.last_angle, fig.max_force, fig.status_max_force, wall);
+  const bool drawer = c.door.type == "bar";
+  double max_open = 0, final_open = 0;
+  for (const auto& [t, truth] : fig.truth) {
+    const double open = drawer ? truth.drawer_travel() : truth.door_angle();
+    max_open = std::max(max_open, open);
+    final_open = open;
+  }
+  const msg::SemanticEvent* final_event = fig.final_event();
+  const double final_t = final_event ? ajar::test::seconds(final_event->header().stamp()) : -1;
+  std::printf("E2E %s world=%s strategy=%s eyes=%s exit=%d outcome=%s events=[%s] final_at=%.3fs max_open=%.3f "
+              "final_open=%.3f max_force=%.1fN planner_max_force=%.1fN wall=%.1fs\n",
+              c.name.c_str(), c.world.c_str(), c.strategy.c_str(),
+              c.eyes == Eyes::kCamera ? ("camera+" + c.perception).c_str() : "perfect", code, fig.outcome.c_str(),
+              kinds.c_str(), final_t, max_open, final_open, fig.max_force, fig.status_max_force, wall);
   RecordProperty("outcome", fig.outcome);
   RecordProperty("max_force", std::to_string(fig.max_force));
   RecordProperty("wall_s", std::to_string(wall));
@@ -183,28 +175,35 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   EXPECT_TRUE(c.expected.count(final_event->kind())) << "final event " << final_event->kind_name() << ": "
                                                      << final_event->evidence();
   EXPECT_TRUE(seen) << "expected event kind " << int(c.must_see) << " on the way; events: " << kinds;
-  EXPECT_GE(opened, c.min_open);
-  EXPECT_LE(opened, c.max_open);
+  EXPECT_GE(max_open, c.min_open) << "the true opening (sim/truth)";
+  EXPECT_LE(max_open, c.max_open) << "the true opening (sim/truth)";
+  if (final_event->kind() == K::SUCCESS) {
+    // What the robot believes, checked against what happened: the opening when SUCCESS was said.
+    const auto* truth = fig.truth_at(final_t);
+    ASSERT_NE(truth, nullptr);
+    const double open_then = drawer ? truth->drawer_travel() : truth->door_angle();
+    EXPECT_GE(open_then, c.success_open) << "SUCCESS said at " << final_t << " s with the "
+                                         << (drawer ? "drawer out " : "door open ") << open_then
+                                         << (drawer ? " m" : " rad") << " (sim/truth)";
+  }
   // The limit itself (seed 001's 45 N), on the filtered wrench the planner acts on and as the
   // test measured it on ft/wrench_world.
   EXPECT_LE(fig.status_max_force, kForceLimit) << "the planner saw more than the force limit";
   EXPECT_LE(fig.max_force, kForceLimit) << "ft/wrench_world exceeded the force limit";
 }
 
-const std::set<uint8_t> kAny = {K::SUCCESS, K::FAIL, K::PARTIAL, K::LOCKED, K::BLOCKED, K::SENSOR_LOST,
-                                K::COMPONENT_LOST};
 
-WorldCase make_case(const std::string& name, const std::string& world, int domain) {
+WorldCase make_case(const std::string& name, const std::string& world) {
   WorldCase c;
   c.name = name;
   c.world = world;
-  c.domain = domain;
   return c;
 }
 
-std::vector<WorldCase> cases() {
+// The worlds; each runs with the camera and with perfect perception (see the header).
+std::vector<WorldCase> worlds() {
   std::vector<WorldCase> v;
-  WorldCase pull = make_case("lever_pull", "lever_pull.pbtxt", 74);
+  WorldCase pull = make_case("lever_pull", "lever_pull.pbtxt");
   pull.door.robot_y = -0.25; pull.door.hinge_right = false;
   pull.expected = {K::SUCCESS}; pull.min_open = 0.5;
   v.push_back(pull);
@@ -213,45 +212,58 @@ std::vector<WorldCase> cases() {
   far.name = "lever_pull_far";
   far.world = "lever_pull_far.pbtxt";
   far.robot = "hw_emulators/worlds/robots/iiwa14_mobile.pbtxt";
-  far.domain = 72;
   far.door.robot_x = -1.55;
   v.push_back(far);
-  WorldCase push = make_case("lever_push", "lever_push.pbtxt", 73);
+  WorldCase push = make_case("lever_push", "lever_push.pbtxt");
   push.door.robot_x = -0.75; push.door.robot_y = 0.15; push.door.length = 0.13;
   push.expected = {K::SUCCESS}; push.min_open = 0.2;
   v.push_back(push);
-  WorldCase knob = make_case("knob_pull", "knob_pull.pbtxt", 75);
+  WorldCase knob = make_case("knob_pull", "knob_pull.pbtxt");
   knob.door.type = "knob"; knob.door.height = 0.98; knob.door.standoff = 0.065; knob.door.length = 0.03;
-  // A round knob's door opens less than the lever's (0.33-0.39 rad seen): the grasp turns about
-  // the knob, and the pull ends at the planner's 35 degrees of the handle's path.
+  knob.perception = "recognition";  // seed 002: knobs are recognised against the knowledge base
   knob.expected = {K::SUCCESS}; knob.min_open = 0.3;
   v.push_back(knob);
-  WorldCase drawer = make_case("drawer", "drawer.pbtxt", 76);
+  WorldCase drawer = make_case("drawer", "drawer.pbtxt");
   drawer.door.type = "bar"; drawer.door.robot_x = -0.92; drawer.door.robot_y = 0.3; drawer.door.height = 0.8; drawer.door.length = 0.14;
-  drawer.expected = {K::SUCCESS}; drawer.min_open = 0.2;
+  drawer.expected = {K::SUCCESS}; drawer.min_open = 0.2; drawer.success_open = 0.22;
   v.push_back(drawer);
-  WorldCase locked = make_case("locked", "locked.pbtxt", 77);
+  WorldCase locked = make_case("locked", "locked.pbtxt");
   locked.expected = {K::LOCKED}; locked.max_open = 0.02;
   v.push_back(locked);
-  WorldCase slip = make_case("slippery", "slippery.pbtxt", 78);
+  WorldCase slip = make_case("slippery", "slippery.pbtxt");
   // The closer shuts the door once the robot lets go: max_open, not the final angle, is checked.
   slip.expected = {K::SUCCESS}; slip.must_see = K::SLIP; slip.min_open = 0.5;
   v.push_back(slip);
-  WorldCase blocked = make_case("blocked", "blocked.pbtxt", 79);
+  WorldCase blocked = make_case("blocked", "blocked.pbtxt");
   blocked.expected = {K::BLOCKED}; blocked.min_open = 0.1; blocked.max_open = 0.27;
   v.push_back(blocked);
-  // Seed 000's comparison: each strategy runs the pull door to an outcome within the limits.
-  // Each its own domain (80, 81): a run that follows another on the same domain was seen to
-  // crash a driver (SEGFAULT in ft_sensor) while the previous run's processes went away.
-  int strategy_domain = 80;
+  // Seed 000's comparison: each strategy opens the pull door.
   for (const char* s : {"ft_only", "tactile_only"}) {
     WorldCase st = pull;
     st.name = std::string("lever_pull_") + s;
-    st.domain = strategy_domain++;
     st.strategy = s;
-    st.expected = kAny;
-    st.min_open = 0.0;
     v.push_back(st);
+  }
+  return v;
+}
+
+std::vector<WorldCase> cases() {
+  std::vector<WorldCase> v;
+  int domain = ajar::test::domain::kE2eFirst;
+  for (const WorldCase& w : worlds()) {
+    WorldCase camera = w;
+    camera.domain = domain++;
+    v.push_back(camera);
+  }
+  for (const WorldCase& w : worlds()) {
+    WorldCase perfect = w;
+    perfect.name += "_perfect_perception";
+    perfect.eyes = Eyes::kPerfect;
+    perfect.domain = domain++;
+    v.push_back(perfect);
+  }
+  if (domain > ajar::test::domain::kE2eFirst + ajar::test::domain::kE2eCount) {
+    throw std::logic_error("e2e cases use more domains than tests/support/domains.hpp reserves");
   }
   return v;
 }

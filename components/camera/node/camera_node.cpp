@@ -113,6 +113,7 @@ bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eige
   const std::uint16_t* depth = out->depth_mm().data();
   if (scan_writer_->matched() > 0) {
     scan_worker_.post([&](ScanJob& job) {
+      job.hold = ctx_.lockstep_hold();  // a job replaced before it ran releases its hold
       job.depth_mm.assign(depth, depth + kPixels);
       job.stamp = frame.stamp();
       job.X_WC = X_WC;
@@ -122,6 +123,7 @@ bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eige
       static_cast<std::int64_t>(frame.stamp().sec()) * 1'000'000'000 + frame.stamp().nanosec();
   if (points_writer_->matched() > 0 && points_divider_.take(stamp_ns)) {
     cloud_worker_.post([&](CloudJob& job) {
+      job.hold = ctx_.lockstep_hold();
       job.depth_mm.assign(depth, depth + kPixels);
       job.rgb.assign(frame.rgb().begin(), frame.rgb().end());
       job.stamp = frame.stamp();
@@ -142,6 +144,7 @@ void CameraNode::process_scan(ScanJob& job) {
   const PlanarScan scan = scan_extractor_.extract(image, job.X_WC);
   fill_laser_scan(scan, job.stamp, kFramePeriodS, scan_);
   scan_writer_->publish(scan_);
+  job.hold.release();
 }
 
 void CameraNode::process_cloud(CloudJob& job) {
@@ -149,6 +152,7 @@ void CameraNode::process_cloud(CloudJob& job) {
                              settings_.intrinsics.height};
   fill_point_cloud(image, job.stamp, settings_.intrinsics, settings_.scan.limits, cloud_);
   points_writer_->publish(cloud_);
+  job.hold.release();
 }
 
 }  // namespace ajar::camera

@@ -55,12 +55,16 @@ class CameraNode final : public runtime::Node {
   void on_frame(const device::msg::KinectFrame& frame);
   void on_arm_state(const device::msg::ArmState& state);
   Eigen::Isometry3d current_X_WC() const;
+  // Each job holds the lockstep world (NodeContext::LockstepHold) until its output is out, so the
+  // scan and the cloud reach their readers at the same sim time on every run.
   struct ScanJob {
+    runtime::NodeContext::LockstepHold hold;
     std::vector<std::uint16_t> depth_mm;
     builtin_interfaces::msg::Time stamp;
     Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   };
   struct CloudJob {
+    runtime::NodeContext::LockstepHold hold;
     std::vector<std::uint16_t> depth_mm;
     std::vector<std::uint8_t> rgb;
     builtin_interfaces::msg::Time stamp;

@@ -33,6 +33,7 @@ class LatestWorker {
       std::lock_guard<std::mutex> lock(mutex_);
       stopping_ = true;
       has_pending_ = false;
+      pending_ = Job();  // what it holds (a lockstep hold) goes now
     }
     cv_.notify_all();
     if (thread_.joinable()) thread_.join();

@@ -21,6 +21,11 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
   if (!cfg.knowledge_base().empty()) library = TemplateLibrary::load(ctx.resolve_path(cfg.knowledge_base()));
   detector_ = make_detector(params, library);
   motion_ = DoorMotionDetector(cfg.motion_threshold() > 0 ? cfg.motion_threshold() : 0.005);
+  if (cfg.sim_latency() < 0) {
+    throw runtime::ConfigError(ctx.name() + ": perception.sim_latency: " + std::to_string(cfg.sim_latency()) +
+                               " s is negative (the sim time from a frame to its observation; default 0.03)");
+  }
+  sim_latency_ = runtime::from_seconds(cfg.sim_latency() > 0 ? cfg.sim_latency() : 0.03);
   ctx.log().info("strategy {}{}", detector_->name(),
                  library ? ", knowledge base " + cfg.knowledge_base() + " (" + std::to_string(library->views()) + " views)" : "");
 
@@ -105,7 +110,15 @@ void PerceptionNode::detect_step(runtime::Time now) {
   const auto t0 = std::chrono::steady_clock::now();  // processing time is a measurement, not logic
   Observation obs = detector_->detect(in);
   obs.processing_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  observation_writer_->publish(to_message(obs, task_id, work_frame_->stamp(), work_frame_->sequence_number()));
+  auto message = to_message(obs, task_id, work_frame_->stamp(), work_frame_->sequence_number());
+  if (ctx_.clock().is_sim()) {
+    // On sim time the answer to a frame exposed at t goes out at t + sim_latency, however long
+    // the CPU took (the world waits for the timer): the same run on any machine.
+    const runtime::Time due = std::max(now, runtime::from_msg(work_frame_->stamp()) + sim_latency_);
+    ctx_.run_at(due, [this, message = std::move(message)] { observation_writer_->publish(message); });
+  } else {
+    observation_writer_->publish(message);
+  }
   // Every frame gives an observation (10 Hz): log the changes between found and not found (and
   // every 100th repeat), not each frame; the arm hides the handle for most of an opening.
   const bool changed = obs.found != last_found_ || task_id != last_logged_task_;
@@ -120,7 +133,6 @@ void PerceptionNode::detect_step(runtime::Time now) {
   } else if (log_it) {
     ctx_.log().info("{}: not found{}: {}", task_id, changed ? "" : " (still)", obs.reason);
   }
-  (void)now;
 }
 
 }  // namespace ajar::perception

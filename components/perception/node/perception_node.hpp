@@ -14,6 +14,8 @@
 //   out door/observation        ajar::msg::DoorObservation ["state": reliable, transient local], in W;
 //                               one per goal and then per new frame (at most `detect_rate` 10 Hz)
 //                               while the goal stands; NOT_FOUND with the reason on bad input.
+//                               On sim time it goes out `sim_latency` (0.03 s) after the frame's
+//                               stamp, never when the CPU happened to finish (lockstep).
 //   out door/motion             ajar::msg::DoorMotion ["sensor"], per scan: beams that moved more than
 //                               motion_threshold [m] (0.005, seed 001) against the reference.
 // Detection runs on a periodic loop of the deployment's clock, never on a DDS thread; the frame
@@ -47,6 +49,7 @@ class PerceptionNode : public runtime::Node {
 
   std::unique_ptr<DoorDetector> detector_;
   DoorMotionDetector motion_;
+  runtime::Duration sim_latency_{};
   std::shared_ptr<runtime::Writer<ajar::msg::DoorObservationPubSubType>> observation_writer_;
   std::shared_ptr<runtime::Writer<ajar::msg::DoorMotionPubSubType>> motion_writer_;
   std::vector<std::shared_ptr<runtime::ReaderBase>> readers_;

@@ -14,6 +14,18 @@ bool WallClock::sleep_until(Time t) {
   return !interrupted_;
 }
 
+bool WallClock::sleep_until(Time t, const std::function<bool()>& wake_early) {
+  const auto steady_target = std::chrono::steady_clock::now() + (t - now());
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait_until(lock, steady_target, [&] { return interrupted_ || wake_early(); });
+  return !interrupted_;
+}
+
+void WallClock::poke() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cv_.notify_all();
+}
+
 void WallClock::interrupt() {
   std::lock_guard<std::mutex> lock(mutex_);
   interrupted_ = true;
@@ -29,6 +41,17 @@ bool SimClock::sleep_until(Time t) {
   std::unique_lock<std::mutex> lock(mutex_);
   cv_.wait(lock, [&] { return interrupted_ || now_ >= t; });
   return !interrupted_;
+}
+
+bool SimClock::sleep_until(Time t, const std::function<bool()>& wake_early) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait(lock, [&] { return interrupted_ || now_ >= t || wake_early(); });
+  return !interrupted_;
+}
+
+void SimClock::poke() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cv_.notify_all();
 }
 
 void SimClock::interrupt() {

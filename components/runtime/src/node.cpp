@@ -59,6 +59,12 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
     clock_reader_ = participant_->make_reader<rosgraph_msgs::msg::ClockPubSubType>(
         topic("clock"), qos_profile("clock", "clock"),
         [raw](const rosgraph_msgs::msg::Clock& c) { raw->set(from_msg(c.clock())); });
+    // The clock is what the world sends, not work it waits for.
+    clock_reader_->set_lockstep_exempt();
+    reporter_ = std::make_unique<LockstepReporter>(*participant_, component_name, topic("sim/lockstep"),
+                                                   qos_profile("sim/lockstep", "lockstep"),
+                                                   [this] { return lockstep_state(); });
+    participant_->set_progress_hook([this] { notify_lockstep(); });
   } else {
     clock_ = std::make_unique<WallClock>();
   }
@@ -66,7 +72,113 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
 
 NodeContext::~NodeContext() {
   stop_loops();
+  participant_->set_progress_hook(nullptr);
+  reporter_.reset();
   clock_reader_.reset();
+}
+
+void NodeContext::notify_lockstep() {
+  ++generation_;
+  if (reporter_) reporter_->notify();
+  std::function<void()> fn;
+  {
+    std::lock_guard<std::mutex> lock(listener_mutex_);
+    fn = progress_listener_;
+  }
+  if (fn) fn();
+}
+
+void NodeContext::set_progress_listener(std::function<void()> fn) {
+  std::lock_guard<std::mutex> lock(listener_mutex_);
+  progress_listener_ = std::move(fn);
+}
+
+LockstepReporter::State NodeContext::lockstep_state() const {
+  LockstepReporter::State s;
+  s.generation = generation_.load();
+  s.active = active_.load();
+  s.busy = busy_.load();
+  int64_t wake = kNoWake;
+  {
+    std::lock_guard<std::mutex> lock(periodic_mutex_);
+    for (const auto& p : periodic_) wake = std::min(wake, p->next_ns.load());
+  }
+  {
+    std::lock_guard<std::mutex> lock(timers_mutex_);
+    if (!timers_.empty()) wake = std::min(wake, timers_.begin()->first);
+  }
+  // Stopped loops are not due: the component no longer steps.
+  s.next_wake_ns = stopping_ ? kNoWake : wake;
+  return s;
+}
+
+NodeContext::LockstepHold::LockstepHold(NodeContext* ctx) : ctx_(ctx) {
+  if (ctx_ != nullptr) {
+    ++ctx_->generation_;  // before and after the change (notify): see LockstepReporter::snapshot
+    ++ctx_->busy_;
+    ctx_->notify_lockstep();
+  }
+}
+
+NodeContext::LockstepHold& NodeContext::LockstepHold::operator=(LockstepHold&& o) noexcept {
+  if (this != &o) {
+    release();
+    ctx_ = o.ctx_;
+    o.ctx_ = nullptr;
+  }
+  return *this;
+}
+
+void NodeContext::LockstepHold::release() {
+  if (ctx_ == nullptr) return;
+  ++ctx_->generation_;
+  --ctx_->busy_;
+  ctx_->notify_lockstep();
+  ctx_ = nullptr;
+}
+
+void NodeContext::run_at(Time at, std::function<void()> fn) {
+  {
+    std::lock_guard<std::mutex> lock(timers_mutex_);
+    const int64_t due = at.time_since_epoch().count();
+    if (!timers_.empty() && due < timers_.begin()->first) sooner_timer_ = true;
+    ++generation_;
+    timers_.emplace(due, std::move(fn));
+    if (!timers_thread_.joinable()) timers_thread_ = std::thread([this] { run_timers(); });
+  }
+  timers_cv_.notify_all();
+  clock_->poke();
+  notify_lockstep();
+}
+
+// One thread for every timer: waits for the earliest one's time on the Clock, runs it, reports.
+void NodeContext::run_timers() {
+  std::unique_lock<std::mutex> lock(timers_mutex_);
+  while (!stopping_) {
+    if (timers_.empty()) {
+      timers_cv_.wait(lock, [&] { return stopping_.load() || !timers_.empty(); });
+      continue;
+    }
+    sooner_timer_ = false;  // under the lock, as run_at sets it
+    const int64_t due = timers_.begin()->first;
+    if (clock_->now().time_since_epoch().count() < due) {
+      lock.unlock();
+      // A sooner timer added meanwhile wakes this sleep (the world waits for the earliest).
+      const bool ok = clock_->sleep_until(Time(Duration(due)), [this] { return sooner_timer_.load(); });
+      lock.lock();
+      if (!ok) return;
+      continue;
+    }
+    auto fn = std::move(timers_.begin()->second);
+    lock.unlock();
+    if (active_) fn();
+    lock.lock();
+    ++generation_;
+    timers_.erase(timers_.begin());
+    lock.unlock();
+    notify_lockstep();
+    lock.lock();
+  }
 }
 
 std::string NodeContext::resolve_path(const std::string& relative) const {
@@ -94,15 +206,19 @@ void NodeContext::add_periodic(const std::string& name, Duration period, Periodi
   p->name = name;
   p->period = period;
   p->fn = std::move(fn);
+  p->next_ns = kNoWake;  // set when the loops start
+  std::lock_guard<std::mutex> lock(periodic_mutex_);
   periodic_.push_back(std::move(p));
   if (state_ == LifecycleState::kActive) {
     Periodic& ref = *periodic_.back();
+    ref.next_ns = (clock_->now() + ref.period).time_since_epoch().count();
     ref.thread = std::thread([this, &ref] { run_periodic(ref); });
+    notify_lockstep();
   }
 }
 
 void NodeContext::run_periodic(Periodic& p) {
-  Time next = clock_->now() + p.period;
+  Time next{Duration(p.next_ns.load())};
   while (!stopping_) {
     if (!clock_->sleep_until(next)) return;
     if (stopping_) return;
@@ -114,31 +230,45 @@ void NodeContext::run_periodic(Periodic& p) {
       log_->warn("loop '{}' fell {} periods behind wall time; skipping them", p.name, missed);
       next += p.period * missed;
     }
+    // After the step and what it published: the report that says "not due" comes after them.
+    ++generation_;
+    p.next_ns = next.time_since_epoch().count();
+    notify_lockstep();
   }
 }
 
 void NodeContext::start_loops() {
   stopping_ = false;
+  // Every loop's first time is set before any thread runs, so the first report already says
+  // when each is due.
+  for (auto& p : periodic_) {
+    if (!p->thread.joinable()) p->next_ns = (clock_->now() + p->period).time_since_epoch().count();
+  }
   for (auto& p : periodic_) {
     if (!p->thread.joinable()) {
       Periodic& ref = *p;
       p->thread = std::thread([this, &ref] { run_periodic(ref); });
     }
   }
+  notify_lockstep();
 }
 
 void NodeContext::stop_loops() {
   stopping_ = true;
   clock_->interrupt();
+  timers_cv_.notify_all();
   for (auto& p : periodic_) {
     if (p->thread.joinable()) p->thread.join();
   }
+  if (timers_thread_.joinable()) timers_thread_.join();
 }
 
 void NodeContext::set_state(LifecycleState s) {
+  ++generation_;
   state_ = s;
   active_ = s == LifecycleState::kActive;
   log_->debug("lifecycle: {}", to_string(s));
+  notify_lockstep();
   if (s != LifecycleState::kActive) return;
   // Samples that arrived while configuring wait in the readers' histories: deliver them now.
   for (auto& weak : readers_) {

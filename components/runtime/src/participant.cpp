@@ -4,6 +4,8 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
+#include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 #include "ajar/runtime/log.hpp"
@@ -47,8 +49,53 @@ void EndpointStatus::set_matched(int current) {
   cv_.notify_all();
 }
 
+namespace {
+
+Guid to_guid(const eprosima::fastrtps::rtps::GUID_t& g) {
+  Guid out{};
+  std::memcpy(out.data(), g.guidPrefix.value, 12);
+  std::memcpy(out.data() + 12, g.entityId.value, 4);
+  return out;
+}
+
+Guid to_guid(const dds::InstanceHandle_t& h) { return to_guid(eprosima::fastrtps::rtps::iHandle2GUID(h)); }
+
+}  // namespace
+
+bool operator==(const WriterProgress& a, const WriterProgress& b) {
+  return a.written == b.written && a.guid == b.guid && a.matched_readers == b.matched_readers && a.topic == b.topic;
+}
+bool operator==(const ReaderProgress& a, const ReaderProgress& b) {
+  return a.guid == b.guid && a.matched_writers == b.matched_writers && a.topic == b.topic;
+}
+bool operator==(const ComponentProgress& a, const ComponentProgress& b) {
+  return a.active == b.active && a.next_wake_ns == b.next_wake_ns && a.busy == b.busy &&
+         a.component == b.component && a.endpoints.writers == b.endpoints.writers &&
+         a.endpoints.readers == b.endpoints.readers;
+}
+
 void WriterBase::on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) {
+  {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    const Guid reader = to_guid(s.last_subscription_handle);
+    if (s.current_count_change > 0) {
+      matched_readers_[reader] = written_.load();
+    } else if (s.current_count_change < 0) {
+      matched_readers_.erase(reader);
+    }
+  }
   set_matched(s.current_count);
+  if (participant_ != nullptr) participant_->notify_progress();
+}
+
+WriterProgress WriterBase::progress() const {
+  WriterProgress p;
+  p.topic = topic_;
+  p.guid = guid_;
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  p.written = written_.load();
+  p.matched_readers.assign(matched_readers_.begin(), matched_readers_.end());
+  return p;
 }
 
 void WriterBase::on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) {
@@ -67,6 +114,7 @@ void WriterBase::on_liveliness_lost(dds::DataWriter*, const dds::LivelinessLostS
 }
 
 WriterBase::~WriterBase() {
+  if (participant_ != nullptr) participant_->forget(this);
   if (writer_ != nullptr && owner_ != nullptr) {
     writer_->set_listener(nullptr);
     owner_->delete_datawriter(writer_);
@@ -74,6 +122,7 @@ WriterBase::~WriterBase() {
 }
 
 ReaderBase::~ReaderBase() {
+  if (participant_ != nullptr) participant_->forget(this);
   if (reader_ != nullptr && owner_ != nullptr) {
     reader_->set_listener(nullptr);
     owner_->delete_datareader(reader_);
@@ -91,7 +140,38 @@ void ReaderBase::on_liveliness_changed(std::function<void(bool)> fn) {
 }
 
 void ReaderBase::on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) {
+  {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    const Guid writer = to_guid(s.last_publication_handle);
+    if (s.current_count_change > 0) {
+      matched_writers_.emplace(writer, 0);  // a sample taken before the match (raced) is kept
+    } else if (s.current_count_change < 0) {
+      matched_writers_.erase(writer);
+    }
+  }
   set_matched(s.current_count);
+  notify_progress();
+}
+
+void ReaderBase::note_taken(const dds::SampleInfo& info) {
+  const Guid writer = to_guid(info.sample_identity.writer_guid());
+  const uint64_t seq = info.sample_identity.sequence_number().to64long();
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  uint64_t& taken = matched_writers_[writer];
+  taken = std::max(taken, seq);
+}
+
+void ReaderBase::notify_progress() {
+  if (participant_ != nullptr) participant_->notify_progress();
+}
+
+ReaderProgress ReaderBase::progress() const {
+  ReaderProgress p;
+  p.topic = topic_;
+  p.guid = guid_;
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  p.matched_writers.assign(matched_writers_.begin(), matched_writers_.end());
+  return p;
 }
 
 void ReaderBase::on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) {
@@ -145,6 +225,42 @@ Participant::Participant(const ParticipantOptions& options)
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 }
 
+void Participant::set_progress_hook(std::function<void()> hook) {
+  std::lock_guard<std::mutex> lock(hook_mutex_);
+  progress_hook_ = std::move(hook);
+}
+
+void Participant::notify_progress() {
+  std::function<void()> hook;
+  {
+    std::lock_guard<std::mutex> lock(hook_mutex_);
+    hook = progress_hook_;
+  }
+  if (hook) hook();
+}
+
+EndpointsProgress Participant::progress() const {
+  EndpointsProgress p;
+  std::lock_guard<std::mutex> lock(endpoints_mutex_);
+  for (const WriterBase* w : writers_) {
+    if (!w->lockstep_exempt()) p.writers.push_back(w->progress());
+  }
+  for (const ReaderBase* r : readers_) {
+    if (!r->lockstep_exempt()) p.readers.push_back(r->progress());
+  }
+  return p;
+}
+
+void Participant::forget(const WriterBase* w) {
+  std::lock_guard<std::mutex> lock(endpoints_mutex_);
+  writers_.erase(w);
+}
+
+void Participant::forget(const ReaderBase* r) {
+  std::lock_guard<std::mutex> lock(endpoints_mutex_);
+  readers_.erase(r);
+}
+
 Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
@@ -180,6 +296,7 @@ void Participant::attach_writer(WriterBase& w, const std::string& topic_name, co
   w.topic_ = topic_name;
   w.log_ = log_;
   w.owner_ = publisher_;
+  w.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
   w.writer_ = profile.empty() ? publisher_->create_datawriter(t, dds::DATAWRITER_QOS_DEFAULT, &w)
                               : publisher_->create_datawriter_with_profile(t, profile, &w);
@@ -187,6 +304,9 @@ void Participant::attach_writer(WriterBase& w, const std::string& topic_name, co
     throw std::runtime_error("cannot create a writer on '" + topic_name + "' with QoS profile '" + profile +
                              "' (is the profile defined as <data_writer> in " + qos_file_ + "?)");
   }
+  w.guid_ = to_guid(w.writer_->guid());
+  std::lock_guard<std::mutex> lock(endpoints_mutex_);
+  writers_.insert(&w);
 }
 
 void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, const std::string& type,
@@ -194,6 +314,7 @@ void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, co
   r.topic_ = topic_name;
   r.log_ = log_;
   r.owner_ = subscriber_;
+  r.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
   r.reader_ = profile.empty() ? subscriber_->create_datareader(t, dds::DATAREADER_QOS_DEFAULT, &r)
                               : subscriber_->create_datareader_with_profile(t, profile, &r);
@@ -201,6 +322,9 @@ void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, co
     throw std::runtime_error("cannot create a reader on '" + topic_name + "' with QoS profile '" + profile +
                              "' (is the profile defined as <data_reader> in " + qos_file_ + "?)");
   }
+  r.guid_ = to_guid(const_cast<const dds::DataReader*>(r.reader_)->guid());
+  std::lock_guard<std::mutex> lock(endpoints_mutex_);
+  readers_.insert(&r);
 }
 
 }  // namespace ajar::runtime

@@ -43,15 +43,24 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   gripper_every_ = every(w.gripper_rate_hz(), dt);
   truth_every_ = every(w.truth_rate_hz(), dt);
   kinect_every_ = every(w.kinect().rate_hz(), dt);
-  clock_every_ = std::max<uint64_t>(1, params_.clock_every_steps());
+  clock_every_ = params_.clock_every_steps();  // 0: only when a component is due
   max_rtf_ = std::max(0.0, params_.lockstep_max_real_time_factor());
+  lockstep_timeout_ = params_.lockstep_timeout() > 0 ? params_.lockstep_timeout() : 60.0;
 
   arm_state_ = ctx.make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control_fast");
   ft_ = ctx.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
   tactile_ = ctx.make_writer<device::msg::TactileRawPubSubType>("hw/tactile/raw", "sensor");
   gripper_state_ = ctx.make_writer<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor");
   truth_ = ctx.make_writer<ajar::msg::SimTruthPubSubType>("sim/truth", "sensor");
-  if (params_.lockstep()) clock_ = ctx.make_writer<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock_fast");
+  if (params_.lockstep()) {
+    clock_ = ctx.make_writer<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock_fast");
+    clock_->set_lockstep_exempt();
+    barrier_ = std::make_unique<LockstepBarrier>(lockstep_components());
+    reports_ = ctx.make_reader<ajar::msg::LockstepReportPubSubType>(
+        "sim/lockstep", "lockstep", [this](const ajar::msg::LockstepReport& m) { on_lockstep_report(m); });
+    reports_->set_lockstep_exempt();
+    ctx.set_progress_listener([this] { wake_stepper(); });
+  }
 
   torque_cmd_ = ctx.make_reader<device::msg::ArmTorqueCommandPubSubType>(
       "hw/arm/torque_cmd", "control_fast", [this](const device::msg::ArmTorqueCommand& m) { on_torque_command(m); });
@@ -78,22 +87,39 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   }
   ctx.log().info("world '{}' ({}), {} mode, step {} ms, Kinect {}", w.name(), params_.world(),
                  params_.lockstep() ? "lockstep" : "real-time", dt * 1e3, kinect_ ? kinect_->backend() : "off");
+  if (barrier_) {
+    std::string names;
+    for (const auto& n : barrier_->components()) names += (names.empty() ? "" : ", ") + n;
+    ctx.log().info("lockstep with: {}", names.empty() ? "(no other component)" : names);
+  }
+}
+
+std::vector<std::string> SimNode::lockstep_components() const {
+  std::vector<std::string> names(params_.lockstep_components().begin(), params_.lockstep_components().end());
+  if (!names.empty()) return names;
+  for (const auto& c : ctx_.deployment().components()) {
+    if (c.name() == ctx_.name() || c.outside_lockstep()) continue;
+    names.push_back(c.name());
+  }
+  return names;
 }
 
 SimNode::~SimNode() {
+  ctx_.set_progress_listener(nullptr);
   on_deactivate();
   // The readers' callbacks use mutex_ and world_: delete the DDS readers (which waits for a
   // callback in progress) before those members go.
   torque_cmd_.reset();
   gripper_cmd_.reset();
   base_cmd_.reset();
+  reports_.reset();
 }
 
 void SimNode::on_activate() {
   stop_ = false;
   if (physics_.joinable()) return;
   if (params_.lockstep()) {
-    physics_ = std::thread([this] { run_lockstep_watchdog(); });
+    physics_ = std::thread([this] { run_lockstep(); });
   } else {
     physics_ = std::thread([this] { run_real_time(); });
   }
@@ -106,6 +132,7 @@ void SimNode::on_deactivate() {
     stop_ = true;
   }
   cv_.notify_all();
+  wake_stepper();
   if (physics_.joinable()) physics_.join();
 }
 
@@ -188,70 +215,180 @@ void SimNode::publish_samples(ajar::runtime::Time stamp) {
   }
 }
 
-// Lockstep, under mutex_: the clock first (components waiting on sim time wake to the new step),
-// then the state the arm driver answers, then the other devices.
-void SimNode::publish_step_locked() {
-  const auto stamp = sim_stamp();
-  set_stamp(clock_msg_.clock(), stamp);
-  if (world_->step_count() % clock_every_ == 0) clock_->publish(clock_msg_);
-  publish_samples(stamp);
+// Its own lock, never mutex_: the stepper holds mutex_ while it publishes, and Fast DDS delivers a
+// sample to this process's own readers inside the write, whose progress then calls this.
+void SimNode::wake_stepper() {
+  {
+    std::lock_guard<std::mutex> lock(events_mutex_);
+    ++events_;
+  }
+  events_cv_.notify_all();
 }
 
-// Lockstep: the state of step k is answered by the arm driver's command with step == k; the
-// world steps right here, on the listener thread, and publishes step k + 1.
+// Lockstep: the answer to the state of the current step (the world steps on its own thread).
 void SimNode::on_torque_command(const device::msg::ArmTorqueCommand& m) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  torque_ = m;
-  torque_received_ = std::chrono::steady_clock::now();
-  if (!params_.lockstep() || stop_ || !lockstep_started_ || m.step() != world_->step_count()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    torque_ = m;
+    torque_received_ = std::chrono::steady_clock::now();
+    if (params_.lockstep() && half_ == Half::kSamples && m.step() == world_->step_count()) answered_step_ = true;
+  }
+  if (params_.lockstep()) wake_stepper();
+}
+
+void SimNode::on_lockstep_report(const ajar::msg::LockstepReport& m) {
+  ajar::runtime::ComponentProgress p;
+  p.component = m.name();
+  p.active = m.active();
+  p.next_wake_ns = m.next_wake_ns();
+  p.busy = m.busy();
+  auto guid = [](const std::array<uint8_t, 16>& g) {
+    ajar::runtime::Guid out;
+    std::copy(g.begin(), g.end(), out.begin());
+    return out;
+  };
+  p.endpoints.writers.reserve(m.writers().size());
+  for (const auto& w : m.writers()) {
+    ajar::runtime::WriterProgress out;
+    out.topic = w.topic();
+    out.guid = guid(w.guid());
+    out.written = w.written();
+    for (const auto& r : w.readers()) out.matched_readers.emplace_back(guid(r.guid()), r.count());
+    p.endpoints.writers.push_back(std::move(out));
+  }
+  p.endpoints.readers.reserve(m.readers().size());
+  for (const auto& r : m.readers()) {
+    ajar::runtime::ReaderProgress out;
+    out.topic = r.topic();
+    out.guid = guid(r.guid());
+    for (const auto& w : r.writers()) out.matched_writers.emplace_back(guid(w.guid()), w.count());
+    p.endpoints.readers.push_back(std::move(out));
+  }
+  bool first = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    first = reported_.insert(p.component).second;
+    if (!barrier_->update(std::move(p))) return;
+  }
+  if (first) ctx_.log().info("lockstep: {} reports", m.name());
+  wake_stepper();
+}
+
+// The clock of the current step, when a component's step or timer is due (it wakes every
+// sim-time component, so not on every step), every clock_every_ steps, or `always`.
+void SimNode::publish_clock_locked(bool always) {
+  const auto stamp = sim_stamp();
+  const uint64_t k = world_->step_count();
+  const bool due = barrier_->earliest_wake() <= stamp.time_since_epoch().count();
+  if (!always && !due && (clock_every_ == 0 || k % clock_every_ != 0)) return;
+  set_stamp(clock_msg_.clock(), stamp);
+  clock_->publish(clock_msg_);
+  clock_sent_step_ = k;
+}
+
+// One half step (see the header), when the barrier lets it.
+bool SimNode::advance_locked() {
+  const auto stamp = sim_stamp();
+  const int64_t t = stamp.time_since_epoch().count();
+  const auto world_endpoints = ctx_.participant().progress();
+  if (half_ == Half::kClock) {
+    if (!barrier_->ready(t, world_endpoints, true)) {
+      // A component that became due at t after the step began (a timer set meanwhile) needs it.
+      if (clock_sent_step_ != world_->step_count() && barrier_->earliest_wake() <= t) publish_clock_locked(true);
+      return false;
+    }
+    half_ = Half::kSamples;
+    answered_step_ = torque_ && torque_->step() == world_->step_count();
+    publish_samples(stamp);
+    return true;
+  }
+  if (!answered_step_ || !barrier_->ready(t, world_endpoints, false)) return false;
   std::array<double, 7> tau;
-  for (int i = 0; i < 7; ++i) tau[i] = m.tau()[i];
+  for (int i = 0; i < 7; ++i) tau[i] = torque_->tau()[i];
   world_->set_arm_torque(tau);
   apply_pending_commands_locked();
   world_->step();
   ++answered_;
+  answered_step_ = false;
+  half_ = Half::kClock;
   if (max_rtf_ > 0) {
     // Paced: sim time since the first step may not run ahead of max_rtf_ times the wall time.
     const auto due = lockstep_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(answered_ * world_->timestep() / max_rtf_));
     if (due > std::chrono::steady_clock::now()) std::this_thread::sleep_until(due);
   }
-  publish_step_locked();
+  publish_clock_locked(false);
+  return true;
 }
 
-// Lockstep: publishes step 0, then publishes the current step again whenever it stays unanswered
-// for resend_after_ms (wall time): the driver may not be matched yet, or a best-effort reader
-// missed it. The clock goes again with it, so best-effort clock readers end on the latest time
-// (the same time twice is no step back).
-void SimNode::run_lockstep_watchdog() {
-  const auto resend = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+// Lockstep: the stepping thread. Publishes the clock of the current step, then takes half steps
+// whenever something arrives and the barrier lets it. A state (and clock) unanswered for
+// resend_after_ms is published again; no progress for lockstep_timeout ends the run, naming
+// whom the world waits for.
+void SimNode::run_lockstep() {
+  using steady = std::chrono::steady_clock;
+  const auto resend = std::chrono::duration_cast<steady::duration>(
       std::chrono::duration<double, std::milli>(params_.resend_after_ms() > 0 ? params_.resend_after_ms() : 100.0));
-  auto last_log = std::chrono::steady_clock::now();
-  std::unique_lock<std::mutex> lock(mutex_);
-  if (stop_) return;
-  lockstep_started_ = true;
-  lockstep_start_ = std::chrono::steady_clock::now() -
-                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(
-                        max_rtf_ > 0 ? answered_ * world_->timestep() / max_rtf_ : 0.0));
-  // Step 0, or the step a re-activation stopped at.
-  publish_step_locked();
-  while (!stop_) {
-    const uint64_t seen = answered_;
-    cv_.wait_for(lock, resend, [&] { return stop_.load(); });
-    if (stop_) break;
-    if (answered_ != seen) continue;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_log > std::chrono::seconds(5)) {
-      ctx_.log().info("lockstep: waiting for hw/arm/torque_cmd with step {} ({} writer(s) matched)",
-                      world_->step_count(), torque_cmd_->matched());
-      last_log = now;
-    }
-    const auto stamp = sim_stamp();
-    set_stamp(clock_msg_.clock(), stamp);
-    clock_->publish(clock_msg_);
-    publish_state(clock_msg_.clock(), world_->step_count());
+  const auto timeout = std::chrono::duration_cast<steady::duration>(std::chrono::duration<double>(lockstep_timeout_));
+  auto last_progress = steady::now();
+  auto last_resend = last_progress;
+  auto last_log = last_progress;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stop_) return;
+    lockstep_start_ = steady::now() - std::chrono::duration_cast<steady::duration>(std::chrono::duration<double>(
+                                          max_rtf_ > 0 ? answered_ * world_->timestep() / max_rtf_ : 0.0));
+    // The step a (re-)activation starts at: its clock first.
+    half_ = Half::kClock;
+    publish_clock_locked(true);
   }
-  lockstep_started_ = false;
+  while (!stop_) {
+    uint64_t seen;
+    {
+      std::lock_guard<std::mutex> events(events_mutex_);
+      seen = events_;  // before trying: what arrives while we try wakes the wait below at once
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      bool moved = false;
+      while (!stop_ && advance_locked()) moved = true;
+      if (stop_) break;
+      const auto now = steady::now();
+      if (moved) {
+        last_progress = last_resend = now;
+      } else if (now - last_progress > timeout) {
+        const auto why = barrier_->waiting_for(sim_stamp().time_since_epoch().count(), ctx_.participant().progress(),
+                                               half_ == Half::kClock);
+        std::string text;
+        for (const auto& w : why) text += "\n  " + w;
+        if (half_ == Half::kSamples && !answered_step_) {
+          text += "\n  arm driver: no hw/arm/torque_cmd for step " + std::to_string(world_->step_count());
+        }
+        ctx_.log().error("lockstep: no progress for {:.0f} s (wall) at sim time {:.3f} s, step {}; waiting for:{}",
+                         lockstep_timeout_, ajar::runtime::to_seconds(sim_stamp()), world_->step_count(), text);
+        ctx_.request_exit(1);
+        break;
+      } else if (now - last_resend > resend) {
+        // A best-effort reader may have missed the clock or the state: send them again (the same
+        // time twice is no step back; the arm answers a state once per step).
+        last_resend = now;
+        publish_clock_locked(true);
+        if (half_ == Half::kSamples) publish_state(clock_msg_.clock(), world_->step_count());
+        if (now - last_log > std::chrono::seconds(5)) {
+          last_log = now;
+          const auto why = barrier_->waiting_for(sim_stamp().time_since_epoch().count(),
+                                                 ctx_.participant().progress(), half_ == Half::kClock);
+          ctx_.log().info("lockstep: waiting at sim time {:.3f} s for {}{} ({} report writers matched)",
+                          ajar::runtime::to_seconds(sim_stamp()),
+                          why.empty() ? std::string("hw/arm/torque_cmd") : why.front(),
+                          why.size() > 1 ? " (and " + std::to_string(why.size() - 1) + " more)" : "",
+                          reports_->matched());
+        }
+      }
+    }
+    std::unique_lock<std::mutex> events(events_mutex_);
+    events_cv_.wait_for(events, resend, [&] { return stop_.load() || events_ != seen; });
+  }
 }
 
 void SimNode::run_real_time() {

@@ -14,20 +14,23 @@
 //   hw/gripper/cmd    device::msg::GripperCommand    [command]
 //   hw/base/cmd_vel   device::msg::BaseVelocity      [command] (robots with a base)
 //
-// Lockstep (SimParameters.lockstep): publish clock and the step-k state, wait for the torque
-// command with step == k, apply it, mj_step, k + 1. Stamps are sim time k * timestep. A Kinect
-// frame exposed at step k is published one frame period later in sim time (the render runs on
-// its own thread meanwhile), so the same world and seed give the same samples.
-// Speed: the step runs on the DDS thread that delivers the answer (no hand-off to another thread:
-// on this VM a thread wake-up costs as much as the physics step), and the per-step samples are
-// member objects filled in place (a generated message's constructor registers its type object,
-// a map lookup under a lock each time). The default profiles "control_fast" / "clock_fast"
-// (deployments/qos/ajar_qos.xml) write reliably and read best effort with data sharing, so the
-// state/answer pair travels without acknowledgements. A watchdog thread publishes the state and
-// the clock of a step again when it is not answered within resend_after_ms (a best-effort reader
-// may have missed it, or the driver is not matched yet).
-// lockstep_max_real_time_factor caps the pace (only the arm driver gates the world: a component
-// that reacts on wall time falls behind in sim time when the world runs fast).
+// Subscribes, lockstep only:
+//   sim/lockstep      ajar::msg::LockstepReport  every sim-time component's progress  [lockstep]
+//
+// Lockstep (SimParameters.lockstep): every sim-time component of the deployment is in the world's
+// lockstep (ajar/sim/lockstep_barrier.hpp): step k publishes the clock t = k * dt when a
+// component's periodic step or timer is due (or every clock_every_steps), waits until those have
+// run and everything they published has been taken, then publishes the samples of step k, waits
+// for the arm driver's torque command with step == k and until everything has been taken again,
+// applies the commands and steps. So the same world and seed give the same run however loaded the
+// machine is. One thread does the stepping; DDS callbacks only note what arrived and wake it.
+// A Kinect frame exposed at step k is published one frame period later in sim time (the render
+// runs on its own thread meanwhile). The state (and the clock) of a step that stays unanswered for
+// resend_after_ms (wall) is published again (a best-effort reader may have missed it). When no
+// progress comes for lockstep_timeout seconds (wall), the world logs whom it waits for, by name,
+// and exits with a failure, which fails the launch.
+// lockstep_max_real_time_factor caps the pace (for a component outside the lockstep that reacts
+// on wall time, such as a test that plays the planner).
 // Real time: steps paced by the wall clock (times real_time_factor) with the latest command.
 #pragma once
 
@@ -37,9 +40,12 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
+#include "ajar/LockstepReportPubSubTypes.h"
 #include "ajar/runtime/node.hpp"
+#include "ajar/sim/lockstep_barrier.hpp"
 #include "ajar/sim/world.hpp"
 #include "device/ArmStatePubSubTypes.h"
 #include "device/ArmTorqueCommandPubSubTypes.h"
@@ -64,10 +70,14 @@ class SimNode : public ajar::runtime::Node {
 
  private:
   void run_real_time();
-  void run_lockstep_watchdog();
+  void run_lockstep();
   void on_torque_command(const device::msg::ArmTorqueCommand& m);
-  // Lockstep, under mutex_: publish the clock and every sample of the current step.
-  void publish_step_locked();
+  void on_lockstep_report(const ajar::msg::LockstepReport& m);
+  void wake_stepper();
+  // Lockstep, under mutex_: one half step if the barrier lets it (returns whether it moved).
+  bool advance_locked();
+  void publish_clock_locked(bool always);
+  std::vector<std::string> lockstep_components() const;
   void publish_state(const builtin_interfaces::msg::Time& t, uint64_t k);
   void publish_samples(ajar::runtime::Time stamp);
   void apply_pending_commands_locked();
@@ -87,6 +97,7 @@ class SimNode : public ajar::runtime::Node {
   std::shared_ptr<ajar::runtime::Reader<device::msg::ArmTorqueCommandPubSubType>> torque_cmd_;
   std::shared_ptr<ajar::runtime::Reader<device::msg::GripperCommandPubSubType>> gripper_cmd_;
   std::shared_ptr<ajar::runtime::Reader<device::msg::BaseVelocityPubSubType>> base_cmd_;
+  std::shared_ptr<ajar::runtime::Reader<ajar::msg::LockstepReportPubSubType>> reports_;
 
   // Commands from DDS listener threads. Lockstep: the world itself is stepped under this mutex
   // (by the torque command's listener, or the watchdog's resend); real time: taken by the
@@ -97,8 +108,18 @@ class SimNode : public ajar::runtime::Node {
   std::chrono::steady_clock::time_point torque_received_;
   std::optional<GripperCommandSpec> gripper_pending_;
   std::optional<std::array<double, 3>> base_pending_;
-  bool lockstep_started_ = false;  // the state of step_count() is out, an answer may step
-  uint64_t answered_ = 0;          // lockstep steps taken (the watchdog sees progress)
+  // Lockstep, under mutex_.
+  enum class Half { kClock, kSamples };  // what of the current step is out
+  Half half_ = Half::kClock;
+  std::unique_ptr<LockstepBarrier> barrier_;
+  std::set<std::string> reported_;  // components heard from (logged once each)
+  bool answered_step_ = false;     // the torque command of the current step arrived
+  std::mutex events_mutex_;        // guards events_ only (see wake_stepper)
+  std::condition_variable events_cv_;
+  uint64_t events_ = 0;            // reports, answers and local progress seen (wakes the stepper)
+  uint64_t answered_ = 0;          // lockstep steps taken
+  uint64_t clock_sent_step_ = UINT64_MAX;  // the last step whose clock went out
+  double lockstep_timeout_ = 60;   // [s] wall
   double max_rtf_ = 0;             // SimParameters.lockstep_max_real_time_factor
   std::chrono::steady_clock::time_point lockstep_start_;
 

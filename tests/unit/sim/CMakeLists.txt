@@ -6,3 +6,4 @@ ajar_add_gtest(test_sim_models SOURCES test_models.cpp LIBS ajar_sim_core LABELS
 ajar_add_gtest(test_sim_kinect_render SOURCES test_kinect_render.cpp sim_test_util.cpp LIBS ajar_sim_core LABELS sim unit)
 ajar_add_gtest(test_sim_cli SOURCES test_cli.cpp LIBS ajar_sim_cli ajar_sim_core LABELS sim unit)
 ajar_add_gtest(test_sim_base SOURCES test_base.cpp sim_test_util.cpp LIBS ajar_sim_core LABELS sim unit)
+ajar_add_gtest(test_sim_lockstep_barrier SOURCES test_lockstep_barrier.cpp LIBS ajar_sim_lockstep LABELS sim unit)

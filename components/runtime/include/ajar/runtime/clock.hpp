@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 
 #include "ajar/runtime/time.hpp"
@@ -16,6 +17,11 @@ class Clock {
   virtual Time now() const = 0;
   /// Blocks until now() >= t or interrupt() was called. Returns false when interrupted.
   virtual bool sleep_until(Time t) = 0;
+  /// As sleep_until(t), but also returns (true) as soon as `wake_early()` holds; it is checked
+  /// whenever the time changes and on poke(). Used by timers when a sooner one is added.
+  virtual bool sleep_until(Time t, const std::function<bool()>& wake_early) = 0;
+  /// Has every sleeper check its wake_early condition.
+  virtual void poke() = 0;
   /// Wakes every sleeper; later sleeps return false at once. Used on shutdown.
   virtual void interrupt() = 0;
   virtual bool is_sim() const = 0;
@@ -27,6 +33,8 @@ class WallClock final : public Clock {
  public:
   Time now() const override;
   bool sleep_until(Time t) override;
+  bool sleep_until(Time t, const std::function<bool()>& wake_early) override;
+  void poke() override;
   void interrupt() override;
   bool is_sim() const override { return false; }
 
@@ -42,6 +50,8 @@ class SimClock final : public Clock {
  public:
   Time now() const override;
   bool sleep_until(Time t) override;
+  bool sleep_until(Time t, const std::function<bool()>& wake_early) override;
+  void poke() override;
   void interrupt() override;
   bool is_sim() const override { return true; }
   /// Advances the clock; a time that goes backwards (trace looped) is taken as is.

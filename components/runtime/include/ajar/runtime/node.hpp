@@ -5,13 +5,21 @@
 // on_activate() -> ACTIVE -> on_deactivate() -> INACTIVE -> destructor -> FINALIZED.
 // Reader callbacks and periodic loops only run while ACTIVE.
 //
+// Lockstep: in a CLOCK_SIM deployment the context reports the component's progress on
+// `sim/lockstep` (ajar/runtime/lockstep_reporter.hpp): its periodic loops' and timers' next sim
+// times, the samples its readers took, jobs held by lockstep_hold(). The emulated world steps past
+// sim time t only when every component has done its work for t, so the same world and seed give
+// the same run however loaded the machine is.
+//
 // A component binary is `ajar_<kind> --deployment FILE --component NAME`; exit codes:
 //   0 clean stop or task done, 1 runtime failure, 2 bad usage or configuration,
 //   3 the node asked to exit with a failure of its task (request_exit(code)).
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -19,6 +27,7 @@
 
 #include "ajar/runtime/clock.hpp"
 #include "ajar/runtime/config.hpp"
+#include "ajar/runtime/lockstep_reporter.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/runtime/time.hpp"
 
@@ -80,6 +89,34 @@ class NodeContext {
   /// time it skips missed periods and logs how many.
   void add_periodic(const std::string& name, Duration period, PeriodicFn fn);
 
+  /// Runs `fn` once when the Clock reaches `at` (on the timers' thread), while the node is active.
+  /// On sim time the world does not step past `at` before it has run: a result computed now but
+  /// due later (perception's fixed sim-time latency) goes out at the same sim time on every run.
+  void run_at(Time at, std::function<void()> fn);
+
+  /// Work in flight on a component's own thread (a worker fed by a callback): while a hold lives,
+  /// the world does not step (lockstep), so what the worker publishes comes at the same sim time
+  /// on every run. Free on wall time.
+  class LockstepHold {
+   public:
+    LockstepHold() = default;
+    explicit LockstepHold(NodeContext* ctx);
+    LockstepHold(LockstepHold&& o) noexcept : ctx_(o.ctx_) { o.ctx_ = nullptr; }
+    LockstepHold& operator=(LockstepHold&& o) noexcept;
+    ~LockstepHold() { release(); }
+    void release();
+
+   private:
+    NodeContext* ctx_ = nullptr;
+  };
+  LockstepHold lockstep_hold() { return LockstepHold(this); }
+  /// The lockstep reporter, or nullptr on wall time.
+  LockstepReporter* lockstep_reporter() { return reporter_.get(); }
+  /// Also called (on the thread where it happened, often a DDS listener: note it and return)
+  /// whenever this component's progress changes; the lockstep world wakes its stepper with it.
+  /// nullptr removes it.
+  void set_progress_listener(std::function<void()> fn);
+
   /// Ends the component with `code` (0 = success): the node is deactivated and destroyed.
   void request_exit(int code);
   bool exit_requested() const { return exit_requested_.load(); }
@@ -99,9 +136,13 @@ class NodeContext {
     std::string name;
     Duration period;
     PeriodicFn fn;
+    std::atomic<int64_t> next_ns{0};  // the Clock time of its next step
     std::thread thread;
   };
   void run_periodic(Periodic& p);
+  void run_timers();
+  void notify_lockstep();
+  LockstepReporter::State lockstep_state() const;
 
   std::string deployment_path_;
   ajar::config::Deployment deployment_;
@@ -111,7 +152,18 @@ class NodeContext {
   std::unique_ptr<Participant> participant_;
   std::shared_ptr<ReaderBase> clock_reader_;
   std::vector<std::weak_ptr<ReaderBase>> readers_;  // drained when the node becomes active
+  mutable std::mutex periodic_mutex_;  // the vector (the reporter's thread reads it)
   std::vector<std::unique_ptr<Periodic>> periodic_;
+  mutable std::mutex timers_mutex_;
+  std::condition_variable timers_cv_;
+  std::multimap<int64_t, std::function<void()>> timers_;  // due time [ns] -> fn
+  std::atomic<bool> sooner_timer_{false};  // run_at added one before the earliest being waited for
+  std::thread timers_thread_;
+  std::atomic<uint32_t> busy_{0};
+  std::atomic<uint64_t> generation_{0};  // bumped by every change of what lockstep_state() says
+  std::unique_ptr<LockstepReporter> reporter_;  // after participant_: destroyed before it
+  std::mutex listener_mutex_;
+  std::function<void()> progress_listener_;
   std::atomic<bool> active_{false};
   std::atomic<bool> stopping_{false};
   std::atomic<bool> exit_requested_{false};

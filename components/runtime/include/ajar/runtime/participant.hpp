@@ -6,6 +6,9 @@
 //   ROS 2 "rt/" prefix, types carry ROS 2 names (fastddsgen -typeros2), so ROS 2 tools see ajar.
 // - Incompatible QoS between a writer and a reader is logged as an error naming the policy, and
 //   counted (incompatible_qos_count()), never silent.
+// - Every endpoint keeps its progress (ajar/runtime/progress.hpp: samples written, sequence numbers
+//   taken per matched writer) for lockstep emulation; the participant calls its progress hook when
+//   one changes (from DDS threads: the hook must only note it and return).
 #pragma once
 
 #include <atomic>
@@ -15,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include <fastdds/dds/core/LoanableSequence.hpp>
@@ -29,9 +33,13 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "ajar/runtime/progress.hpp"
+
 namespace spdlog { class logger; }
 
 namespace ajar::runtime {
+
+class Participant;
 
 namespace dds = eprosima::fastdds::dds;
 
@@ -69,8 +77,21 @@ class WriterBase : public EndpointStatus, protected dds::DataWriterListener {
   ~WriterBase() override;
   const std::string& topic() const { return topic_; }
   dds::DataWriter* raw() const { return writer_; }
+  uint64_t written() const { return written_.load(); }
+  WriterProgress progress() const;
+  /// Left out of the lockstep reports (the clock, the reports themselves).
+  void set_lockstep_exempt() { exempt_ = true; }
+  bool lockstep_exempt() const { return exempt_; }
 
  protected:
+  // Counted before the write, so a reader that matches during the write is never owed a sample
+  // that was sent before it matched (see matched_readers_); taken back if the write fails.
+  bool counted_write(void* sample) {
+    ++written_;
+    if (writer_->write(sample)) return true;
+    --written_;
+    return false;
+  }
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override;
   void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) override;
   void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override;
@@ -79,14 +100,20 @@ class WriterBase : public EndpointStatus, protected dds::DataWriterListener {
   std::string topic_;
   dds::DataWriter* writer_ = nullptr;
   dds::Publisher* owner_ = nullptr;
+  Participant* participant_ = nullptr;
   std::shared_ptr<spdlog::logger> log_;
+  Guid guid_{};
+  std::atomic<uint64_t> written_{0};
+  bool exempt_ = false;
+  mutable std::mutex progress_mutex_;
+  std::map<Guid, uint64_t> matched_readers_;  // reader -> written_ when it matched
 };
 
 template <class PubSubT>
 class Writer final : public WriterBase {
  public:
   using Msg = typename PubSubT::type;
-  bool publish(const Msg& m) { return writer_->write(const_cast<Msg*>(&m)); }
+  bool publish(const Msg& m) { return counted_write(const_cast<Msg*>(&m)); }
   /// A sample in the writer's own memory (data sharing / shared memory), nullptr when the type or
   /// the QoS does not allow loans. Fill it, then publish_loan(); no copy is made on the way.
   Msg* loan() {
@@ -94,7 +121,7 @@ class Writer final : public WriterBase {
     if (writer_->loan_sample(sample) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return nullptr;
     return static_cast<Msg*>(sample);
   }
-  bool publish_loan(Msg* sample) { return writer_->write(sample); }
+  bool publish_loan(Msg* sample) { return counted_write(sample); }
   /// Gives a loan back without publishing it.
   void discard_loan(Msg* sample) {
     void* s = sample;
@@ -118,8 +145,16 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
   /// drain() delivers them once it opens.
   void set_gate(const std::atomic<bool>* active) { gate_ = active; }
   void drain() { if (reader_ != nullptr) on_data_available(reader_); }
+  ReaderProgress progress() const;
+  /// Left out of the lockstep reports (the clock, the reports themselves).
+  void set_lockstep_exempt() { exempt_ = true; }
+  bool lockstep_exempt() const { return exempt_; }
 
  protected:
+  /// A sample was handed to the callback or dropped: the writer's sequence number is taken.
+  void note_taken(const dds::SampleInfo& info);
+  /// Tells the participant that this reader's progress changed.
+  void notify_progress();
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override;
   void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) override;
   void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& s) override;
@@ -135,6 +170,11 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
   std::function<void(bool)> liveliness_fn_;
   std::atomic<size_t> alive_{0};
   const std::atomic<bool>* gate_ = nullptr;
+  Participant* participant_ = nullptr;
+  Guid guid_{};
+  bool exempt_ = false;
+  mutable std::mutex progress_mutex_;
+  std::map<Guid, uint64_t> matched_writers_;  // writer -> last sequence number taken
 };
 
 /// Delivers each valid sample to a callback on the DDS listener thread. Samples are taken as
@@ -173,25 +213,32 @@ class Reader final : public ReaderBase {
     // while drain() held it and waited in take() deadlocked (seen: ajar_monitor hung in its
     // activation for 15 min). So nobody waits here: a caller that finds the lock taken leaves a
     // note (pending_), and the holder takes again before it leaves, so no sample waits unseen.
+    // Progress is told after the callbacks (and what they published), never before.
     pending_.store(true);
     for (;;) {
       std::unique_lock<std::mutex> lock(take_mutex_, std::try_to_lock);
       if (!lock.owns_lock()) return;
-      while (pending_.exchange(false)) take_all(reader);
+      bool took = false;
+      while (pending_.exchange(false)) took = take_all(reader) || took;
       lock.unlock();
+      if (took && !exempt_) notify_progress();
       if (!pending_.load()) return;  // raised between the last take and the unlock: go again
     }
   }
-  void take_all(dds::DataReader* reader) {
-    if (!gate_open()) return;
+  bool take_all(dds::DataReader* reader) {
+    if (!gate_open()) return false;
     dds::LoanableSequence<Msg> data;
     dds::SampleInfoSeq infos;
+    bool took = false;
     while (reader->take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
         if (infos[i].valid_data && callback_) deliver(reader, data[i], infos[i]);
+        note_taken(infos[i]);
+        took = true;
       }
       reader->return_loan(data, infos);
     }
+    return took;
   }
   void deliver(dds::DataReader* reader, const Msg& m, const dds::SampleInfo& info) {
     if (copy_small_) {
@@ -252,6 +299,15 @@ class Participant {
   uint32_t domain_id() const { return domain_id_; }
   const std::string& qos_file() const { return qos_file_; }
 
+  /// Called whenever an endpoint's progress changes (a reader took samples, a match came or went),
+  /// on the thread where it happened, often a DDS listener: it must only note it and return.
+  void set_progress_hook(std::function<void()> hook);
+  void notify_progress();
+  /// Every endpoint's progress but the exempt ones.
+  EndpointsProgress progress() const;
+  void forget(const WriterBase* w);
+  void forget(const ReaderBase* r);
+
  private:
   std::string register_type(dds::TopicDataType* type);
   void attach_writer(WriterBase& w, const std::string& topic, const std::string& type, const std::string& profile);
@@ -262,6 +318,11 @@ class Participant {
   dds::Subscriber* subscriber_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, dds::Topic*> topics_;
+  mutable std::mutex endpoints_mutex_;
+  std::set<const WriterBase*> writers_;
+  std::set<const ReaderBase*> readers_;
+  std::mutex hook_mutex_;
+  std::function<void()> progress_hook_;
   std::shared_ptr<spdlog::logger> log_;
   uint32_t domain_id_ = 0;
   std::string qos_file_;

@@ -1,0 +1,140 @@
+#include "ajar/runtime/lockstep_reporter.hpp"
+
+#include <algorithm>
+
+#include "ajar/LockstepReportPubSubTypes.h"
+#include "ajar/runtime/participant.hpp"
+
+namespace ajar::runtime {
+namespace {
+
+template <class Array>
+void put_guid(Array& out, const Guid& g) {
+  std::copy(g.begin(), g.end(), out.begin());
+}
+
+void fill_message(const ComponentProgress& p, uint64_t number, ajar::msg::LockstepReport& m) {
+  m.name(p.component);
+  m.active(p.active);
+  m.next_wake_ns(p.next_wake_ns);
+  m.busy(p.busy);
+  m.report_number(number);
+  m.writers().clear();
+  m.readers().clear();
+  // The bounds of the IDL: a component with more endpoints than that reports the first ones and
+  // the world waits on what it cannot see (a clear message names the component).
+  for (const auto& w : p.endpoints.writers) {
+    if (m.writers().size() >= 48) break;
+    ajar::msg::LockstepWriter out;
+    out.topic(w.topic.substr(0, 96));
+    put_guid(out.guid(), w.guid);
+    out.written(w.written);
+    for (const auto& [reader, before] : w.matched_readers) {
+      if (out.readers().size() >= 32) break;
+      ajar::msg::LockstepMatch match;
+      put_guid(match.guid(), reader);
+      match.count(before);
+      out.readers().push_back(match);
+    }
+    m.writers().push_back(std::move(out));
+  }
+  for (const auto& r : p.endpoints.readers) {
+    if (m.readers().size() >= 48) break;
+    ajar::msg::LockstepReader out;
+    out.topic(r.topic.substr(0, 96));
+    put_guid(out.guid(), r.guid);
+    for (const auto& [writer, taken] : r.matched_writers) {
+      if (out.writers().size() >= 32) break;
+      ajar::msg::LockstepMatch match;
+      put_guid(match.guid(), writer);
+      match.count(taken);
+      out.writers().push_back(match);
+    }
+    m.readers().push_back(std::move(out));
+  }
+}
+
+}  // namespace
+
+LockstepReporter::LockstepReporter(Participant& participant, std::string component, const std::string& topic,
+                                   const std::string& profile, StateFn state)
+    : participant_(participant), component_(std::move(component)), state_(std::move(state)) {
+  auto writer = participant_.make_writer<ajar::msg::LockstepReportPubSubType>(topic, profile);
+  writer->set_lockstep_exempt();
+  auto message = std::make_shared<ajar::msg::LockstepReport>();
+  publish_ = [writer, message](const ComponentProgress& p, uint64_t number) {
+    fill_message(p, number, *message);
+    writer->publish(*message);
+  };
+  writer_ = writer;
+  thread_ = std::thread([this] { run(); });
+}
+
+LockstepReporter::~LockstepReporter() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void LockstepReporter::notify() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    dirty_ = true;
+  }
+  cv_.notify_one();
+}
+
+ComponentProgress LockstepReporter::snapshot() const {
+  ComponentProgress p;
+  p.component = component_;
+  // The state, the endpoints, the state again: if the state changed meanwhile (a loop stepped,
+  // a hold came or went), the endpoints may show some of its work and not the rest: read again.
+  // A worker publishes before it releases its hold and a loop before it moves its next time, so a
+  // consistent pair never shows work done without the samples it wrote.
+  for (int attempt = 0;; ++attempt) {
+    const State before = state_();
+    p.endpoints = participant_.progress();
+    const State after = state_();
+    p.active = after.active;
+    p.next_wake_ns = after.next_wake_ns;
+    p.busy = after.busy;
+    if (before.generation == after.generation) return p;
+    if (attempt > 1000) {
+      // Never seen; if it happens the report claims to be busy, so the world waits for the next.
+      p.busy = std::max<uint32_t>(p.busy, 1);
+      return p;
+    }
+  }
+}
+
+uint64_t LockstepReporter::reports_sent() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return sent_;
+}
+
+void LockstepReporter::run() {
+  ComponentProgress last;
+  bool have_last = false;
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    cv_.wait(lock, [&] { return stopping_ || dirty_; });
+    if (stopping_) return;
+    dirty_ = false;
+    lock.unlock();
+    ComponentProgress now = snapshot();
+    if (!have_last || now != last) {
+      publish_(now, sent_ + 1);
+      last = std::move(now);
+      have_last = true;
+      lock.lock();
+      ++sent_;
+      continue;
+    }
+    lock.lock();
+  }
+}
+
+}  // namespace ajar::runtime

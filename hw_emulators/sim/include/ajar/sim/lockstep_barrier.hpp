@@ -1,0 +1,56 @@
+// When may the lockstep world step? The judge of the components' progress reports
+// (ajar::msg::LockstepReport on `sim/lockstep`, see ajar/runtime/lockstep_reporter.hpp). No DDS.
+//
+// The world runs each step k (sim time t = k * dt) in two halves:
+//   1. it publishes the clock t; components whose periodic steps or timers are due at t run them;
+//      the world waits until ready(t, loops = true): none is due at or before t any more;
+//   2. it publishes the samples of step k; drivers answer them (the arm its torque command); the
+//      world waits until ready(t, loops = false), then applies the commands and steps.
+// and in both halves ready() also asks that every sample any component (the world included) has
+// written has been taken by every component that reads its topic: each reader has taken, of each
+// writer it has matched, the writer's last sequence number (samples written before a pair matched
+// are not owed). So every sample is handled in the half-step it was written in, and a periodic
+// step at t sees the samples up to step k - 1 and their consequences, on a loaded machine or an
+// idle one. Every pair of a component's writer and another's reader on one topic must be matched
+// (both ways) too, so the run cannot begin before discovery has ended.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ajar/runtime/progress.hpp"
+
+namespace ajar::sim {
+
+class LockstepBarrier {
+ public:
+  /// `components`: the names the world waits for (the deployment's sim-time components).
+  explicit LockstepBarrier(std::vector<std::string> components);
+
+  /// Keeps the latest report of a component; a report from any other is ignored (returns false).
+  bool update(runtime::ComponentProgress report);
+
+  /// May the world go on at sim time t_ns? `world` is the world's own endpoints (named "world").
+  /// `loops`: also ask that no component's periodic step or timer is due at or before t_ns.
+  bool ready(int64_t t_ns, const runtime::EndpointsProgress& world, bool loops) const;
+
+  /// What ready() waits for, one line per reason (names, topics, sim times), for the log and the
+  /// timeout's error message; empty when ready.
+  std::vector<std::string> waiting_for(int64_t t_ns, const runtime::EndpointsProgress& world, bool loops) const;
+
+  /// The earliest periodic step or timer of any component [ns], runtime::kNoWake when none.
+  int64_t earliest_wake() const;
+
+  const std::vector<std::string>& components() const { return names_; }
+
+ private:
+  // Walks every condition; stops at the first failure when `why` is null.
+  bool check(int64_t t_ns, const runtime::EndpointsProgress& world, bool loops, std::vector<std::string>* why) const;
+
+  std::vector<std::string> names_;
+  std::map<std::string, runtime::ComponentProgress> latest_;
+};
+
+}  // namespace ajar::sim

@@ -1,0 +1,162 @@
+// Test support for emulated runs: a deployment made runnable from a temporary file (its paths made
+// absolute), and an Observer that joins the run as one of its components (`external: true`), so
+// the lockstep world waits for it too: it takes every sample of task/status, task/event, sim/truth
+// and ft/wrench_world, whatever the machine's load, and what it publishes (a test's perfect
+// perception) arrives at the same sim time on every run.
+#pragma once
+
+#include <google/protobuf/text_format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ajar/SemanticEventPubSubTypes.h"
+#include "ajar/SimTruthPubSubTypes.h"
+#include "ajar/TaskGoalPubSubTypes.h"
+#include "ajar/TaskStatusPubSubTypes.h"
+#include "ajar/runtime/config.hpp"
+#include "ajar/runtime/node.hpp"
+#include "e2e_support.hpp"
+#include "geometry_msgs/WrenchStampedPubSubTypes.h"
+
+namespace ajar::test {
+
+constexpr const char* kObserverName = "observer";
+
+/// `source` (a deployment file) written to `out` with every path made absolute, the domain set,
+/// an external component named kObserverName added, and `edit` applied before writing.
+inline void write_runnable_deployment(const std::string& source, const std::string& out, int domain,
+                                      const std::function<void(ajar::config::Deployment&)>& edit = {}) {
+  auto d = ajar::runtime::load_deployment(source);
+  auto abs = [&](std::string* path) {
+    if (!path->empty()) *path = ajar::runtime::resolve_relative_to(source, *path);
+  };
+  d.set_domain_id(static_cast<uint32_t>(domain));
+  abs(d.mutable_qos_file());
+  for (auto& c : *d.mutable_components()) {
+    abs(c.mutable_trace());
+    if (c.has_sim()) abs(c.mutable_sim()->mutable_world());
+    if (c.has_arm()) abs(c.mutable_arm()->mutable_robot());
+    if (c.has_camera()) abs(c.mutable_camera()->mutable_robot());
+    if (c.has_planner()) abs(c.mutable_planner()->mutable_knowledge_base());
+    if (c.has_perception()) abs(c.mutable_perception()->mutable_knowledge_base());
+  }
+  auto* observer = d.add_components();
+  observer->set_name(kObserverName);
+  observer->set_kind("observer");
+  observer->set_external(true);
+  if (edit) edit(d);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(d, &text);
+  std::ofstream(out) << "# written by a test from " << source << "\n" << text;
+}
+
+/// What a run showed, as the observer took it (every sample: it is in the lockstep).
+struct RunRecord {
+  struct Stamped {
+    double t;  // sim time [s]
+    int value;
+    bool operator==(const Stamped& o) const { return t == o.t && value == o.value; }
+  };
+  std::vector<Stamped> phases;  // task/status phase changes
+  std::vector<Stamped> events;  // task/event kinds
+  std::vector<ajar::msg::SemanticEvent> event_samples;
+  std::vector<std::pair<double, ajar::msg::SimTruth>> truth;  // (sim time, sample)
+  double max_force = 0;         // |F| on ft/wrench_world [N]
+  double status_max_force = 0;  // the planner's own figure
+  std::string outcome;
+  double sim_now = 0;           // of the latest sim/truth
+
+  const ajar::msg::SemanticEvent* final_event() const {
+    for (const auto& e : event_samples) if (e.final()) return &e;
+    return nullptr;
+  }
+  /// The latest sim/truth at or before sim time t (nullptr when none).
+  const ajar::msg::SimTruth* truth_at(double t) const {
+    const ajar::msg::SimTruth* best = nullptr;
+    for (const auto& [ts, s] : truth) if (ts <= t + 1e-12) best = &s;
+    return best;
+  }
+};
+
+inline double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + 1e-9 * t.nanosec(); }
+
+class Observer {
+ public:
+  /// Joins `deployment` (written by write_runnable_deployment) on `domain`. `on_goal` / `on_status`,
+  /// when set, run in the DDS callbacks (under no lock of this class) with a writer they may use.
+  Observer(const std::string& deployment, int domain)
+      : ctx_(std::make_unique<ajar::runtime::NodeContext>(deployment, kObserverName, domain)) {}
+
+  ajar::runtime::NodeContext& context() { return *ctx_; }
+
+  /// Subscribes and becomes active (the world waits for this before its first step).
+  void start(std::function<void(const ajar::msg::TaskGoal&)> on_goal = {},
+             std::function<void(const ajar::msg::TaskStatus&, double sim_now)> on_status = {}) {
+    on_goal_ = std::move(on_goal);
+    on_status_ = std::move(on_status);
+    namespace msg = ajar::msg;
+    if (on_goal_) {
+      goals_ = ctx_->make_reader<msg::TaskGoalPubSubType>("task/goal", "event",
+                                                          [this](const msg::TaskGoal& g) { on_goal_(g); });
+    }
+    events_ = ctx_->make_reader<msg::SemanticEventPubSubType>("task/event", "event", [this](const msg::SemanticEvent& e) {
+      box_.update([&] {
+        record_.events.push_back({seconds(e.header().stamp()), e.kind()});
+        record_.event_samples.push_back(e);
+      });
+    });
+    truth_ = ctx_->make_reader<msg::SimTruthPubSubType>("sim/truth", "sensor", [this](const msg::SimTruth& t) {
+      box_.update([&] {
+        record_.sim_now = seconds(t.header().stamp());
+        record_.truth.emplace_back(record_.sim_now, t);
+      });
+    });
+    wrench_ = ctx_->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+        "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+          const auto& f = w.wrench().force();
+          const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
+          box_.update([&] { record_.max_force = std::max(record_.max_force, n); });
+        });
+    status_ = ctx_->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [this](const msg::TaskStatus& s) {
+      double now = 0;
+      box_.update([&] {
+        record_.status_max_force = std::max(record_.status_max_force, s.max_force());
+        if (!s.outcome().empty()) record_.outcome = s.outcome();
+        if (record_.phases.empty() || record_.phases.back().value != s.phase()) {
+          record_.phases.push_back({seconds(s.header().stamp()), s.phase()});
+        }
+        now = record_.sim_now;
+      });
+      if (on_status_) on_status_(s, now);
+    });
+    ctx_->set_state(ajar::runtime::LifecycleState::kActive);
+  }
+
+  /// Waits (wall time) until a final event has arrived.
+  bool wait_for_final(std::chrono::milliseconds timeout) {
+    return box_.wait([&] { return record_.final_event() != nullptr; }, timeout);
+  }
+
+  /// Leaves the run and returns what it saw.
+  RunRecord finish() {
+    ctx_->set_state(ajar::runtime::LifecycleState::kInactive);
+    goals_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset();
+    return box_.read([&] { return record_; });
+  }
+
+ private:
+  std::unique_ptr<ajar::runtime::NodeContext> ctx_;
+  Box box_;
+  RunRecord record_;
+  std::function<void(const ajar::msg::TaskGoal&)> on_goal_;
+  std::function<void(const ajar::msg::TaskStatus&, double)> on_status_;
+  std::shared_ptr<ajar::runtime::ReaderBase> goals_, events_, truth_, wrench_, status_;
+};
+
+}  // namespace ajar::test

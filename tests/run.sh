@@ -13,12 +13,10 @@ cmake --build build -j"$jobs"
 if [ "$#" -gt 0 ]; then
   exec ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 "$@"
 fi
-# Everything but the emulated-world door openings, in parallel; then those (each alone on the
-# machine, CTest resource lock ajar_e2e). Only the world is in lockstep with the arm: the planner,
-# drivers and monitor run on its sim clock as fast as they get the CPU, so a loaded machine can
-# change an opening. An e2e case that fails is run once more (CTest prints both runs); a case
-# that fails twice fails the build.
+# Everything but the emulated-world door openings, in parallel; then those, each alone on the
+# machine (CTest resource lock ajar_e2e): every component is in the world's lockstep, so an
+# opening is the same on a loaded machine, but each uses both cores and takes minutes.
 status=0
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 -LE e2e || status=$?
-ctest --test-dir build --output-on-failure --timeout 900 -L e2e --repeat until-pass:2 || status=$?
+ctest --test-dir build --output-on-failure --timeout 1500 -L e2e || status=$?
 exit "$status"

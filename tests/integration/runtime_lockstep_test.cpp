@@ -38,7 +38,7 @@ TEST(RuntimeLockstep, ReportsSayWhatWasWrittenAndTaken) {
     s.next_wake_ns = 20000000;
     return s;
   });
-  component->set_progress_hook([&] { reporter.notify(); });
+  component->set_progress_hook([&](bool) { reporter.report_now(); });
   auto writer = world->make_writer<ajar::msg::TaskGoalPubSubType>("test/lockstep_goal", "event");
   int taken = 0;
   auto reader = component->make_reader<ajar::msg::TaskGoalPubSubType>(

@@ -356,7 +356,12 @@ Planner::OpResult Planner::op_push(const Inputs& in, double now, double dt) {
   open_travel_ = (g.X_WG.translation() - op_X0_.translation()).dot(dir);
   status_.travel = open_travel_;
   status_.progress = 0.4 + 0.55 * std::clamp(ep_travel / s_.push_distance, 0.0, 1.0);
-  if (open_travel_ >= s_.check_travel) motion_seen_ = true;
+  // The gripper's travel proves motion only when the scan cannot tell: a tip that slips past the
+  // handle travels to the door face too (seen on the default pull door: 5 cm forward, 41 N against
+  // the latched door, while the scan showed no beam moved). A door that really swings away moves
+  // the scan, and door_moved() sees that.
+  const bool scan_sees_door = in.motion && in.motion->reference_valid && in.motion->compared_points >= s_.motion_points;
+  if (open_travel_ >= s_.check_travel && !scan_sees_door) motion_seen_ = true;
   const double opposing = in.wrench ? in.wrench->force_W.dot(-dir) : 0.0;
   if (opposing > s_.push_force_limit || force_norm(in) > s_.force_limit - s_.force_stop_margin) {
     force_limited_ = true;

@@ -115,23 +115,37 @@ uint64_t LockstepReporter::reports_sent() const {
   return sent_;
 }
 
+void LockstepReporter::report_now() {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(publish_mutex_);
+  publish_if_changed();
+}
+
+void LockstepReporter::disable() { enabled_ = false; }
+
+void LockstepReporter::publish_if_changed() {
+  ComponentProgress now = snapshot();
+  if (have_last_ && now == last_) return;
+  uint64_t number;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    number = ++sent_;
+  }
+  publish_(now, number);
+  last_ = std::move(now);
+  have_last_ = true;
+}
+
 void LockstepReporter::run() {
-  ComponentProgress last;
-  bool have_last = false;
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     cv_.wait(lock, [&] { return stopping_ || dirty_; });
     if (stopping_) return;
     dirty_ = false;
     lock.unlock();
-    ComponentProgress now = snapshot();
-    if (!have_last || now != last) {
-      publish_(now, sent_ + 1);
-      last = std::move(now);
-      have_last = true;
-      lock.lock();
-      ++sent_;
-      continue;
+    if (enabled_) {
+      std::lock_guard<std::mutex> publish(publish_mutex_);
+      publish_if_changed();
     }
     lock.lock();
   }

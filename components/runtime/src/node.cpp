@@ -55,6 +55,10 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
     auto sim = std::make_unique<SimClock>();
     SimClock* raw = sim.get();
     clock_ = std::move(sim);
+    // Before any endpoint: samples carry this component's sim time, and its readers hold what
+    // was written at or after its next step until that step has run (ReaderBase::hold).
+    participant_->set_sim_time([raw] { return raw->now().time_since_epoch().count(); },
+                               [this] { return next_wake_ns(); });
     // The clock is not gated by the lifecycle: time must advance while the node configures.
     clock_reader_ = participant_->make_reader<rosgraph_msgs::msg::ClockPubSubType>(
         topic("clock"), qos_profile("clock", "clock"),
@@ -64,7 +68,7 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
     reporter_ = std::make_unique<LockstepReporter>(*participant_, component_name, topic("sim/lockstep"),
                                                    qos_profile("sim/lockstep", "lockstep"),
                                                    [this] { return lockstep_state(); });
-    participant_->set_progress_hook([this] { notify_lockstep(); });
+    participant_->set_progress_hook([this](bool after_callbacks) { notify_lockstep(after_callbacks); });
   } else {
     clock_ = std::make_unique<WallClock>();
   }
@@ -77,9 +81,15 @@ NodeContext::~NodeContext() {
   clock_reader_.reset();
 }
 
-void NodeContext::notify_lockstep() {
+void NodeContext::notify_lockstep(bool now) {
   ++generation_;
-  if (reporter_) reporter_->notify();
+  if (reporter_) {
+    if (now) {
+      reporter_->report_now();
+    } else {
+      reporter_->notify();
+    }
+  }
   std::function<void()> fn;
   {
     std::lock_guard<std::mutex> lock(listener_mutex_);
@@ -93,11 +103,7 @@ void NodeContext::set_progress_listener(std::function<void()> fn) {
   progress_listener_ = std::move(fn);
 }
 
-LockstepReporter::State NodeContext::lockstep_state() const {
-  LockstepReporter::State s;
-  s.generation = generation_.load();
-  s.active = active_.load();
-  s.busy = busy_.load();
+int64_t NodeContext::next_wake_ns() const {
   int64_t wake = kNoWake;
   {
     std::lock_guard<std::mutex> lock(periodic_mutex_);
@@ -107,8 +113,15 @@ LockstepReporter::State NodeContext::lockstep_state() const {
     std::lock_guard<std::mutex> lock(timers_mutex_);
     if (!timers_.empty()) wake = std::min(wake, timers_.begin()->first);
   }
-  // Stopped loops are not due: the component no longer steps.
-  s.next_wake_ns = stopping_ ? kNoWake : wake;
+  return stopping_ ? kNoWake : wake;
+}
+
+LockstepReporter::State NodeContext::lockstep_state() const {
+  LockstepReporter::State s;
+  s.generation = generation_.load();
+  s.active = active_.load();
+  s.busy = busy_.load();
+  s.next_wake_ns = next_wake_ns();
   return s;
 }
 
@@ -176,6 +189,7 @@ void NodeContext::run_timers() {
     ++generation_;
     timers_.erase(timers_.begin());
     lock.unlock();
+    participant_->release_held();
     notify_lockstep();
     lock.lock();
   }
@@ -233,6 +247,7 @@ void NodeContext::run_periodic(Periodic& p) {
     // After the step and what it published: the report that says "not due" comes after them.
     ++generation_;
     p.next_ns = next.time_since_epoch().count();
+    if (clock_->is_sim()) participant_->release_held();
     notify_lockstep();
   }
 }

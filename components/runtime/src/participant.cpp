@@ -85,7 +85,14 @@ void WriterBase::on_publication_matched(dds::DataWriter*, const dds::Publication
     }
   }
   set_matched(s.current_count);
-  if (participant_ != nullptr) participant_->notify_progress();
+  if (participant_ != nullptr) participant_->notify_progress(false);
+}
+
+bool WriterBase::write_stamped(void* sample) {
+  if (participant_ == nullptr || !participant_->sim_stamped()) return writer_->write(sample);
+  const int64_t ns = participant_->sim_now();
+  eprosima::fastrtps::Time_t stamp(static_cast<int32_t>(ns / 1000000000), static_cast<uint32_t>(ns % 1000000000));
+  return writer_->write_w_timestamp(sample, dds::HANDLE_NIL, stamp) == ReturnCode_t::RETCODE_OK;
 }
 
 WriterProgress WriterBase::progress() const {
@@ -150,7 +157,7 @@ void ReaderBase::on_subscription_matched(dds::DataReader*, const dds::Subscripti
     }
   }
   set_matched(s.current_count);
-  notify_progress();
+  notify_progress(false);
 }
 
 void ReaderBase::note_taken(const dds::SampleInfo& info) {
@@ -161,8 +168,18 @@ void ReaderBase::note_taken(const dds::SampleInfo& info) {
   taken = std::max(taken, seq);
 }
 
-void ReaderBase::notify_progress() {
-  if (participant_ != nullptr) participant_->notify_progress();
+// Stamps below this are sim time (31 years of it); above, a writer on wall time (dates).
+constexpr int64_t kSimStampLimitNs = 1000000000LL * 1000000000LL;
+
+bool ReaderBase::hold(const dds::SampleInfo& info) const {
+  if (exempt_ || participant_ == nullptr || !participant_->sim_stamped()) return false;
+  const int64_t s = static_cast<int64_t>(info.source_timestamp.seconds()) * 1000000000LL + info.source_timestamp.nanosec();
+  if (s < 0 || s >= kSimStampLimitNs) return false;
+  return s >= participant_->next_step();
+}
+
+void ReaderBase::notify_progress(bool after_callbacks) {
+  if (participant_ != nullptr) participant_->notify_progress(after_callbacks);
 }
 
 ReaderProgress ReaderBase::progress() const {
@@ -225,18 +242,34 @@ Participant::Participant(const ParticipantOptions& options)
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 }
 
-void Participant::set_progress_hook(std::function<void()> hook) {
+void Participant::set_progress_hook(std::function<void(bool)> hook) {
   std::lock_guard<std::mutex> lock(hook_mutex_);
   progress_hook_ = std::move(hook);
 }
 
-void Participant::notify_progress() {
-  std::function<void()> hook;
+void Participant::notify_progress(bool after_callbacks) {
+  std::function<void(bool)> hook;
   {
     std::lock_guard<std::mutex> lock(hook_mutex_);
     hook = progress_hook_;
   }
-  if (hook) hook();
+  if (hook) hook(after_callbacks);
+}
+
+void Participant::set_sim_time(std::function<int64_t()> now, std::function<int64_t()> next_step) {
+  sim_now_ = std::move(now);
+  next_step_ = std::move(next_step);
+}
+
+void Participant::release_held() {
+  std::vector<ReaderBase*> readers;
+  {
+    std::lock_guard<std::mutex> lock(endpoints_mutex_);
+    for (const ReaderBase* r : readers_) readers.push_back(const_cast<ReaderBase*>(r));
+  }
+  for (ReaderBase* r : readers) {
+    if (!r->lockstep_exempt()) r->release_held();
+  }
 }
 
 EndpointsProgress Participant::progress() const {

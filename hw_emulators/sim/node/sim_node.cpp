@@ -60,6 +60,9 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
         "sim/lockstep", "lockstep", [this](const ajar::msg::LockstepReport& m) { on_lockstep_report(m); });
     reports_->set_lockstep_exempt();
     ctx.set_progress_listener([this] { wake_stepper(); });
+    // The world judges the reports; it does not wait for itself (its own endpoints are read
+    // directly), and a report written inside its own publications would only cost time.
+    if (auto* reporter = ctx.lockstep_reporter()) reporter->disable();
   }
 
   torque_cmd_ = ctx.make_reader<device::msg::ArmTorqueCommandPubSubType>(

@@ -4,12 +4,14 @@
 // Topic: out `sim/lockstep` ajar::msg::LockstepReport, QoS profile "lockstep" (reliable, keep
 // last 1: only the latest report matters). A report holds whether the component is active, the
 // sim time of its next periodic step or timer, how many jobs its own worker threads hold, and its
-// endpoints' progress (ajar/runtime/progress.hpp). Reports go out on a thread of their own: the
-// changes are noticed on DDS listener threads, which must not write to DDS while they hold
-// Fast DDS's locks, and a burst of changes (a callback per topic) leaves as one report.
+// endpoints' progress (ajar/runtime/progress.hpp). A change seen after a reader's callbacks, a
+// periodic step or a timer is reported at once on that thread (report_now: every thread hop is
+// on the world's critical path, one per component and step); a change seen inside Fast DDS's
+// matching callbacks, which may hold an endpoint's lock, goes out on the reporter's own thread.
 // ajar::sim::LockstepBarrier (hw_emulators/sim) is the reader that judges them.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -44,6 +46,10 @@ class LockstepReporter {
 
   /// Something changed: a report follows (at once, on the reporting thread). Never blocks.
   void notify();
+  /// Something changed: reports it on this thread (waits for a report being sent elsewhere).
+  void report_now();
+  /// Off: nothing more is reported (the world, which judges the reports, does not report to itself).
+  void disable();
   /// The report as it would be sent now.
   ComponentProgress snapshot() const;
   /// Reports sent so far (tests).
@@ -57,6 +63,12 @@ class LockstepReporter {
   StateFn state_;
   std::shared_ptr<WriterBase> writer_;
   std::function<void(const ComponentProgress&, uint64_t)> publish_;
+  void publish_if_changed();  // under publish_mutex_
+
+  std::mutex publish_mutex_;
+  ComponentProgress last_;
+  bool have_last_ = false;
+  std::atomic<bool> enabled_{true};
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   bool dirty_ = true;

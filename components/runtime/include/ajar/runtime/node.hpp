@@ -141,8 +141,10 @@ class NodeContext {
   };
   void run_periodic(Periodic& p);
   void run_timers();
-  void notify_lockstep();
+  /// `now`: report on this thread (it may write to DDS); else on the reporter's thread.
+  void notify_lockstep(bool now = true);
   LockstepReporter::State lockstep_state() const;
+  int64_t next_wake_ns() const;  // earliest periodic step or timer [ns], kNoWake when none
 
   std::string deployment_path_;
   ajar::config::Deployment deployment_;

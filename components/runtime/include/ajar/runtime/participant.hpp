@@ -32,6 +32,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <deque>
 
 #include "ajar/runtime/progress.hpp"
 
@@ -88,10 +89,13 @@ class WriterBase : public EndpointStatus, protected dds::DataWriterListener {
   // that was sent before it matched (see matched_readers_); taken back if the write fails.
   bool counted_write(void* sample) {
     ++written_;
-    if (writer_->write(sample)) return true;
+    if (write_stamped(sample)) return true;
     --written_;
     return false;
   }
+  // On sim time the DDS source timestamp is the writer's sim time (readers hold what a periodic
+  // step of theirs at that time must not see yet, see ReaderBase::hold); else Fast DDS's wall time.
+  bool write_stamped(void* sample);
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override;
   void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& s) override;
   void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override;
@@ -145,6 +149,11 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
   /// drain() delivers them once it opens.
   void set_gate(const std::atomic<bool>* active) { gate_ = active; }
   void drain() { if (reader_ != nullptr) on_data_available(reader_); }
+  /// Lockstep: delivers the held samples a step no longer waits for (after the step ran).
+  void release_held() {
+    release_pending_ = true;
+    drain();
+  }
   ReaderProgress progress() const;
   /// Left out of the lockstep reports (the clock, the reports themselves).
   void set_lockstep_exempt() { exempt_ = true; }
@@ -153,8 +162,14 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
  protected:
   /// A sample was handed to the callback or dropped: the writer's sequence number is taken.
   void note_taken(const dds::SampleInfo& info);
-  /// Tells the participant that this reader's progress changed.
-  void notify_progress();
+  /// Tells the participant that this reader's progress changed (`after_callbacks`: see
+  /// Participant::set_progress_hook).
+  void notify_progress(bool after_callbacks);
+  /// Lockstep: a sample written at sim time s while this component has a periodic step or timer
+  /// due at or before s is held back (not handed to the callback, not counted as taken) until
+  /// that step has run: steps of two components at the same sim time never see each other's
+  /// outputs, whichever ran first. Samples with a wall-time stamp (writers not on sim time) pass.
+  bool hold(const dds::SampleInfo& info) const;
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override;
   void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) override;
   void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& s) override;
@@ -173,6 +188,7 @@ class ReaderBase : public EndpointStatus, protected dds::DataReaderListener {
   Participant* participant_ = nullptr;
   Guid guid_{};
   bool exempt_ = false;
+  std::atomic<bool> release_pending_{false};
   mutable std::mutex progress_mutex_;
   std::map<Guid, uint64_t> matched_writers_;  // writer -> last sequence number taken
 };
@@ -219,9 +235,12 @@ class Reader final : public ReaderBase {
       std::unique_lock<std::mutex> lock(take_mutex_, std::try_to_lock);
       if (!lock.owns_lock()) return;
       bool took = false;
-      while (pending_.exchange(false)) took = take_all(reader) || took;
+      while (pending_.exchange(false)) {
+        if (release_pending_.exchange(false)) took = deliver_held(reader) || took;
+        took = take_all(reader) || took;
+      }
       lock.unlock();
-      if (took && !exempt_) notify_progress();
+      if (took && !exempt_) notify_progress(true);
       if (!pending_.load()) return;  // raised between the last take and the unlock: go again
     }
   }
@@ -232,11 +251,29 @@ class Reader final : public ReaderBase {
     bool took = false;
     while (reader->take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+        if (!held_.empty() || (infos[i].valid_data && hold(infos[i]))) {
+          // Held (or behind a held one, to keep the order): a copy waits for deliver_held().
+          if (infos[i].valid_data && reader->is_sample_valid(&data[i], &infos[i])) held_.emplace_back(data[i], infos[i]);
+          else note_taken(infos[i]);
+          took = true;
+          continue;
+        }
         if (infos[i].valid_data && callback_) deliver(reader, data[i], infos[i]);
         note_taken(infos[i]);
         took = true;
       }
       reader->return_loan(data, infos);
+    }
+    return took;
+  }
+  bool deliver_held(dds::DataReader*) {
+    if (!gate_open()) return false;
+    bool took = false;
+    while (!held_.empty() && !hold(held_.front().second)) {
+      if (callback_) callback_(held_.front().first);
+      note_taken(held_.front().second);
+      held_.pop_front();
+      took = true;
     }
     return took;
   }
@@ -263,6 +300,7 @@ class Reader final : public ReaderBase {
   std::atomic<size_t> overwritten_{0};
   std::mutex take_mutex_;
   std::atomic<bool> pending_{false};
+  std::deque<std::pair<Msg, dds::SampleInfo>> held_;  // under take_mutex_
 };
 
 class Participant {
@@ -299,10 +337,20 @@ class Participant {
   uint32_t domain_id() const { return domain_id_; }
   const std::string& qos_file() const { return qos_file_; }
 
-  /// Called whenever an endpoint's progress changes (a reader took samples, a match came or went),
-  /// on the thread where it happened, often a DDS listener: it must only note it and return.
-  void set_progress_hook(std::function<void()> hook);
-  void notify_progress();
+  /// Called whenever an endpoint's progress changes, on the thread where it happened: after a
+  /// reader's callbacks (`after_callbacks` true: the thread may write to DDS), or when a match came
+  /// or went (false: Fast DDS may hold an endpoint's lock there; only note it and return).
+  void set_progress_hook(std::function<void(bool after_callbacks)> hook);
+  void notify_progress(bool after_callbacks);
+  /// Lockstep (sim time): `now` gives the sim time [ns] writers stamp samples with; `next_step`
+  /// the sim time of this component's next periodic step or timer (readers hold what is written
+  /// at or after it, see ReaderBase::hold). Unset: wall-time stamps, nothing held.
+  void set_sim_time(std::function<int64_t()> now, std::function<int64_t()> next_step);
+  /// Delivers what readers held for a step that has now run (the component calls it after each).
+  void release_held();
+  bool sim_stamped() const { return static_cast<bool>(sim_now_); }
+  int64_t sim_now() const { return sim_now_(); }
+  int64_t next_step() const { return next_step_ ? next_step_() : kNoWake; }
   /// Every endpoint's progress but the exempt ones.
   EndpointsProgress progress() const;
   void forget(const WriterBase* w);
@@ -322,7 +370,8 @@ class Participant {
   std::set<const WriterBase*> writers_;
   std::set<const ReaderBase*> readers_;
   std::mutex hook_mutex_;
-  std::function<void()> progress_hook_;
+  std::function<void(bool)> progress_hook_;
+  std::function<int64_t()> sim_now_, next_step_;  // set before any endpoint exists
   std::shared_ptr<spdlog::logger> log_;
   uint32_t domain_id_ = 0;
   std::string qos_file_;

@@ -1,7 +1,7 @@
 // Every DDS domain the tests use, in one place (DDS domains 0-232 on Fast DDS's default ports).
 // Tests run in parallel (`ctest -j`): two that share a domain hear each other's samples, which
 // once broke CI. So a test takes its domain from here, never a literal, and claims it while it
-// runs (claim_domain): a second process that claims the same domain at the same time fails at
+// runs (a Claim): a second process that claims the same domain at the same time fails at
 // once, naming the domain, instead of failing later in a way that looks like a bug.
 // Deployment files under tests/integration/data/ carry their domain_id as a literal: it must be
 // the one named here for that test (domains_registry_test checks every file against this table).
@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -19,35 +21,131 @@
 namespace ajar::test::domain {
 
 struct Entry {
-  std::string_view name;
-  int id;
+  std::string_view name;           // what runs on it
+  int id;                          // the domain, or the first of a range
+  int count = 1;                   // a range reserves `count` domains from `id`
+  std::string_view test = {};      // the CTest executable (or script) that uses it
+  std::string_view data_file = {};  // tests/integration/data/<data_file> whose domain_id this is, if any
 };
 
-// Named entries. A range (e2e cases) reserves `count` domains from `id`.
+// Named entries, grouped by the parts' old blocks (foundation 1-9, tactile/ft 10-19, camera 20-29,
+// traces 30-39, sim 40-49, arm 50-59, perception 60-69, planner 70-79, runtime/monitor/lockstep
+// 85-99, e2e 100-139). A new test takes a free id, adds a constant and a kEntries row, and claims
+// it (Claim below) while it runs.
+// foundation (tests/integration/foundation_launch_test.cpp, cyclone_interop_test.cpp)
+inline constexpr int kFoundationTalk = 1;         // data/foundation_talk.pbtxt
+inline constexpr int kFoundationQosMismatch = 2;  // data/foundation_qos_mismatch.pbtxt
+inline constexpr int kFoundationTypo = 3;         // data/foundation_typo.pbtxt (stops at parsing)
+inline constexpr int kFoundationDuration = 4;     // a deployment the test writes
+inline constexpr int kCycloneInterop = 5;
+inline constexpr int kRuntimeConfigParse = 7;  // runtime_unit_test: a domain_id parsed, never joined
+// tactile and F/T drivers (tactile_driver_test.cpp, ft_sensor_driver_test.cpp)
+inline constexpr int kTactileDriver = 10;         // data/tactile_driver.pbtxt
+inline constexpr int kFtSensorDriver = 11;        // data/ft_sensor_driver.pbtxt
+inline constexpr int kTactileHardware = 12;       // data/tactile_hardware.pbtxt
+inline constexpr int kTactileBadParameters = 13;  // data/tactile_bad_parameters.pbtxt
+inline constexpr int kFtSensorHardware = 14;      // data/ft_sensor_hardware.pbtxt
+// camera (camera_pipeline_test.cpp: one domain per case, camera_bus.pbtxt's overridden but for the first)
+inline constexpr int kCameraPipelineFrame = 20;     // data/camera_bus.pbtxt
+inline constexpr int kCameraHardware = 21;          // data/camera_hardware.pbtxt
+inline constexpr int kCameraPipelineOdometry = 22;
+inline constexpr int kCameraPipelineBadFrame = 23;
+inline constexpr int kBenchCameraFirst = 24;  // bench_camera_frame_latency: one domain per path, 24-26
+inline constexpr int kBenchCameraCount = 3;
+// traces
+inline constexpr int kTraceGoldenFirst = 30;  // trace_golden_driver_test: one per trace and driver, 30-37
+inline constexpr int kTraceGoldenCount = 8;
+inline constexpr int kBenchTrace = 38;         // bench_trace's replay
+inline constexpr int kTraceWorldGolden = 39;   // hw_emulators/traces/regenerate.sh (ajar_trace_world --domain)
+// emulated world
+inline constexpr int kSimLockstep = 40;        // data/sim_lockstep.pbtxt
+inline constexpr int kTraceRoundTrip = 41;     // trace_round_trip_test
+inline constexpr int kBenchSimFirst = 42;      // bench_sim: one domain per lockstep figure, 42-49
+inline constexpr int kBenchSimCount = 8;
+// arm
+inline constexpr int kArmNode = 50;            // data/arm_node.pbtxt
+inline constexpr int kArmSimClosedLoop = 51;   // data/arm_sim_closed_loop.pbtxt
+// perception
+inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
+// planner
+inline constexpr int kPlannerNode = 70;        // data/planner_node.pbtxt
+inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
+// runtime, monitor
+inline constexpr int kRuntimeLockstep = 85;    // runtime_lockstep_test
+inline constexpr int kRuntimeReader = 86;      // runtime_reader_test
+inline constexpr int kMonitorNode = 87;        // data/monitor_node.pbtxt
+// lockstep and end to end
 inline constexpr int kLockstepQuiet = 88;   // lockstep_determinism_test, first run
 inline constexpr int kLockstepLoaded = 89;  // lockstep_determinism_test, run under stress-ng
-inline constexpr int kSimDeployment = 90;   // deployments/sim.pbtxt as a CTest case
+inline constexpr int kSimDeployment = 90;   // deployments/sim.pbtxt as a CTest case (tests/integration/CMakeLists.txt)
 inline constexpr int kE2eFirst = 100;       // e2e_door_test: one domain per case, 100-139
 inline constexpr int kE2eCount = 40;
 
-inline constexpr std::array<Entry, 4> kEntries{{
-    {"lockstep_determinism quiet", kLockstepQuiet},
-    {"lockstep_determinism loaded", kLockstepLoaded},
-    {"sim deployment", kSimDeployment},
-    {"e2e (first of 40)", kE2eFirst},
+inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
+
+inline constexpr std::array<Entry, 34> kEntries{{
+    {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
+    {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
+    {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
+    {"foundation duration", kFoundationDuration, 1, "foundation_launch_test"},
+    {"cyclone interop", kCycloneInterop, 1, "cyclone_interop_test"},
+    {"runtime config parse", kRuntimeConfigParse, 1, "runtime_unit_test"},
+    {"tactile driver", kTactileDriver, 1, "tactile_driver_test", "tactile_driver.pbtxt"},
+    {"ft_sensor driver", kFtSensorDriver, 1, "ft_sensor_driver_test", "ft_sensor_driver.pbtxt"},
+    {"tactile hardware", kTactileHardware, 1, "tactile_driver_test", "tactile_hardware.pbtxt"},
+    {"tactile bad parameters", kTactileBadParameters, 1, "tactile_driver_test", "tactile_bad_parameters.pbtxt"},
+    {"ft_sensor hardware", kFtSensorHardware, 1, "ft_sensor_driver_test", "ft_sensor_hardware.pbtxt"},
+    {"camera pipeline frame", kCameraPipelineFrame, 1, "camera_pipeline_test", "camera_bus.pbtxt"},
+    {"camera hardware", kCameraHardware, 1, "camera_hardware_test", "camera_hardware.pbtxt"},
+    {"camera pipeline odometry", kCameraPipelineOdometry, 1, "camera_pipeline_test"},
+    {"camera pipeline bad frame", kCameraPipelineBadFrame, 1, "camera_pipeline_test"},
+    {"bench camera frame latency", kBenchCameraFirst, kBenchCameraCount, "bench_camera_frame_latency"},
+    {"trace golden drivers", kTraceGoldenFirst, kTraceGoldenCount, "trace_golden_driver_test"},
+    {"bench trace", kBenchTrace, 1, "bench_trace"},
+    {"trace world golden (regenerate.sh)", kTraceWorldGolden, 1, "regenerate.sh"},
+    {"sim lockstep", kSimLockstep, 1, "sim_lockstep_test", "sim_lockstep.pbtxt"},
+    {"trace round trip", kTraceRoundTrip, 1, "trace_round_trip_test"},
+    {"bench sim", kBenchSimFirst, kBenchSimCount, "bench_sim"},
+    {"arm node", kArmNode, 1, "arm_node_test", "arm_node.pbtxt"},
+    {"arm sim closed loop", kArmSimClosedLoop, 1, "arm_sim_closed_loop_test", "arm_sim_closed_loop.pbtxt"},
+    {"perception node", kPerceptionNode, 1, "perception_node_test", "perception_node.pbtxt"},
+    {"planner node", kPlannerNode, 1, "planner_node_test", "planner_node.pbtxt"},
+    {"planner exit", kPlannerExit, 1, "planner_node_test", "planner_exit.pbtxt"},
+    {"runtime lockstep", kRuntimeLockstep, 1, "runtime_lockstep_test"},
+    {"runtime reader", kRuntimeReader, 1, "runtime_reader_test"},
+    {"monitor node", kMonitorNode, 1, "monitor_node_test", "monitor_node.pbtxt"},
+    {"lockstep_determinism quiet", kLockstepQuiet, 1, "lockstep_determinism_test"},
+    {"lockstep_determinism loaded", kLockstepLoaded, 1, "lockstep_determinism_test"},
+    {"sim deployment", kSimDeployment, 1, "sim_deployment_opens_the_default_door"},
+    {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
 }};
 
+/// The entry whose domains hold `id`, or nullptr.
+constexpr const Entry* find(int id) {
+  for (const Entry& e : kEntries) {
+    if (id >= e.id && id < e.id + e.count) return &e;
+  }
+  return nullptr;
+}
+
+/// Every entry a valid domain range, and no two ranges overlapping (a single domain is a range of 1).
 constexpr bool all_distinct() {
   for (size_t i = 0; i < kEntries.size(); ++i) {
+    const Entry& a = kEntries[i];
+    if (a.name.empty() || a.test.empty()) return false;  // also: kEntries' size larger than its rows
+    if (a.count < 1 || a.id < 0 || a.id + a.count - 1 > kMaxDomain) return false;
     for (size_t j = i + 1; j < kEntries.size(); ++j) {
-      if (kEntries[i].id == kEntries[j].id) return false;
+      const Entry& b = kEntries[j];
+      if (a.id < b.id + b.count && b.id < a.id + a.count) return false;
     }
-    // Nothing may fall inside the e2e range but the range itself.
-    if (kEntries[i].id != kE2eFirst && kEntries[i].id >= kE2eFirst && kEntries[i].id < kE2eFirst + kE2eCount) return false;
   }
   return true;
 }
 static_assert(all_distinct(), "two tests share a DDS domain in tests/support/domains.hpp");
+static_assert(find(kE2eFirst + kE2eCount - 1) != nullptr && find(kE2eFirst + kE2eCount - 1)->id == kE2eFirst &&
+                  find(kTraceGoldenFirst + kTraceGoldenCount - 1)->id == kTraceGoldenFirst,
+              "ranges are looked up by any of their domains");
+static_assert(find(6) == nullptr, "a free domain belongs to no entry");
 
 /// Holds domain `id` for this process (an exclusive lock on /tmp/ajar_test_domain_<id>.lock, freed
 /// when the process ends, even by a crash). ok() is false when another process holds it.
@@ -56,7 +154,13 @@ class Claim {
   explicit Claim(int id) : id_(id) {
     const std::string path = "/tmp/ajar_test_domain_" + std::to_string(id) + ".lock";
     fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
-    ok_ = fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+    if (fd_ < 0) {
+      open_error_ = "cannot open " + path + ": " + std::strerror(errno);
+      return;
+    }
+    // flock's lock belongs to the open file description: a second Claim, even in this process,
+    // opens its own and is refused until the first is destroyed.
+    ok_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
   }
   ~Claim() {
     if (fd_ >= 0) ::close(fd_);
@@ -64,7 +168,9 @@ class Claim {
   Claim(const Claim&) = delete;
   Claim& operator=(const Claim&) = delete;
   bool ok() const { return ok_; }
+  int id() const { return id_; }
   std::string error() const {
+    if (!open_error_.empty()) return "DDS domain " + std::to_string(id_) + " not claimed: " + open_error_;
     return "DDS domain " + std::to_string(id_) + " is in use by another test running now: give this test " +
            "its own domain in tests/support/domains.hpp";
   }
@@ -73,6 +179,7 @@ class Claim {
   int id_;
   int fd_ = -1;
   bool ok_ = false;
+  std::string open_error_;
 };
 
 }  // namespace ajar::test::domain

@@ -38,6 +38,7 @@ inline constexpr int kFoundationQosMismatch = 2;  // data/foundation_qos_mismatc
 inline constexpr int kFoundationTypo = 3;         // data/foundation_typo.pbtxt (stops at parsing)
 inline constexpr int kFoundationDuration = 4;     // a deployment the test writes
 inline constexpr int kCycloneInterop = 5;
+inline constexpr int kRegistryClaim = 6;       // domains_registry_test: Claim's own test, never joined
 inline constexpr int kRuntimeConfigParse = 7;  // runtime_unit_test: a domain_id parsed, never joined
 // tactile and F/T drivers (tactile_driver_test.cpp, ft_sensor_driver_test.cpp)
 inline constexpr int kTactileDriver = 10;         // data/tactile_driver.pbtxt
@@ -83,12 +84,13 @@ inline constexpr int kE2eCount = 40;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 34> kEntries{{
+inline constexpr std::array<Entry, 35> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
     {"foundation duration", kFoundationDuration, 1, "foundation_launch_test"},
     {"cyclone interop", kCycloneInterop, 1, "cyclone_interop_test"},
+    {"registry Claim test", kRegistryClaim, 1, "domains_registry_test"},
     {"runtime config parse", kRuntimeConfigParse, 1, "runtime_unit_test"},
     {"tactile driver", kTactileDriver, 1, "tactile_driver_test", "tactile_driver.pbtxt"},
     {"ft_sensor driver", kFtSensorDriver, 1, "ft_sensor_driver_test", "ft_sensor_driver.pbtxt"},
@@ -145,7 +147,7 @@ static_assert(all_distinct(), "two tests share a DDS domain in tests/support/dom
 static_assert(find(kE2eFirst + kE2eCount - 1) != nullptr && find(kE2eFirst + kE2eCount - 1)->id == kE2eFirst &&
                   find(kTraceGoldenFirst + kTraceGoldenCount - 1)->id == kTraceGoldenFirst,
               "ranges are looked up by any of their domains");
-static_assert(find(6) == nullptr, "a free domain belongs to no entry");
+static_assert(find(kMaxDomain) == nullptr, "a free domain belongs to no entry");
 
 /// Holds domain `id` for this process (an exclusive lock on /tmp/ajar_test_domain_<id>.lock, freed
 /// when the process ends, even by a crash). ok() is false when another process holds it.

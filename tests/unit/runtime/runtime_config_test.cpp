@@ -6,6 +6,7 @@
 #include "ajar/runtime/config.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/runtime/time.hpp"
+#include "../../support/domains.hpp"
 
 namespace {
 
@@ -46,9 +47,10 @@ TEST(RuntimeConfig, UnknownHostIsRejected) {
 
 TEST(RuntimeConfig, ParametersOfTheComponentKindParse) {
   const auto path = write_file("ok.pbtxt",
-      "name: \"ok\"\ndomain_id: 7\ncomponents { name: \"t\" kind: \"talker\" demo { rate_hz: 5 count: 3 } }\n");
+      "name: \"ok\"\ndomain_id: " + std::to_string(ajar::test::domain::kRuntimeConfigParse) +
+          "\ncomponents { name: \"t\" kind: \"talker\" demo { rate_hz: 5 count: 3 } }\n");
   const auto d = ajar::runtime::load_deployment(path);
-  EXPECT_EQ(d.domain_id(), 7u);
+  EXPECT_EQ(d.domain_id(), static_cast<uint32_t>(ajar::test::domain::kRuntimeConfigParse));
   const auto& c = ajar::runtime::find_component(d, "t", path);
   EXPECT_DOUBLE_EQ(c.demo().rate_hz(), 5.0);
   EXPECT_EQ(c.demo().count(), 3u);

@@ -10,7 +10,7 @@
 #   hw_emulators/traces/regenerate.sh [BUILD_DIR] --synthetic  fallback: synthetic device emulators
 #                                                               (ajar_trace_synth, raw data only)
 # Needs the binaries: ajar ajar_sim ajar_arm ajar_tactile ajar_ft_sensor ajar_planner ajar_monitor
-# ajar_trace_world. Uses DDS domain 39. Runs one case after the other (about a minute each).
+# ajar_trace_world. Uses DDS domain 39 (kTraceWorldGolden in tests/support/domains.hpp; domains_registry_test checks it). Runs one case after the other (about a minute each).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-build}"

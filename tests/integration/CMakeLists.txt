@@ -1,5 +1,6 @@
-# Integration tests: components as separate processes over DDS (each test file its own domain
-# ids or deployment files under data/). Append your part's block below.
+# Integration tests: components as separate processes over DDS, each on its own domains, all named
+# in tests/support/domains.hpp (deployment files under data/ checked by domains_registry_test).
+# Append your part's block below.
 
 # --- foundation (runtime, launch, interop) -------------------------------------------------
 ajar_add_gtest(foundation_launch_test SOURCES foundation_launch_test.cpp LABELS integration)
@@ -10,28 +11,28 @@ idlc_generate(TARGET ajar_cyclone_ros2_types FILES cyclone/ros2_wrench_stamped.i
 ajar_add_gtest(cyclone_interop_test SOURCES cyclone_interop_test.cpp
   LIBS ajar_runtime ajar_cyclone_ros2_types CycloneDDS::ddsc LABELS integration)
 
-# --- arm driver (issue 7): domains 50-59 ----------------------------------------------------
-# The driver process against this test playing the device and the planner (domain 50).
+# --- arm driver (issue 7) ------------------------------------------------------------------
+# The driver process against this test playing the device and the planner (kArmNode).
 if(TARGET ajar_arm)
   ajar_add_gtest(arm_node_test SOURCES arm_node_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration arm)
   add_dependencies(arm_node_test ajar_arm)
 endif()
 if(TARGET ajar_arm AND TARGET ajar_sim)
-  # Closed loop with the MuJoCo world in lockstep (domain 51).
+  # Closed loop with the MuJoCo world in lockstep (kArmSimClosedLoop).
   ajar_add_gtest(arm_sim_closed_loop_test SOURCES arm_sim_closed_loop_test.cpp LIBS ajar_runtime ajar_msgs
     LABELS integration arm sim)
   add_dependencies(arm_sim_closed_loop_test ajar_arm ajar_sim)
 endif()
 
 # --- emulated world (issue 6) ----------------------------------------------------------------
-# build/bin/ajar_sim in lockstep against this test playing the arm driver (domain 40).
+# build/bin/ajar_sim in lockstep against this test playing the arm driver (kSimLockstep).
 if(TARGET ajar_sim)
   ajar_add_gtest(sim_lockstep_test SOURCES sim_lockstep_test.cpp LIBS ajar_runtime ajar_msgs ajar_sim_core
     LABELS integration sim)
   add_dependencies(sim_lockstep_test ajar_sim)
 endif()
 
-# --- camera (sensor-drivers issue 3): domains 20-29 -------------------------------------------
+# --- camera (sensor-drivers issue 3) ---------------------------------------------------------
 if(TARGET ajar_camera)
   ajar_add_gtest(camera_pipeline_test SOURCES camera_pipeline_test.cpp
     LIBS ajar_camera_core ajar_runtime LABELS integration camera)
@@ -43,7 +44,7 @@ endif()
 # --- traces (issue 5): see trace_tests.cmake ---
 include(${CMAKE_CURRENT_SOURCE_DIR}/trace_tests.cmake)
 
-# --- planner, monitor, end to end (issue 7): domains 70-79 ----------------------------------
+# --- planner, monitor, end to end (issue 7) ------------------------------------------------
 # Node tests: the node binary as a separate process, this test playing its peers.
 if(TARGET ajar_planner)
   ajar_add_gtest(planner_node_test SOURCES planner_node_test.cpp LIBS ajar_runtime ajar_msgs
@@ -62,7 +63,7 @@ if(TARGET ajar_monitor)
   add_dependencies(monitor_node_test ajar_monitor)
 endif()
 
-# --- tactile and ft_sensor drivers (sensor-drivers issue 3): domains 10-19 ---------------------
+# --- tactile and ft_sensor drivers (sensor-drivers issue 3) -----------------------------------
 # Each test starts the driver binary as a separate process with a deployment under data/.
 if(TARGET ajar_tactile)
   ajar_add_gtest(tactile_driver_test SOURCES tactile_driver_test.cpp LIBS ajar_runtime ajar_msgs
@@ -75,15 +76,15 @@ if(TARGET ajar_ft_sensor)
   add_dependencies(ft_sensor_driver_test ajar_ft_sensor)
 endif()
 
-# --- perception (issue 4): domains 60-69 ----------------------------------------------------
-# build/bin/ajar_perception against this test playing the camera and the task (domain 60).
+# --- perception (issue 4) ------------------------------------------------------------------
+# build/bin/ajar_perception against this test playing the camera and the task (kPerceptionNode).
 if(TARGET ajar_perception)
   ajar_add_gtest(perception_node_test SOURCES perception_node_test.cpp
     LIBS ajar_perception_core ajar_runtime ajar_msgs LABELS integration perception)
   add_dependencies(perception_node_test ajar_perception)
 endif()
 
-# End to end: `ajar launch` of world + drivers + planner + monitor per world (domains 73-79), one
+# End to end: `ajar launch` of world + drivers + planner + monitor per world (kE2eFirst...), one
 # CTest test per world and strategy, serialised by a resource lock (each uses the whole machine).
 if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
    AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
@@ -104,12 +105,13 @@ if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET aj
     PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 400 LABELS e2e DISCOVERY_TIMEOUT 30)
 endif()
 
-# --- lockstep (issue 10): domains 88-90 (tests/support/domains.hpp) ---------------------------
+# --- lockstep (issue 10): kLockstep*, kSimDeployment (tests/support/domains.hpp) -----------
 # deployments/sim.pbtxt as it is (the README's first command), and twice more (once under
 # stress-ng) for the same sequence of phases and events at the same sim times.
 if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
    AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
   add_test(NAME sim_deployment_opens_the_default_door
+    # --domain: kSimDeployment (domains_registry_test checks it).
     COMMAND ${CMAKE_BINARY_DIR}/bin/ajar launch deployments/sim.pbtxt --domain 90
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(sim_deployment_opens_the_default_door PROPERTIES

@@ -1,5 +1,5 @@
 // The arm driver as a separate process (build/bin/ajar_arm): this test plays the arm device and
-// the planner over DDS (domain 50). Checks the lockstep protocol (every ArmState answered with a
+// the planner over DDS (domain kArmNode, tests/support/domains.hpp). Checks the lockstep protocol (every ArmState answered with a
 // torque command of the same step), that an equilibrium point moves q_eq (seen in
 // arm/gripper_pose's X_WG_eq), that stopping the EPs makes the driver hold (X_WG_eq returns to
 // the measured X_WG), and that joint states carry the model's joint names.
@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/child_process.hpp"
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
@@ -28,7 +29,7 @@ using ajar::test::bin;
 using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
-constexpr int kDomain = 50;
+constexpr int kDomain = ajar::test::domain::kArmNode;
 
 struct Pose {
   double x = 0, y = 0, z = 0;
@@ -37,6 +38,7 @@ struct Pose {
 class ArmNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    ASSERT_TRUE(claim_.ok()) << claim_.error();
     participant_ = ajar::test::test_participant(kDomain, "arm_node_test");
     state_writer_ = participant_->make_writer<device::msg::ArmStatePubSubType>("hw/arm/state", "control");
     ep_writer_ = participant_->make_writer<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
@@ -116,6 +118,7 @@ class ArmNodeTest : public ::testing::Test {
     return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
   }
 
+  ajar::test::domain::Claim claim_{kDomain};  // first: held until everything below is gone
   std::unique_ptr<ajar::runtime::Participant> participant_;
   std::shared_ptr<ajar::runtime::Writer<device::msg::ArmStatePubSubType>> state_writer_;
   std::shared_ptr<ajar::runtime::Writer<ajar::msg::EquilibriumPointPubSubType>> ep_writer_;

@@ -1,5 +1,5 @@
 // Closed loop with the MuJoCo world in lockstep (build/bin/ajar_sim + build/bin/ajar_arm, two
-// processes, domain 51; the test plays the planner on sim time read from arm/gripper_pose):
+// processes, domain kArmSimClosedLoop; the test plays the planner on sim time read from arm/gripper_pose):
 //  1. the arm holds still under gravity for 1 s of sim time;
 //  2. it tracks seed 001's equilibrium point line, 0.5 cm every 100 ms for 10 cm (in the door
 //     plane, 20 deg from vertical, up and to the left, away from the handle), and the tracking
@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/child_process.hpp"
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
@@ -27,7 +28,7 @@ using ajar::test::bin;
 using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
-constexpr int kDomain = 51;
+constexpr int kDomain = ajar::test::domain::kArmSimClosedLoop;
 
 struct Sample {
   double t = -1;                 // [s] sim time
@@ -43,6 +44,7 @@ double dist(const double* a, const double* b) {
 class ArmSimClosedLoop : public ::testing::Test {
  protected:
   void SetUp() override {
+    ASSERT_TRUE(claim_.ok()) << claim_.error();
     participant_ = ajar::test::test_participant(kDomain, "arm_sim_closed_loop_test");
     ep_writer_ = participant_->make_writer<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command");
     pose_reader_ = participant_->make_reader<ajar::msg::GripperPosePubSubType>(
@@ -101,6 +103,7 @@ class ArmSimClosedLoop : public ::testing::Test {
     ep_writer_->publish(ep);
   }
 
+  ajar::test::domain::Claim claim_{kDomain};  // first: held until everything below is gone
   std::unique_ptr<ajar::runtime::Participant> participant_;
   std::shared_ptr<ajar::runtime::Writer<ajar::msg::EquilibriumPointPubSubType>> ep_writer_;
   std::shared_ptr<ajar::runtime::ReaderBase> pose_reader_;

@@ -2,6 +2,7 @@
 // no Kinect attached (as here) the component reports it clearly and exits non-zero, no crash.
 #include <gtest/gtest.h>
 
+#include "../support/domains.hpp"
 #include "camera_process.hpp"
 
 namespace {
@@ -9,6 +10,8 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(CameraHardware, NoKinectAttachedIsAClearErrorAndNonZeroExit) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kCameraHardware);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ajar::camera_test::BackgroundProcess camera(
       {ajar::camera_test::build_dir() + "/bin/ajar_camera", "--deployment",
        ajar::camera_test::source_dir() + "/tests/integration/data/camera_hardware.pbtxt", "--component", "camera"},

@@ -3,7 +3,7 @@
 // X_WC from the robot model), camera/points (organised, NaN where invalid) and camera/scan (the
 // wall at the scan height), with the QoS of tests/integration/data/camera_bus.pbtxt (domain overridden).
 // Base odometry on hw/arm/state moves X_WC; a frame with a bad encoding is dropped, not fatal.
-// Domains 20, 22, 23 (21: camera_hardware_test).
+// One domain per case (tests/support/domains.hpp: kCameraPipeline*).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -21,6 +21,7 @@
 #include "ajar/camera/depth_conversion.hpp"
 #include "ajar/runtime/config.hpp"
 #include "ajar/runtime/participant.hpp"
+#include "../support/domains.hpp"
 #include "camera_process.hpp"
 #include "device/ArmStatePubSubTypes.h"
 #include "device/KinectFramePubSubTypes.h"
@@ -79,8 +80,11 @@ struct Received {
 
 class CameraPipeline : public ::testing::Test {
  protected:
-  // Each test its own domain (the deployment's 20 overridden), so they run in parallel.
+  // Each test its own domain (the deployment's overridden), so they run in parallel. Claims it
+  // first (call as ASSERT_NO_FATAL_FAILURE(start(...))).
   void start(int domain) {
+    claim_ = std::make_unique<ajar::test::domain::Claim>(domain);
+    ASSERT_TRUE(claim_->ok()) << claim_->error();
     deployment_ = camera_test::source_dir() + "/tests/integration/data/camera_bus.pbtxt";
     const auto d = runtime::load_deployment(deployment_);
     runtime::ParticipantOptions options;
@@ -134,7 +138,9 @@ class CameraPipeline : public ::testing::Test {
   }
 
   // Declaration order is destruction order reversed: the camera process goes first, then readers
-  // (no callback can run after), writers, the participant, and last what the callbacks fill.
+  // (no callback can run after), writers, the participant, and last what the callbacks fill and
+  // the domain's claim.
+  std::unique_ptr<ajar::test::domain::Claim> claim_;
   Received rx_;
   std::string deployment_;
   std::unique_ptr<runtime::Participant> participant_;
@@ -148,7 +154,7 @@ class CameraPipeline : public ::testing::Test {
 };
 
 TEST_F(CameraPipeline, KinectFrameComesOutAsFramePointsAndScan) {
-  start(20);
+  ASSERT_NO_FATAL_FAILURE(start(ajar::test::domain::kCameraPipelineFrame));
   ASSERT_TRUE(camera_->started());
   ASSERT_TRUE(kinect_writer_->wait_for_matched(1, 30s)) << camera_->log();
   ASSERT_TRUE(frame_reader_->wait_for_matched(1, 30s)) << camera_->log();
@@ -204,7 +210,7 @@ TEST_F(CameraPipeline, KinectFrameComesOutAsFramePointsAndScan) {
 }
 
 TEST_F(CameraPipeline, BadFrameIsDroppedWithAnErrorAndTheNodeKeepsGoing) {
-  start(23);
+  ASSERT_NO_FATAL_FAILURE(start(ajar::test::domain::kCameraPipelineBadFrame));
   ASSERT_TRUE(camera_->started());
   ASSERT_TRUE(kinect_writer_->wait_for_matched(1, 30s)) << camera_->log();
   ASSERT_TRUE(frame_reader_->wait_for_matched(1, 30s)) << camera_->log();
@@ -231,7 +237,7 @@ TEST_F(CameraPipeline, BadFrameIsDroppedWithAnErrorAndTheNodeKeepsGoing) {
 }
 
 TEST_F(CameraPipeline, BaseOdometryMovesTheCameraAndSigtermStopsCleanly) {
-  start(22);
+  ASSERT_NO_FATAL_FAILURE(start(ajar::test::domain::kCameraPipelineOdometry));
   ASSERT_TRUE(camera_->started());
   ASSERT_TRUE(kinect_writer_->wait_for_matched(1, 30s)) << camera_->log();
   ASSERT_TRUE(arm_writer_->wait_for_matched(1, 30s)) << camera_->log();

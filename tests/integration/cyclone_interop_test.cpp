@@ -10,10 +10,11 @@
 #include "ajar/runtime/participant.hpp"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
 #include "ros2_wrench_stamped.h"
+#include "../support/domains.hpp"
 
 namespace {
 
-constexpr uint32_t kDomain = 5;
+constexpr uint32_t kDomain = ajar::test::domain::kCycloneInterop;
 
 geometry_msgs::msg::WrenchStamped make_sample(uint32_t i) {
   geometry_msgs::msg::WrenchStamped m;
@@ -35,6 +36,8 @@ TEST(CycloneInterop, CycloneReaderReceivesAjarWrenchStamped) {
   // Both vendors with their default discovery (SPDP multicast on the host's interface, looped
   // back locally): what two unconfigured ROS 2 nodes of different vendors would do. Restricting
   // Cyclone to `lo` does not work, as Fast DDS announces only non-loopback unicast locators.
+  ajar::test::domain::Claim claim(ajar::test::domain::kCycloneInterop);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const dds_entity_t participant = dds_create_participant(kDomain, nullptr, nullptr);
   ASSERT_GT(participant, 0) << dds_strretcode(participant);
   const dds_entity_t topic = dds_create_topic(participant, &geometry_msgs_msg_dds__WrenchStamped__desc,

@@ -2,6 +2,7 @@
 // with QoS from the profile file; QoS mismatches and deployment typos are reported.
 #include <gtest/gtest.h>
 
+#include "../support/domains.hpp"
 #include "../support/process.hpp"
 
 using ajar::test::bin;
@@ -9,6 +10,8 @@ using ajar::test::run_command;
 using ajar::test::source_dir;
 
 TEST(FoundationLaunch, TwoProcessesExchangeSamplesWithProfileQos) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kFoundationTalk);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const auto r = run_command(bin("ajar") + " launch " + source_dir() + "/tests/integration/data/foundation_talk.pbtxt", 60);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("[listener]"), std::string::npos) << r.output;
@@ -26,6 +29,8 @@ TEST(FoundationLaunch, TwoProcessesExchangeSamplesWithProfileQos) {
 }
 
 TEST(FoundationLaunch, QosMismatchIsReportedNotSilent) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kFoundationQosMismatch);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const auto r = run_command(bin("ajar") + " launch " + source_dir() + "/tests/integration/data/foundation_qos_mismatch.pbtxt", 60);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("incompatible QoS on 'demo/wrench'"), std::string::npos) << r.output;
@@ -34,6 +39,8 @@ TEST(FoundationLaunch, QosMismatchIsReportedNotSilent) {
 }
 
 TEST(FoundationLaunch, TypoInDeploymentExitsNonZeroWithFileLineColumn) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kFoundationTypo);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const std::string file = source_dir() + "/tests/integration/data/foundation_typo.pbtxt";
   const auto r = run_command(bin("ajar") + " launch " + file, 30);
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -67,10 +74,13 @@ TEST(FoundationLaunch, HelpListsTheVerbs) {
 TEST(FoundationLaunch, ComponentStopsCleanlyOnDuration) {
   // The talker alone never ends by itself: the launch's --duration stops it with SIGTERM, and a
   // clean stop is exit 0.
+  ajar::test::domain::Claim claim(ajar::test::domain::kFoundationDuration);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const std::string file = ajar::test::build_dir() + "/foundation_duration.pbtxt";
   FILE* f = std::fopen(file.c_str(), "w");
   ASSERT_NE(f, nullptr);
-  std::fputs(("name: \"d\"\ndomain_id: 4\nqos_file: \"" + source_dir() +
+  std::fputs(("name: \"d\"\ndomain_id: " + std::to_string(ajar::test::domain::kFoundationDuration) +
+              "\nqos_file: \"" + source_dir() +
               "/deployments/qos/ajar_qos.xml\"\ncomponents { name: \"talker\" kind: \"talker\" }\n").c_str(), f);
   std::fclose(f);
   const auto r = run_command(bin("ajar") + " launch " + file + " --duration 1", 30);

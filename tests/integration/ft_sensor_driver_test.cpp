@@ -1,5 +1,5 @@
 // The F/T driver as a separate process (build/bin/ajar_ft_sensor, deployment
-// data/ft_sensor_driver.pbtxt, domain 11): raw wrenches published on hw/ft/raw come out filtered
+// data/ft_sensor_driver.pbtxt, domain kFtSensorDriver): raw wrenches published on hw/ft/raw come out filtered
 // and gravity-compensated on ft/wrench (S) and ft/wrench_world (W) for the gripper pose published
 // on arm/gripper_pose; ft/tare takes the bias; a reading past the Fz range is flagged on ft/status,
 // which the deployment binds to the reliable "state" profile. Also: SOURCE_HARDWARE without a
@@ -14,6 +14,7 @@
 #include "ajar/runtime/participant.hpp"
 #include "device/RawWrenchPubSubTypes.h"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
+#include "../support/domains.hpp"
 #include "../support/process.hpp"
 #include "tactile_ft_sensor_child.hpp"
 
@@ -48,8 +49,10 @@ std::string str(const geometry_msgs::msg::Wrench& w) {
 }
 
 TEST(FtSensorDriver, RawWrenchComesOutFilteredCompensatedInSensorAndWorldFrames) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kFtSensorDriver);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ajar::runtime::ParticipantOptions options;
-  options.domain_id = 11;
+  options.domain_id = ajar::test::domain::kFtSensorDriver;
   options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
   options.name = "ft_sensor_driver_test";
   ajar::runtime::Participant participant(options);
@@ -143,6 +146,8 @@ TEST(FtSensorDriver, RawWrenchComesOutFilteredCompensatedInSensorAndWorldFrames)
 }
 
 TEST(FtSensorDriver, HardwareSourceWithoutABackendStopsWithWhatToDo) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kFtSensorHardware);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ChildProcess driver = start("ft_sensor_hardware.pbtxt", "ft_sensor_hardware_test.log");
   ASSERT_TRUE(driver.started());
   ASSERT_TRUE(driver.wait_for_exit(30s)) << driver.log();

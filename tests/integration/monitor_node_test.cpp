@@ -1,5 +1,5 @@
 // The monitor as a separate process (build/bin/ajar_monitor) against this test playing the
-// planner and the sensors (domain 87; the e2e cases hold 72-81). One task per scenario, in sequence:
+// planner and the sensors (domain kMonitorNode, tests/support/domains.hpp). One task per scenario, in sequence:
 //   m1  grasped while pulling, both pads below 0.5 N: SLIP (a mistake, not final) with the finger
 //       forces as evidence; then every sensor goes silent: SENSOR_LOST (final) naming the stream.
 //   m2  a door pulled to 37 degrees, then DONE: SUCCESS with the opening angle.
@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/DoorMotionPubSubTypes.h"
@@ -33,11 +34,12 @@ namespace msg = ajar::msg;
 namespace K = ajar::msg::SemanticEvent_Constants;
 namespace P = ajar::msg::TaskStatus_Constants;
 
-constexpr int kDomain = 87;
+constexpr int kDomain = ajar::test::domain::kMonitorNode;
 
 class MonitorNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    ASSERT_TRUE(claim_.ok()) << claim_.error();
     p_ = ajar::test::test_participant(kDomain, "monitor_node_test");
     status_ = p_->make_writer<msg::TaskStatusPubSubType>("task/status", "state");
     tactile_ = p_->make_writer<msg::TactileFeaturesPubSubType>("tactile/features", "sensor");
@@ -112,6 +114,7 @@ class MonitorNodeTest : public ::testing::Test {
     return false;
   }
 
+  ajar::test::domain::Claim claim_{kDomain};  // first: held until everything below is gone
   std::unique_ptr<ajar::runtime::Participant> p_;
   std::shared_ptr<ajar::runtime::Writer<msg::TaskStatusPubSubType>> status_;
   std::shared_ptr<ajar::runtime::Writer<msg::TactileFeaturesPubSubType>> tactile_;

@@ -1,4 +1,4 @@
-// build/bin/ajar_perception in its own process (deployment data/perception_node.pbtxt, domain 60):
+// build/bin/ajar_perception in its own process (deployment data/perception_node.pbtxt, domain kPerceptionNode):
 // a synthetic Kinect v1 CameraFrame of a lever door and a TaskGoal in, a FOUND door/observation out
 // with the handle where the scene put it; then a goal outside the view gives NOT_FOUND with a
 // reason. Waits on matching and samples with timeouts, never sleeps.
@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "../support/child_process.hpp"
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "ajar/CameraFramePubSubTypes.h"
 #include "ajar/DoorObservationPubSubTypes.h"
@@ -68,12 +69,14 @@ void fill(ajar::msg::CameraFrame& m, const ajar::perception::Frame& f, std::uint
 }
 
 TEST(PerceptionNode, SyntheticFrameAndGoalGiveFoundObservation) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kPerceptionNode);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ChildProcess node({bin("ajar_perception"), "--deployment",
                      ajar::test::source_dir() + "/tests/integration/data/perception_node.pbtxt", "--component",
                      "perception"});
   ASSERT_TRUE(node.started());
 
-  auto owned = ajar::test::test_participant(60, "perception_node_test");
+  auto owned = ajar::test::test_participant(ajar::test::domain::kPerceptionNode, "perception_node_test");
   ajar::runtime::Participant& participant = *owned;
   auto frame_writer = participant.make_writer<ajar::msg::CameraFramePubSubType>("camera/frame", "camera_frame");
   auto goal_writer = participant.make_writer<ajar::msg::TaskGoalPubSubType>("task/goal", "state");

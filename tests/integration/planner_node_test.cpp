@@ -1,15 +1,16 @@
 // The planner as a separate process (build/bin/ajar_planner) against this test playing
 // perception, an ideal arm (the gripper is where the last equilibrium point put it), the F/T and
-// tactile drivers and the monitor (domain 70). Checks that a goal with an observation starts the
+// tactile drivers and the monitor (domain kPlannerNode). Checks that a goal with an observation starts the
 // grasp with continuous TRACK equilibrium points and an open gripper, that a stale wrench or
 // gripper pose turns the points into HOLD (and fresh inputs resume), that a monitor LOCKED ends the
-// task as FAILED/locked after the retreat, and (domain 71) that a task from the parameters with
+// task as FAILED/locked after the retreat, and (domain kPlannerExit) that a task from the parameters with
 // exit_when_done publishes its goal for perception and exits 3 when it fails.
 #include <atomic>
 #include <chrono>
 
 #include <gtest/gtest.h>
 
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/DoorObservationPubSubTypes.h"
@@ -58,9 +59,10 @@ msg::DoorObservation lever_door(const std::string& task_id) {
 
 class PlannerNodeTest : public ::testing::Test {
  protected:
-  static constexpr int kDomain = 70;
+  static constexpr int kDomain = ajar::test::domain::kPlannerNode;
 
   void SetUp() override {
+    ASSERT_TRUE(claim_.ok()) << claim_.error();
     p_ = ajar::test::test_participant(kDomain, "planner_node_test");
     goal_ = p_->make_writer<msg::TaskGoalPubSubType>("task/goal", "event");
     observation_ = p_->make_writer<msg::DoorObservationPubSubType>("door/observation", "state");
@@ -134,6 +136,7 @@ class PlannerNodeTest : public ::testing::Test {
     return box_.wait(pred, timeout);
   }
 
+  ajar::test::domain::Claim claim_{kDomain};  // first: held until everything below is gone
   std::unique_ptr<ajar::runtime::Participant> p_;
   std::shared_ptr<ajar::runtime::Writer<msg::TaskGoalPubSubType>> goal_;
   std::shared_ptr<ajar::runtime::Writer<msg::DoorObservationPubSubType>> observation_;
@@ -204,7 +207,9 @@ TEST_F(PlannerNodeTest, GraspsWithTrackPointsHoldsOnStaleInputsAndEndsOnLocked) 
 }
 
 TEST(PlannerExitTest, TaskFromParametersPublishesItsGoalAndExitsThreeOnFailure) {
-  constexpr int kDomain = 71;
+  constexpr int kDomain = ajar::test::domain::kPlannerExit;
+  ajar::test::domain::Claim claim(kDomain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   auto p = ajar::test::test_participant(kDomain, "planner_exit_test");
   Box box;
   std::string goal_id, outcome;

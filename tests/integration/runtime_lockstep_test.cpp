@@ -1,4 +1,4 @@
-// The runtime's lockstep reports (domain 85): a LockstepReporter's report reaches a reader on
+// The runtime's lockstep reports (domain kRuntimeLockstep): a LockstepReporter's report reaches a reader on
 // another participant, and says what the endpoints did: samples written, the sequence numbers a
 // reader took from that writer, and the writer's count of samples written before the match.
 #include <gtest/gtest.h>
@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "ajar/LockstepReportPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
@@ -15,9 +16,11 @@
 namespace {
 
 using namespace std::chrono_literals;
-constexpr uint32_t kDomain = 85;
+constexpr uint32_t kDomain = ajar::test::domain::kRuntimeLockstep;
 
 TEST(RuntimeLockstep, ReportsSayWhatWasWrittenAndTaken) {
+  ajar::test::domain::Claim claim(kDomain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   auto world = ajar::test::test_participant(kDomain, "lockstep_world");
   auto component = ajar::test::test_participant(kDomain, "lockstep_component");
   ajar::test::Box box;

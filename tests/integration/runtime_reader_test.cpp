@@ -1,4 +1,4 @@
-// The runtime's Reader under a component's drain() and DDS listener threads at once (domain 86).
+// The runtime's Reader under a component's drain() and DDS listener threads at once (domain kRuntimeReader).
 // Fast DDS calls the listener with the RTPS reader's mutex held; drain() runs on the component's
 // thread (every activation does it). The Reader must neither deadlock between the two (seen:
 // ajar_monitor hung in its activation) nor deliver out of order, nor leave a sample unseen.
@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "e2e_support.hpp"
@@ -19,9 +20,11 @@
 namespace {
 
 using namespace std::chrono_literals;
-constexpr uint32_t kDomain = 86;
+constexpr uint32_t kDomain = ajar::test::domain::kRuntimeReader;
 
 TEST(RuntimeReader, DrainRacingTheListenerNeitherDeadlocksNorReordersNorLosesTheLast) {
+  ajar::test::domain::Claim claim(kDomain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   auto pub = ajar::test::test_participant(kDomain, "reader_test_pub");
   auto sub = ajar::test::test_participant(kDomain, "reader_test_sub");
   auto writer = pub->make_writer<ajar::msg::TaskGoalPubSubType>("test/reader_race", "event");

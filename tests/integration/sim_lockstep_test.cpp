@@ -1,4 +1,4 @@
-// The emulated world as a separate process (build/bin/ajar_sim, lockstep, domain 40): this test
+// The emulated world as a separate process (build/bin/ajar_sim, lockstep, domain kSimLockstep): this test
 // plays the arm driver, answering each hw/arm/state with a gravity-compensating torque command of
 // the same step. Checks that every device topic is published at its rate in sim time, that the
 // clock advances one step per answer, and that the world does not advance without an answer.
@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/child_process.hpp"
+#include "../support/domains.hpp"
 #include "../support/participant.hpp"
 #include "../support/process.hpp"
 #include "ajar/SimTruthPubSubTypes.h"
@@ -34,11 +35,12 @@ using ajar::test::bin;
 using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
-constexpr int kDomain = 40;
+constexpr int kDomain = ajar::test::domain::kSimLockstep;
 
 class SimLockstepTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    ASSERT_TRUE(claim_.ok()) << claim_.error();
     // The answerer's model: the same world file, for gravity compensation at the received q.
     model_ = ajar::sim::World::load(source_dir() + "/hw_emulators/worlds/default.pbtxt", {});
     p_ = ajar::test::test_participant(kDomain, "sim_lockstep_test");
@@ -143,6 +145,7 @@ class SimLockstepTest : public ::testing::Test {
     return cv_.wait_for(lock, timeout, done);
   }
 
+  ajar::test::domain::Claim claim_{kDomain};  // first: held until everything below is gone
   std::unique_ptr<ajar::sim::World> model_;
   std::unique_ptr<ajar::runtime::Participant> p_;
   std::shared_ptr<ajar::runtime::Writer<device::msg::ArmTorqueCommandPubSubType>> cmd_;

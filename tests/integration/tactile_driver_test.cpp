@@ -1,5 +1,5 @@
 // The tactile driver as a separate process (build/bin/ajar_tactile, deployment
-// data/tactile_driver.pbtxt, domain 10): a raw device frame published on hw/tactile/raw comes out
+// data/tactile_driver.pbtxt, domain kTactileDriver): a raw device frame published on hw/tactile/raw comes out
 // calibrated on tactile/frame and as features in newtons on tactile/features, with the QoS the
 // deployment binds. Also: SOURCE_HARDWARE without a backend and a bad parameter stop cleanly with
 // a message.
@@ -12,6 +12,7 @@
 #include "ajar/runtime/participant.hpp"
 #include "device/GripperStatePubSubTypes.h"
 #include "device/TactileRawPubSubTypes.h"
+#include "../support/domains.hpp"
 #include "../support/process.hpp"
 #include "tactile_ft_sensor_child.hpp"
 
@@ -37,8 +38,10 @@ ChildProcess start(const std::string& deployment, const std::string& log_name) {
 }
 
 TEST(TactileDriver, RawFrameOnTheBusComesOutAsFeaturesInNewtons) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kTactileDriver);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ajar::runtime::ParticipantOptions options;
-  options.domain_id = 10;
+  options.domain_id = ajar::test::domain::kTactileDriver;
   options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
   options.name = "tactile_driver_test";
   ajar::runtime::Participant participant(options);
@@ -121,6 +124,8 @@ TEST(TactileDriver, RawFrameOnTheBusComesOutAsFeaturesInNewtons) {
 }
 
 TEST(TactileDriver, HardwareSourceWithoutABackendStopsWithWhatToDo) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kTactileHardware);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ChildProcess driver = start("tactile_hardware.pbtxt", "tactile_hardware_test.log");
   ASSERT_TRUE(driver.started());
   ASSERT_TRUE(driver.wait_for_exit(30s)) << driver.log();
@@ -132,6 +137,8 @@ TEST(TactileDriver, HardwareSourceWithoutABackendStopsWithWhatToDo) {
 }
 
 TEST(TactileDriver, BadParameterIsAConfigurationErrorNamingTheField) {
+  ajar::test::domain::Claim claim(ajar::test::domain::kTactileBadParameters);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   ChildProcess driver = start("tactile_bad_parameters.pbtxt", "tactile_bad_parameters_test.log");
   ASSERT_TRUE(driver.started());
   ASSERT_TRUE(driver.wait_for_exit(30s)) << driver.log();

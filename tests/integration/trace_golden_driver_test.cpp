@@ -35,7 +35,7 @@
 // AJAR_REGENERATE_GOLDEN=1 writes the replayed outputs into the trace in place of the recorded
 // ones (inputs and everything else kept), for a driver change that is meant to change outputs.
 // Run then with -j1: the two drivers' tests of one trace rewrite the same file.
-// Domains 30-37 (one per trace and driver); no sleeps: every wait is on a condition.
+// One domain per trace and driver (tests/support/domains.hpp: kTraceGoldenFirst, kTraceGoldenCount); no sleeps: every wait is on a condition.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -48,6 +48,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/domains.hpp"
 #include "../support/process.hpp"
 #include "ajar/GripperPosePubSubTypes.h"
 #include "ajar/TactileFeaturesPubSubTypes.h"
@@ -105,6 +106,10 @@ class GoldenDriverTest : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
     const Case& c = GetParam();
+    ASSERT_GE(c.domain, ajar::test::domain::kTraceGoldenFirst);
+    ASSERT_LT(c.domain, ajar::test::domain::kTraceGoldenFirst + ajar::test::domain::kTraceGoldenCount);
+    claim_ = std::make_unique<ajar::test::domain::Claim>(c.domain);
+    ASSERT_TRUE(claim_->ok()) << claim_->error();
     spec_ = spec_of(c.driver);
     ASSERT_TRUE(std::filesystem::exists(trace_path(c))) << trace_path(c) << " missing (hw_emulators/traces/regenerate.sh)";
     trace_ = std::make_unique<tr::McapReader>(trace_path(c));
@@ -167,7 +172,9 @@ class GoldenDriverTest : public ::testing::TestWithParam<Case> {
                                           : std::vector<std::string>{"/ft/wrench", "/ft/wrench_world", "/ft/status"};
   }
 
-  // State the callbacks fill: declared before the entities (destroyed after them).
+  // The domain's claim, then the state the callbacks fill: declared before the entities (destroyed
+  // after them).
+  std::unique_ptr<ajar::test::domain::Claim> claim_;
   golden::Received got_;
   DriverSpec spec_;
   std::string deployment_;
@@ -270,11 +277,13 @@ TEST_P(GoldenDriverTest, ReplayedInputsGiveTheRecordedOutputs) {
   }
 }
 
+constexpr int kD = ajar::test::domain::kTraceGoldenFirst;
+static_assert(ajar::test::domain::kTraceGoldenCount == 8, "one domain per case below");
 INSTANTIATE_TEST_SUITE_P(Traces, GoldenDriverTest,
-                         ::testing::Values(Case{"door", "tactile", 30}, Case{"door", "ft_sensor", 31},
-                                           Case{"drawer", "tactile", 32}, Case{"drawer", "ft_sensor", 33},
-                                           Case{"slip", "tactile", 34}, Case{"slip", "ft_sensor", 35},
-                                           Case{"locked", "tactile", 36}, Case{"locked", "ft_sensor", 37}),
+                         ::testing::Values(Case{"door", "tactile", kD}, Case{"door", "ft_sensor", kD + 1},
+                                           Case{"drawer", "tactile", kD + 2}, Case{"drawer", "ft_sensor", kD + 3},
+                                           Case{"slip", "tactile", kD + 4}, Case{"slip", "ft_sensor", kD + 5},
+                                           Case{"locked", "tactile", kD + 6}, Case{"locked", "ft_sensor", kD + 7}),
                          [](const ::testing::TestParamInfo<Case>& i) { return i.param.trace + "_" + i.param.driver; });
 
 }  // namespace

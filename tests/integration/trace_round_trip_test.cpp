@@ -1,4 +1,4 @@
-// Record-then-replay round trip over DDS (domain 41; the golden driver tests hold 30-37), player and recorder in separate
+// Record-then-replay round trip over DDS (domain kTraceRoundTrip, tests/support/domains.hpp), player and recorder in separate
 // processes: a synthetic device trace A is played by `ajar_trace_cli play --rate 1` (its own
 // process) and recorded here into trace B. B must hold the same samples (bytes), in the same
 // order, with the same offered QoS (what DDS discovery announces), and the inter-arrival times
@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/domains.hpp"
 #include "ajar/runtime/graph.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/trace/mcap_reader.hpp"
@@ -30,7 +31,7 @@ extern char** environ;
 namespace ajar::trace {
 namespace {
 
-constexpr uint32_t kDomain = 41;
+constexpr uint32_t kDomain = ajar::test::domain::kTraceRoundTrip;
 
 std::string build_dir() {
   if (const char* b = std::getenv("AJAR_BUILD_DIR")) return b;
@@ -74,6 +75,8 @@ pid_t spawn(const std::vector<std::string>& args) {
 }
 
 TEST(TraceRoundTrip, RecordThenReplayKeepsSamplesOrderQosAndTiming) {
+  ajar::test::domain::Claim claim(kDomain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
   const auto dir = std::filesystem::temp_directory_path() / ("ajar_trace_rt_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string a = (dir / "a.mcap").string();

@@ -51,7 +51,7 @@ endif()
 # --- camera driver (issue 3) -----------------------------------------------------------------
 # build/bin/bench_camera_frame_latency [--frames N] [--domain D]: camera/frame latency p50/p99,
 # process to process at 30 Hz, zero-copy (data sharing, loans) vs SHM and UDP copies, and the
-# ratio (target zero-copy p99 < 0.5 ms; run from the source root; domains 24-26).
+# ratio (target zero-copy p99 < 0.5 ms; run from the source root; domains kBenchCameraFirst.. in tests/support/domains.hpp).
 if(TARGET ajar_camera_core)
   add_executable(bench_camera_frame_latency bench_camera_frame_latency.cpp)
   target_link_libraries(bench_camera_frame_latency PRIVATE ajar_runtime ajar_msgs)

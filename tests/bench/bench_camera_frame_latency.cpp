@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "ajar/CameraFramePubSubTypes.h"
+#include "../support/domains.hpp"
 #include "ajar/runtime/participant.hpp"
 
 namespace {
@@ -171,7 +172,7 @@ Result run_writer(const char* self, const Path& p, int domain, int frames) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 300, domain = 24;
+  int frames = 300, domain = ajar::test::domain::kBenchCameraFirst;
   const char* reader_path = nullptr;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -193,6 +194,7 @@ int main(int argc, char** argv) {
               sizeof(Frame), frames);
   std::printf("%-10s %10s %10s %10s %14s\n", "path", "p50 [ms]", "p99 [ms]", "max [ms]", "received/sent");
   Result results[3];
+  static_assert(ajar::test::domain::kBenchCameraCount == 3, "one domain per path");
   for (int k = 0; k < 3; ++k) {
     // Each path on its own domain, so no leftover discovery of the previous one interferes.
     results[k] = run_writer(argv[0], kPaths[k], domain + k, frames);

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/domains.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/runtime/time.hpp"
 #include "ajar/sim/kinect_model.hpp"
@@ -216,7 +217,13 @@ std::string bindings(const Options& o) {
 }
 
 // RTF of lockstep: sim seconds advanced per wall second, measured on the `clock` topic.
-Run lockstep(const Options& o, int domain, double kinect_rate_hz, bool with_arm, int downsample = 0) {
+// `figure`: which of the kBenchSimCount domains from kBenchSimFirst (tests/support/domains.hpp).
+Run lockstep(const Options& o, int figure, double kinect_rate_hz, bool with_arm, int downsample = 0) {
+  if (figure < 0 || figure >= ajar::test::domain::kBenchSimCount) {
+    std::fprintf(stderr, "bench_sim: lockstep figure %d has no domain in tests/support/domains.hpp\n", figure);
+    std::exit(2);
+  }
+  const int domain = ajar::test::domain::kBenchSimFirst + figure;
   const std::string dep = "/tmp/bench_sim_" + std::to_string(getpid()) + "_" + std::to_string(domain) + ".pbtxt";
   {
     std::ofstream f(dep);
@@ -309,22 +316,22 @@ int main(int argc, char** argv) {
   if (o.kinect) {
     for (int ds : {1, 2, 4}) kinect_cost(o, 20, ds);
   }
-  figure("lockstep, ajar_sim + ajar_arm processes, Kinect off", lockstep(o, 45, -1, true));
+  figure("lockstep, ajar_sim + ajar_arm processes, Kinect off", lockstep(o, 0, -1, true));
   if (o.clock_profile.empty()) {
     Options fast = o;
     fast.clock_profile = "clock_fast";
-    figure("  the same, clock readers bound to \"clock_fast\"", lockstep(fast, 44, -1, true));
+    figure("  the same, clock readers bound to \"clock_fast\"", lockstep(fast, 1, -1, true));
     fast.clock_every = 10;
-    figure("  the same, and the clock every 10 steps", lockstep(fast, 43, -1, true));
+    figure("  the same, and the clock every 10 steps", lockstep(fast, 2, -1, true));
   }
   if (o.kinect) {
-    figure("lockstep, ajar_sim + ajar_arm processes, Kinect 30 Hz", lockstep(o, 46, 30, true));
-    figure("  the same, Kinect rendered at 320 x 240 (downsample 2)", lockstep(o, 42, 30, true, 2));
-    figure("  the same, Kinect rendered at 160 x 120 (downsample 4)", lockstep(o, 41, 30, true, 4));
+    figure("lockstep, ajar_sim + ajar_arm processes, Kinect 30 Hz", lockstep(o, 3, 30, true));
+    figure("  the same, Kinect rendered at 320 x 240 (downsample 2)", lockstep(o, 4, 30, true, 2));
+    figure("  the same, Kinect rendered at 160 x 120 (downsample 4)", lockstep(o, 5, 30, true, 4));
   }
   if (o.answerer) {
-    figure("lockstep, ajar_sim + minimal answerer, Kinect off", lockstep(o, 47, -1, false));
-    if (o.kinect) figure("lockstep, ajar_sim + minimal answerer, Kinect 30 Hz", lockstep(o, 48, 30, false));
+    figure("lockstep, ajar_sim + minimal answerer, Kinect off", lockstep(o, 6, -1, false));
+    if (o.kinect) figure("lockstep, ajar_sim + minimal answerer, Kinect 30 Hz", lockstep(o, 7, 30, false));
   }
   return 0;
 }

@@ -4,7 +4,7 @@
 // hw/tactile/raw at 100 Hz, hw/kinect/frame 640x480 depth+RGB at 30 Hz: 2.8 GB of samples for
 // 60 s) is written with each compression (record: MB/s and msg/s through McapWriter, payloads
 // prepared beforehand, as a recorder receives them), then replayed with `--rate 0` through the
-// Player onto DDS (domain 33) with a reader on every topic (replay: wall time, MB/s, msg/s).
+// Player onto DDS (domain kBenchTrace, tests/support/domains.hpp) with a reader on every topic (replay: wall time, MB/s, msg/s).
 // Target (issue 5): the 60 s trace replays at --rate 0 in under 3 s. Files go to /dev/shm by
 // default so the disk is not what is measured.
 #include <unistd.h>
@@ -23,6 +23,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "../support/domains.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/trace/mcap_reader.hpp"
 #include "ajar/trace/mcap_writer.hpp"
@@ -188,7 +189,7 @@ int main(int argc, char** argv) {
       ro.verify_crc = verify_crc;  // replay skips CRCs unless asked (ajar play --verify-crc)
       McapReader trace(path, ro);
       ajar::runtime::ParticipantOptions po;
-      po.domain_id = 33;
+      po.domain_id = ajar::test::domain::kBenchTrace;
       po.name = "bench_trace";
       ajar::runtime::Participant participant(po);
       PlayOptions opts;

@@ -122,12 +122,17 @@ inline constexpr std::array<Entry, 35> kEntries{{
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
 }};
 
-/// The entry whose domains hold `id`, or nullptr.
-constexpr const Entry* find(int id) {
-  for (const Entry& e : kEntries) {
-    if (id >= e.id && id < e.id + e.count) return &e;
+/// The index in kEntries of the entry whose domains hold `id`, or -1.
+constexpr int index_of(int id) {
+  for (size_t i = 0; i < kEntries.size(); ++i) {
+    if (id >= kEntries[i].id && id < kEntries[i].id + kEntries[i].count) return static_cast<int>(i);
   }
-  return nullptr;
+  return -1;
+}
+/// The entry whose domains hold `id`, or nullptr.
+inline const Entry* find(int id) {
+  const int i = index_of(id);
+  return i < 0 ? nullptr : &kEntries[static_cast<size_t>(i)];
 }
 
 /// Every entry a valid domain range, and no two ranges overlapping (a single domain is a range of 1).
@@ -144,13 +149,15 @@ constexpr bool all_distinct() {
   return true;
 }
 static_assert(all_distinct(), "two tests share a DDS domain in tests/support/domains.hpp");
-static_assert(find(kE2eFirst + kE2eCount - 1) != nullptr && find(kE2eFirst + kE2eCount - 1)->id == kE2eFirst &&
-                  find(kTraceGoldenFirst + kTraceGoldenCount - 1)->id == kTraceGoldenFirst,
+static_assert(index_of(kE2eFirst + kE2eCount - 1) == index_of(kE2eFirst) &&
+                  index_of(kTraceGoldenFirst + kTraceGoldenCount - 1) == index_of(kTraceGoldenFirst) &&
+                  index_of(kE2eFirst) >= 0 && index_of(kTraceGoldenFirst) >= 0,
               "ranges are looked up by any of their domains");
-static_assert(find(kMaxDomain) == nullptr, "a free domain belongs to no entry");
+static_assert(index_of(kMaxDomain) == -1, "a free domain belongs to no entry");
 
 /// Holds domain `id` for this process (an exclusive lock on /tmp/ajar_test_domain_<id>.lock, freed
-/// when the process ends, even by a crash). ok() is false when another process holds it.
+/// when the process ends, even by a crash). ok() is false while another Claim on `id` lives, in
+/// this process or another.
 class Claim {
  public:
   explicit Claim(int id) : id_(id) {

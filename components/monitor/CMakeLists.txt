@@ -1,6 +1,16 @@
-# monitor: semantic state and exceptions of a door-opening task (issue 7). Core without DDS,
-# thin node, main.
-add_library(ajar_monitor_core STATIC src/monitor.cpp)
+# monitor: semantic state and exceptions of a door-opening task (issue 7). Core without DDS (one
+# detector per event under src/detectors/), thin node, main.
+add_library(ajar_monitor_core STATIC
+  src/types.cpp
+  src/settings.cpp
+  src/detectors/slip.cpp
+  src/detectors/wrong_direction.cpp
+  src/detectors/locked.cpp
+  src/detectors/blocked.cpp
+  src/detectors/sensor_watchdog.cpp
+  src/detectors/component_watchdog.cpp
+  src/detectors/verdict.cpp
+  src/monitor.cpp)
 target_include_directories(ajar_monitor_core PUBLIC include)
 target_link_libraries(ajar_monitor_core PUBLIC ajar_config)
 

@@ -23,8 +23,6 @@ TaskView view(const ajar::msg::TaskStatus& s) {
   return t;
 }
 
-bool active(Phase p) { return p != Phase::kIdle && p != Phase::kDone && p != Phase::kFailed; }
-
 }  // namespace
 
 MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {

@@ -16,6 +16,16 @@ bool take(double v, const char* field, double& target, std::string& error, doubl
   return true;
 }
 
+bool take_fraction(double v, const char* field, double& target, std::string& error) {
+  if (!take(v, field, target, error)) return false;
+  if (target > 1.0) {
+    error = std::string("monitor parameter ") + field + " = " + std::to_string(v) +
+            " is invalid: give a fraction in (0, 1] or leave it out for the default";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool resolve_settings(const ajar::config::MonitorParameters& p, MonitorSettings& s,
@@ -37,7 +47,13 @@ bool resolve_settings(const ajar::config::MonitorParameters& p, MonitorSettings&
         take(p.blocked_rise(), "blocked_rise", s.blocked_rise, error) &&
         take(p.wrong_direction_travel(), "wrong_direction_travel", s.wrong_direction_travel, error) &&
         take(p.partial_travel(), "partial_travel", s.partial_travel, error) &&
-        take(p.push_success_travel(), "push_success_travel", s.push_success_travel, error)))
+        take(p.push_success_travel(), "push_success_travel", s.push_success_travel, error) &&
+        take_fraction(p.wrong_direction_force_fraction(), "wrong_direction_force_fraction",
+                      s.wrong_direction_force_fraction, error) &&
+        take_fraction(p.blocked_window_fill(), "blocked_window_fill", s.blocked_window_fill, error) &&
+        take_fraction(p.success_fraction(), "success_fraction", s.success_fraction, error) &&
+        take_fraction(p.push_success_fraction(), "push_success_fraction", s.push_success_fraction,
+                      error)))
     return false;
   if (p.motion_points() > 0) s.motion_points = p.motion_points();
   if (s.locked_force > s.force_limit) {

@@ -3,3 +3,7 @@ ajar_add_gtest(monitor_core_test
   SOURCES test_monitor_core.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
+ajar_add_gtest(monitor_settings_test
+  SOURCES test_monitor_settings.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)

@@ -7,3 +7,12 @@ ajar_add_gtest(monitor_settings_test
   SOURCES test_monitor_settings.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
+# One test per detector (components/monitor/include/ajar/monitor/detectors/).
+ajar_add_gtest(monitor_slip_detector_test
+  SOURCES test_slip_detector.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)
+ajar_add_gtest(monitor_wrong_direction_detector_test
+  SOURCES test_wrong_direction_detector.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)

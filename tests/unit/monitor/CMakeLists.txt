@@ -16,3 +16,11 @@ ajar_add_gtest(monitor_wrong_direction_detector_test
   SOURCES test_wrong_direction_detector.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
+ajar_add_gtest(monitor_blocked_detector_test
+  SOURCES test_blocked_detector.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)
+ajar_add_gtest(monitor_locked_detector_test
+  SOURCES test_locked_detector.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)

@@ -24,3 +24,15 @@ ajar_add_gtest(monitor_locked_detector_test
   SOURCES test_locked_detector.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
+ajar_add_gtest(monitor_sensor_watchdog_test
+  SOURCES test_sensor_watchdog.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)
+ajar_add_gtest(monitor_component_watchdog_test
+  SOURCES test_component_watchdog.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)
+ajar_add_gtest(monitor_verdict_detector_test
+  SOURCES test_verdict_detector.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)

@@ -36,3 +36,8 @@ ajar_add_gtest(monitor_verdict_detector_test
   SOURCES test_verdict_detector.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
+# The composition: what Monitor keeps across detectors.
+ajar_add_gtest(monitor_compose_test
+  SOURCES test_monitor_compose.cpp
+  LIBS ajar_monitor_core
+  LABELS unit monitor)

@@ -3,18 +3,19 @@
 // frame), door/motion, sample arrival times and liveliness losses; each step returns the events to
 // publish on task/event (reliable, transient local), each with the evidence that decided it.
 //
-// One detector per event (ajar/monitor/detectors/, each header states its rule):
+// One detector per event (ajar/monitor/detectors/, each header states its rule), in the order
+// their events come within a step:
+//   LOCKED           locked.hpp           environment: final
 //   SLIP             slip.hpp             a mistake: the planner retries
 //   WRONG_DIRECTION  wrong_direction.hpp  a mistake; it also excuses its variant from LOCKED
-//   LOCKED           locked.hpp           environment: final
 //   BLOCKED          blocked.hpp          environment: final
 //   SENSOR_LOST      sensor_watchdog.hpp     final
 //   COMPONENT_LOST   component_watchdog.hpp  final
 //   SUCCESS / FAIL / PARTIAL  verdict.hpp    final, once the planner reports DONE or FAILED
 // The monitor keeps what crosses detectors: the task, its figures (TaskFigures) and whether a
 // final exception was sent. LOCKED and BLOCKED are dropped once a final exception was sent; the
-// watchdogs and the verdict are sent regardless, once per task each. Within a step events come in
-// the order above. Time comes as arguments [s] on the node's clock (wall or sim), never read here.
+// watchdogs and the verdict are sent regardless, once per task each. Time comes as arguments [s]
+// on the node's clock (wall or sim), never read here.
 // Not thread-safe: the node serialises calls.
 #pragma once
 

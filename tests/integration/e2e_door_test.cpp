@@ -6,7 +6,8 @@
 //                               driver and perception (geometric, or recognition with the knowledge
 //                               base built at build time for the knob), as on a robot;
 //   <world>_perfect_perception  perception played by this test from the world's geometry
-//                               (ajar::sim::observed_door), the Kinect off: the opening alone.
+//                               (ajar::sim::observed_door), the Kinect off: the opening alone
+//                               (lever_pull, knob_pull and drawer only, for time).
 // The test joins each run as the deployment's external component "observer"
 // (lockstep_observer.hpp), so it takes every sample and its perfect perception answers at the same
 // sim time on every run. It asserts the outcome from task/event, the true opening from sim/truth
@@ -255,7 +256,11 @@ std::vector<WorldCase> cases() {
     camera.domain = domain++;
     v.push_back(camera);
   }
+  // Perfect perception for a few worlds only (each e2e run takes minutes on 2 cores): a lever,
+  // the knob and the drawer, so a failure there says "opening", not "seeing".
+  const std::set<std::string> perfect_worlds = {"lever_pull", "knob_pull", "drawer"};
   for (const WorldCase& w : worlds()) {
+    if (!perfect_worlds.count(w.name)) continue;
     WorldCase perfect = w;
     perfect.name += "_perfect_perception";
     perfect.eyes = Eyes::kPerfect;

@@ -154,6 +154,13 @@ void ArmNode::on_gripper_command(const device::msg::GripperCommand& g) {
 
 void ArmNode::on_state(const device::msg::ArmState& s) {
   std::lock_guard<std::mutex> lock(control_mutex_);
+  // A state sent again (the lockstep world re-sends one it thinks unanswered) gets the same
+  // answer again: stepping the controller twice for one step would change the run.
+  if (answered_any_ && s.step() == torque_msg_.step()) {
+    torque_writer_->publish(torque_msg_);
+    return;
+  }
+  answered_any_ = true;
   const bool stamped = s.stamp().sec() != 0 || s.stamp().nanosec() != 0;
   const double now = stamped ? to_seconds(from_msg(s.stamp())) : to_seconds(ctx_.clock().now());
   const double period = have_last_ ? now - last_now_ : 0.001;

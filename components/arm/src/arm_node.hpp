@@ -60,6 +60,7 @@ class ArmNode : public ajar::runtime::Node {
 
   std::shared_ptr<ajar::runtime::Writer<device::msg::ArmTorqueCommandPubSubType>> torque_writer_;
   device::msg::ArmTorqueCommand torque_msg_;  // the lockstep answer, reused (control_mutex_)
+  bool answered_any_ = false;  // torque_msg_ holds the answer to the step it names
   std::shared_ptr<ajar::runtime::Writer<sensor_msgs::msg::JointStatePubSubType>> joint_state_writer_;
   std::shared_ptr<ajar::runtime::Writer<ajar::msg::GripperPosePubSubType>> gripper_pose_writer_;
   std::shared_ptr<ajar::runtime::Writer<device::msg::GripperCommandPubSubType>> gripper_writer_;

@@ -295,7 +295,7 @@ void Planner::do_check(const Inputs& in, double now) {
   status_.progress = 0.95;
   // Give door/motion a moment to report the last scan.
   if (now - phase_start_ < 0.3) return;
-  const bool moved = door_moved(in) || open_travel_ >= s_.check_travel;
+  const bool moved = door_moved(in) || (open_travel_ >= s_.check_travel && travel_proves_motion_);
   if (open_success_ && moved) {
     patterns_->record(door_.type, variant(), true);
     if (s_.keep_holding_after_success) {

@@ -290,6 +290,7 @@ Planner::OpResult Planner::op_pull(const Inputs& in, double now, double dt) {
   status_.travel = travel;
   status_.angle = angle;
   open_travel_ = travel;
+  travel_proves_motion_ = true;
   if (travel >= s_.check_travel) motion_seen_ = true;
   // A lever is on a door (seed 002's pattern per handle type). Otherwise seed 000 VII-A: door or
   // drawer, decided once after door_decision_travel by the gripper's turn. (A knob keeps the turn
@@ -361,7 +362,8 @@ Planner::OpResult Planner::op_push(const Inputs& in, double now, double dt) {
   // the latched door, while the scan showed no beam moved). A door that really swings away moves
   // the scan, and door_moved() sees that.
   const bool scan_sees_door = in.motion && in.motion->reference_valid && in.motion->compared_points >= s_.motion_points;
-  if (open_travel_ >= s_.check_travel && !scan_sees_door) motion_seen_ = true;
+  travel_proves_motion_ = !scan_sees_door;
+  if (open_travel_ >= s_.check_travel && travel_proves_motion_) motion_seen_ = true;
   const double opposing = in.wrench ? in.wrench->force_W.dot(-dir) : 0.0;
   if (opposing > s_.push_force_limit || force_norm(in) > s_.force_limit - s_.force_stop_margin) {
     force_limited_ = true;

@@ -376,7 +376,7 @@ void SimNode::run_lockstep() {
         // time twice is no step back; the arm answers a state once per step).
         last_resend = now;
         publish_clock_locked(true);
-        if (half_ == Half::kSamples) publish_state(clock_msg_.clock(), world_->step_count());
+        if (half_ == Half::kSamples && !answered_step_) publish_state(clock_msg_.clock(), world_->step_count());
         if (now - last_log > std::chrono::seconds(5)) {
           last_log = now;
           const auto why = barrier_->waiting_for(sim_stamp().time_since_epoch().count(),

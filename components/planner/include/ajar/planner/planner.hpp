@@ -121,6 +121,7 @@ class Planner {
   double limit_since_ = -1.0;
   bool force_limited_ = false;  // the last open/operate step stopped on a force limit
   bool open_success_ = false;   // pull / push reached its goal
+  bool travel_proves_motion_ = true;  // the last push or pull's gripper travel counts as door motion
   bool motion_seen_ = false;    // door/motion or travel proved motion during this variant
   double open_travel_ = 0.0;
   Eigen::Vector3d progress_p_ = Eigen::Vector3d::Zero();  // pull: where the gripper last advanced

@@ -305,6 +305,20 @@ void Planner::do_check(const Inputs& in, double now) {
     }
     return;
   }
+  if (moved && variant().direction == Direction::kPush && open_travel_ < s_.check_travel) {
+    // The door moved, but the pushing gripper did not go with it: the push worked the latch and
+    // the door swung the other way (seen on the default pull door: unlatched by the push's twist,
+    // it came 9 degrees towards the robot once released). Pull next, if the pattern has a pull.
+    for (size_t i = variant_index_ + 1; i < variants_.size(); ++i) {
+      if (variants_[i].direction != Direction::kPull) continue;
+      patterns_->record(door_.type, variant(), false);
+      variant_index_ = i - 1;  // the retreat's kNextVariant moves to i
+      start_retreat(now, After::kNextVariant, "",
+                    "the door moved, but not with the push (the gripper advanced " +
+                        std::to_string(static_cast<int>(open_travel_ * 1000.0)) + " mm): pulling next");
+      return;
+    }
+  }
   if (moved) {
     // The door moved but did not reach the goal: an obstacle or a stop (seed 001's blocked door).
     patterns_->record(door_.type, variant(), true);

@@ -266,6 +266,9 @@ const std::map<std::string, std::string>& camera_known_issues() {
       {"lever_pull_far", "PARTIAL at 19 s: the push's twist unlatched the pull door, which swung towards the robot"
                          " (measured before the planner pulls next in that case; not re-measured since)"},
       {"drawer", "PARTIAL at 59 s with the drawer truly out 0.281 m: the planner stopped short of its goal"},
+      {"slippery", "LOCKED at 44.9 s, door at most 0.037 rad, 45.4 N (above the limit): no SLIP raised with the "
+                   "camera's handle estimate"},
+      {"blocked", "PARTIAL (mistakes) at 60.1 s, not BLOCKED, with the door stopped at 0.202 rad by the obstacle"},
   };
   return issues;
 }

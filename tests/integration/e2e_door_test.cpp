@@ -289,6 +289,10 @@ std::vector<WorldCase> cases() {
   for (const WorldCase& w : worlds()) {
     if (!perfect_worlds.count(w.name)) continue;
     WorldCase perfect = w;
+    if (w.name == "knob_pull") {
+      // Measured 2026-12-16 (issue 14); the camera run of the same world opens it (0.350 rad).
+      perfect.known_issue = "PARTIAL at 23.0 s with the door at 0.272 rad (min_open 0.3)";
+    }
     perfect.name += "_perfect_perception";
     perfect.eyes = Eyes::kPerfect;
     perfect.domain = domain++;

@@ -118,7 +118,7 @@ inline constexpr std::array<Entry, 35> kEntries{{
     {"monitor node", kMonitorNode, 1, "monitor_node_test", "monitor_node.pbtxt"},
     {"lockstep_determinism quiet", kLockstepQuiet, 1, "lockstep_determinism_test"},
     {"lockstep_determinism loaded", kLockstepLoaded, 1, "lockstep_determinism_test"},
-    {"sim deployment", kSimDeployment, 1, "sim_deployment_opens_the_default_door"},
+    {"sim deployment", kSimDeployment, 1, "sim_deployment_runs_to_a_verdict"},
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
 }};
 

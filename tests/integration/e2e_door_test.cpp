@@ -263,8 +263,6 @@ std::vector<WorldCase> worlds() {
 // print their figures, then are skipped with the reason.
 const std::map<std::string, std::string>& camera_known_issues() {
   static const std::map<std::string, std::string> issues = {
-      {"lever_pull_far", "PARTIAL at 19 s: the push's twist unlatched the pull door, which swung towards the robot"
-                         " (measured before the planner pulls next in that case; not re-measured since)"},
       {"drawer", "PARTIAL at 59 s with the drawer truly out 0.281 m: the planner stopped short of its goal"},
       {"slippery", "LOCKED at 44.9 s, door at most 0.037 rad, 45.4 N (above the limit): no SLIP raised with the "
                    "camera's handle estimate"},

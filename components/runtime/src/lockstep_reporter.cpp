@@ -13,6 +13,21 @@ void put_guid(Array& out, const Guid& g) {
   std::copy(g.begin(), g.end(), out.begin());
 }
 
+// The bounds of idl/msg/ajar/LockstepReport.idl: a component with more endpoints reports the
+// first ones, and the world waits on what it cannot see (its timeout message names them).
+constexpr size_t kMaxEndpoints = 48, kMaxMatches = 32, kMaxTopicChars = 96;
+
+template <class Pairs, class Seq>
+void put_matches(const Pairs& pairs, Seq& out) {
+  for (const auto& [guid, count] : pairs) {
+    if (out.size() >= kMaxMatches) break;
+    ajar::msg::LockstepMatch match;
+    put_guid(match.guid(), guid);
+    match.count(count);
+    out.push_back(match);
+  }
+}
+
 void fill_message(const ComponentProgress& p, uint64_t number, ajar::msg::LockstepReport& m) {
   m.name(p.component);
   m.active(p.active);
@@ -21,35 +36,21 @@ void fill_message(const ComponentProgress& p, uint64_t number, ajar::msg::Lockst
   m.report_number(number);
   m.writers().clear();
   m.readers().clear();
-  // The bounds of the IDL: a component with more endpoints than that reports the first ones and
-  // the world waits on what it cannot see (a clear message names the component).
   for (const auto& w : p.endpoints.writers) {
-    if (m.writers().size() >= 48) break;
+    if (m.writers().size() >= kMaxEndpoints) break;
     ajar::msg::LockstepWriter out;
-    out.topic(w.topic.substr(0, 96));
+    out.topic(w.topic.substr(0, kMaxTopicChars));
     put_guid(out.guid(), w.guid);
     out.written(w.written);
-    for (const auto& [reader, before] : w.matched_readers) {
-      if (out.readers().size() >= 32) break;
-      ajar::msg::LockstepMatch match;
-      put_guid(match.guid(), reader);
-      match.count(before);
-      out.readers().push_back(match);
-    }
+    put_matches(w.matched_readers, out.readers());  // count: written before the match
     m.writers().push_back(std::move(out));
   }
   for (const auto& r : p.endpoints.readers) {
-    if (m.readers().size() >= 48) break;
+    if (m.readers().size() >= kMaxEndpoints) break;
     ajar::msg::LockstepReader out;
-    out.topic(r.topic.substr(0, 96));
+    out.topic(r.topic.substr(0, kMaxTopicChars));
     put_guid(out.guid(), r.guid);
-    for (const auto& [writer, taken] : r.matched_writers) {
-      if (out.writers().size() >= 32) break;
-      ajar::msg::LockstepMatch match;
-      put_guid(match.guid(), writer);
-      match.count(taken);
-      out.writers().push_back(match);
-    }
+    put_matches(r.matched_writers, out.writers());  // count: last sequence number taken
     m.readers().push_back(std::move(out));
   }
 }

@@ -134,7 +134,6 @@ void SimNode::on_deactivate() {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
-  cv_.notify_all();
   wake_stepper();
   if (physics_.joinable()) physics_.join();
 }

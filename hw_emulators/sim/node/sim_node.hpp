@@ -99,11 +99,9 @@ class SimNode : public ajar::runtime::Node {
   std::shared_ptr<ajar::runtime::Reader<device::msg::BaseVelocityPubSubType>> base_cmd_;
   std::shared_ptr<ajar::runtime::Reader<ajar::msg::LockstepReportPubSubType>> reports_;
 
-  // Commands from DDS listener threads. Lockstep: the world itself is stepped under this mutex
-  // (by the torque command's listener, or the watchdog's resend); real time: taken by the
-  // physics thread.
+  // Commands from DDS listener threads, and the world itself: stepped under this mutex by the
+  // lockstep stepper thread, or by the real-time physics thread.
   std::mutex mutex_;
-  std::condition_variable cv_;
   std::optional<device::msg::ArmTorqueCommand> torque_;  // latest
   std::chrono::steady_clock::time_point torque_received_;
   std::optional<GripperCommandSpec> gripper_pending_;

@@ -53,6 +53,10 @@ endmacro()
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(hw_emulators)
+# The evaluation uses the world's truth and the trace recorder: after hw_emulators.
+if(TARGET ajar_sim_core AND TARGET ajar_trace_dds AND (NOT AJAR_PARTS OR "eval" IN_LIST AJAR_PARTS))
+  add_subdirectory(components/eval)
+endif()
 # The `ajar` command last: it links the CLI verbs of every part built above.
 add_subdirectory(components/cli)
 option(AJAR_TESTS "Build the tests and benchmarks" ON)

@@ -123,4 +123,5 @@ ajar_generate_proto(TARGET ajar_config PROTOS
   config/monitor.proto
   config/sim.proto
   config/play.proto
-  config/demo.proto)
+  config/demo.proto
+  config/eval.proto)

@@ -10,6 +10,7 @@ find_library(AJAR_OPENGL_LIBRARY OpenGL)
 add_library(ajar_sim_core STATIC
   src/world_file.cpp
   src/random_world.cpp
+  src/world_truth.cpp
   src/mjcf_builder.cpp
   src/mjcf_fixture.cpp
   src/world.cpp

@@ -86,7 +86,7 @@ endif()
 
 # End to end: `ajar launch` of world + drivers + planner + monitor per world (kE2eFirst...), one
 # CTest test per world and strategy, serialised by a resource lock (each uses the whole machine).
-if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
    AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
   # The recognition strategy's knowledge base for the knob case, made at build time by `ajar kb build`.
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/kb/e2e_handles.pb
@@ -95,7 +95,7 @@ if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET aj
     DEPENDS ajar COMMENT "ajar kb build: the e2e knob case's knowledge base" VERBATIM)
   add_custom_target(e2e_knowledge_base DEPENDS ${CMAKE_BINARY_DIR}/kb/e2e_handles.pb)
   add_executable(e2e_door_test e2e_door_test.cpp)
-  target_link_libraries(e2e_door_test PRIVATE ajar_runtime ajar_msgs ajar_sim_observed_door GTest::gtest GTest::gtest_main Threads::Threads)
+  target_link_libraries(e2e_door_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer ajar_sim_observed_door GTest::gtest GTest::gtest_main Threads::Threads)
   set_target_properties(e2e_door_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(e2e_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
@@ -108,7 +108,7 @@ endif()
 # --- lockstep (issue 10): kLockstep*, kSimDeployment (tests/support/domains.hpp) -----------
 # deployments/sim.pbtxt as it is (the README's first command), and twice more (once under
 # stress-ng) for the same sequence of phases and events at the same sim times.
-if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
    AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
   # It must run to the planner's verdict (its OUTCOME line); it does not open the default door
   # today (see the comment in deployments/sim.pbtxt), so the verdict itself is not asserted.
@@ -120,7 +120,7 @@ if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET aj
     PASS_REGULAR_EXPRESSION "OUTCOME task 'sim-1': planner (DONE|FAILED)"
     RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS "e2e;lockstep")
   add_executable(lockstep_determinism_test lockstep_determinism_test.cpp)
-  target_link_libraries(lockstep_determinism_test PRIVATE ajar_runtime ajar_msgs GTest::gtest GTest::gtest_main
+  target_link_libraries(lockstep_determinism_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer GTest::gtest GTest::gtest_main
     Threads::Threads)
   set_target_properties(lockstep_determinism_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(lockstep_determinism_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"

@@ -12,14 +12,23 @@
 
 namespace ajar::sim {
 
+std::string world_header(uint64_t seed) {
+  return "# Drawn by `ajar world random --seed " + std::to_string(seed) + "` (idl/config/world.proto). The draw covers\n"
+         "# doors (lever turning down or up, knob of 2.4-3.5 cm, vertical pull handle; push or pull, hinge\n"
+         "# left or right, closers) and drawers (horizontal bar, vertical pull handle, knob), handles at\n"
+         "# 0.85-1.15 m, the robot 0.75-1.5 m before the door, up to 0.35 m to either side, yaw within\n"
+         "# +-0.15 rad; 15 % locked, 10 % blocked (hw_emulators/sim/include/ajar/sim/random_world.hpp).\n";
+}
+
 void add_cli_verbs(CLI::App& app) {
   auto* world = app.add_subcommand("world", "Emulated worlds (hw_emulators/worlds)");
   world->require_subcommand(1);
-  auto* random = world->add_subcommand("random", "Write a random world file (DoorGym-wide ranges, code-limited forces)");
+  auto* random = world->add_subcommand("random", "Write a random world file: doors and drawers a building has (hw_emulators/sim/include/ajar/sim/random_world.hpp)");
   struct Args {
     uint64_t seed = 1;
     std::string out;
-    std::string robot = "deployments/robots/iiwa14.pbtxt";
+    // Starts are up to 1.5 m from the door: a robot with a base, which the planner drives.
+    std::string robot = "hw_emulators/worlds/robots/iiwa14_mobile.pbtxt";
   };
   auto args = std::make_shared<Args>();
   random->add_option("--seed", args->seed, "random seed (same seed, same world)")->required();
@@ -39,7 +48,7 @@ void add_cli_verbs(CLI::App& app) {
     google::protobuf::TextFormat::PrintToString(w, &text);
     std::ofstream f(args->out);
     if (!f) throw CLI::ValidationError("-o", "cannot write '" + args->out + "'");
-    f << "# Drawn by `ajar world random --seed " << args->seed << "` (idl/config/world.proto)\n" << text;
+    f << world_header(args->seed) << text;
     f.close();
     load_world(args->out);  // what was written must load
     std::cout << args->out << "\n";

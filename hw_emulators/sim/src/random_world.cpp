@@ -7,8 +7,88 @@
 
 namespace ajar::sim {
 namespace {
+
 constexpr double kCodeForce = 22.0;  // [N] ADA 404.2.9 (22.2 N), latch retraction excluded
+using ajar::config::Handle;
+
+// Draws with one generator in a fixed order: the same seed, the same world.
+struct Draw {
+  std::mt19937_64 rng;
+  double U(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  bool coin(double p) { return U(0, 1) < p; }
+};
+
+void draw_knob(Draw& r, Handle& h) {
+  h.set_kind(ajar::config::KNOB);
+  h.set_radius(r.U(0.024, 0.035));
+  h.set_spring(r.U(1.0, 1.49) * 0.5);  // DoorGym's knob spring range, scaled for a 3 cm knob
+  h.set_damping(r.U(0.01, 0.1));
+  h.set_max_angle(r.U(1.31, 1.40));    // DoorGym knob rotation 75-80 deg
+  h.set_latch_angle(h.max_angle() * r.U(0.5, 0.8));
+  h.set_turn(r.coin(0.5) ? ajar::config::TURN_BOTH : (r.coin(0.5) ? ajar::config::TURN_DOWN : ajar::config::TURN_UP));
 }
+
+void draw_drawer(Draw& r, ajar::config::World& w, double handle_height) {
+  auto& d = *w.mutable_drawer();
+  auto& h = *d.mutable_handle();
+  const double k = r.U(0, 1);
+  h.set_kind(k < 0.5 ? ajar::config::CABINET_BAR : k < 0.75 ? ajar::config::PULL_HANDLE : ajar::config::KNOB);
+  d.set_width(r.U(0.35, 0.8));
+  d.set_height(h.kind() == ajar::config::PULL_HANDLE ? r.U(0.22, 0.35) : r.U(0.14, 0.3));
+  d.set_depth(r.U(0.35, 0.55));
+  d.set_mass(r.U(2, 8));
+  d.set_travel(r.U(0.3, std::min(0.45, d.depth() - 0.05)));
+  d.set_friction(r.U(1, 8));
+  d.set_damping(r.U(2, 10));
+  d.set_front_height(handle_height);
+  if (h.kind() == ajar::config::CABINET_BAR) h.set_length(r.U(0.10, std::min(0.25, d.width() - 0.1)));
+  if (h.kind() == ajar::config::PULL_HANDLE) h.set_length(r.U(0.10, std::min(0.2, d.height() - 0.06)));
+  if (h.kind() == ajar::config::KNOB) draw_knob(r, h);
+  h.set_friction(r.U(0.6, 1.2));
+}
+
+void draw_door(Draw& r, ajar::config::World& w, double handle_height) {
+  auto& d = *w.mutable_door();
+  d.set_width(r.U(0.75, 1.2));
+  d.set_height(r.U(2.0, 2.5));
+  d.set_thickness(r.U(0.02, 0.045));
+  d.set_mass(d.width() * d.height() * d.thickness() * r.U(200, 300));  // DoorGym density
+  d.set_hinge(r.coin(0.5) ? ajar::config::HINGE_LEFT : ajar::config::HINGE_RIGHT);
+  d.set_opens(r.coin(0.5) ? ajar::config::PUSH : ajar::config::PULL);
+  d.set_damping(r.U(1.0, 1.9));
+  d.set_spring(r.U(0.10, 0.19));
+  d.set_friction(r.U(0.05, 0.5));
+  auto& h = *d.mutable_handle();
+  const double k = r.U(0, 1);
+  h.set_height(handle_height);
+  h.set_offset_from_edge(d.width() * r.U(0.10, 0.20));
+  if (k < 0.5) {
+    h.set_kind(ajar::config::LEVER);
+    h.set_length(r.U(0.10, 0.15));
+    h.set_spring(r.U(0.8, 2.0));
+    h.set_preload(r.U(0.1, 0.5));
+    h.set_damping(r.U(0.01, 0.2));
+    h.set_latch_angle(r.U(0.35, 0.7));
+    h.set_max_angle(h.latch_angle() + r.U(0.15, 0.4));
+    h.set_turn(r.coin(0.7) ? ajar::config::TURN_DOWN : ajar::config::TURN_UP);
+  } else if (k < 0.8) {
+    draw_knob(r, h);
+  } else {
+    h.set_kind(ajar::config::PULL_HANDLE);
+    h.set_length(r.U(0.15, 0.30));
+    d.set_opens(ajar::config::PULL);  // a fixed handle is pulled; its push side has a plate
+  }
+  h.set_friction(r.U(0.5, 1.0));  // DoorGym knob friction
+  if (h.kind() == ajar::config::PULL_HANDLE || r.coin(0.3)) {
+    auto& c = *d.mutable_closer();
+    c.set_enabled(true);
+    c.set_stiffness(r.U(0.5, 3.0));
+    c.set_damping(r.U(2.0, 6.0));
+    c.set_torque_closed(r.U(1.5, 4.0));
+  }
+}
+
+}  // namespace
 
 double opening_force_at_handle(const ajar::config::World& w, double angle) {
   if (!w.has_door()) return w.has_drawer() ? w.drawer().friction() : 0.0;
@@ -20,80 +100,26 @@ double opening_force_at_handle(const ajar::config::World& w, double angle) {
 }
 
 ajar::config::World random_world(uint64_t seed, const std::string& robot) {
-  std::mt19937_64 rng(seed);
-  auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  auto coin = [&](double p) { return U(0, 1) < p; };
+  Draw r{std::mt19937_64(seed)};
   ajar::config::World w;
   w.set_name("random_" + std::to_string(seed));
   w.set_robot(robot);
+  const bool drawer = r.coin(0.25);
+  const double handle_height = r.U(0.85, 1.15);
+  if (drawer) draw_drawer(r, w, handle_height);
+  else draw_door(r, w, handle_height);
   auto* start = w.mutable_robot_start();
-  start->set_yaw(U(-0.08, 0.08));
-  if (coin(0.15)) {
-    auto& d = *w.mutable_drawer();
-    d.set_width(U(0.35, 0.8));
-    d.set_height(U(0.14, 0.3));
-    d.set_depth(U(0.35, 0.55));
-    d.set_mass(U(2, 8));
-    d.set_travel(U(0.25, std::min(0.45, d.depth() - 0.05)));
-    d.set_friction(U(1, 8));
-    d.set_damping(U(2, 10));
-    d.set_front_height(U(0.8, 1.0));
-    d.mutable_handle()->set_kind(coin(0.75) ? ajar::config::CABINET_BAR : ajar::config::PULL_HANDLE);
-    d.mutable_handle()->set_friction(U(0.6, 1.2));
-    // Far enough back that the arm can pull it 25 cm with the gripper level, to one side.
-    start->set_x(-U(0.88, 0.95));
-    start->set_y((coin(0.5) ? 1 : -1) * U(0.2, 0.3));
+  start->set_x(-r.U(0.75, 1.5));
+  start->set_y(r.U(-0.35, 0.35));
+  start->set_yaw(r.U(-0.15, 0.15));
+  const double state = r.U(0, 1);
+  const bool locked = state < 0.15, blocked = !locked && state < 0.25;
+  if (drawer) {
+    w.mutable_drawer()->set_locked(locked);
+    if (blocked) w.mutable_drawer()->set_blocked_at(r.U(0.04, 0.12));
   } else {
-    auto& d = *w.mutable_door();
-    d.set_width(U(0.75, 1.2));
-    d.set_height(U(2.0, 2.5));
-    d.set_thickness(U(0.02, 0.045));
-    d.set_mass(d.width() * d.height() * d.thickness() * U(200, 300));  // DoorGym density
-    d.set_hinge(coin(0.5) ? ajar::config::HINGE_LEFT : ajar::config::HINGE_RIGHT);
-    d.set_opens(coin(0.5) ? ajar::config::PUSH : ajar::config::PULL);
-    d.set_damping(U(1.0, 1.9));
-    d.set_spring(U(0.10, 0.19));
-    d.set_friction(U(0.05, 0.5));
-    auto& h = *d.mutable_handle();
-    const double r = U(0, 1);
-    h.set_kind(r < 0.6 ? ajar::config::LEVER : r < 0.85 ? ajar::config::KNOB : ajar::config::PULL_HANDLE);
-    if (h.kind() == ajar::config::PULL_HANDLE) d.set_opens(ajar::config::PULL);
-    h.set_height(U(0.9, 1.1));
-    h.set_offset_from_edge(d.width() * U(0.10, 0.20));
-    h.set_friction(U(0.5, 1.0));  // DoorGym knob friction
-    if (h.kind() == ajar::config::LEVER) {
-      h.set_length(U(0.10, 0.15));
-      h.set_spring(U(0.8, 2.0));
-      h.set_preload(U(0.1, 0.5));
-      h.set_damping(U(0.01, 0.2));
-      h.set_latch_angle(U(0.35, 0.7));
-      h.set_max_angle(h.latch_angle() + U(0.15, 0.4));
-      h.set_turn(coin(0.9) ? ajar::config::TURN_DOWN : ajar::config::TURN_UP);
-    } else if (h.kind() == ajar::config::KNOB) {
-      h.set_spring(U(1.0, 1.49) * 0.5);  // DoorGym's knob spring range, scaled for a 3 cm knob
-      h.set_damping(U(0.01, 0.1));
-      h.set_radius(U(0.025, 0.035));
-      h.set_max_angle(U(1.31, 1.40));  // DoorGym knob rotation 75-80 deg
-      h.set_latch_angle(h.max_angle() * U(0.5, 0.8));
-      h.set_turn(coin(0.6) ? ajar::config::TURN_BOTH : (coin(0.5) ? ajar::config::TURN_DOWN : ajar::config::TURN_UP));
-    }
-    // Pull doors: stand back and to the latch side, so the door swings past the robot; push
-    // doors: closer and nearly in front. (The ready pose's fingertips reach x = 0.69 m.)
-    const double latch_side = d.hinge() == ajar::config::HINGE_RIGHT ? 1.0 : -1.0;
-    if (d.opens() == ajar::config::PULL) {
-      start->set_x(-U(0.76, 0.86));
-      start->set_y(latch_side * U(0.15, 0.3));
-    } else {
-      start->set_x(-U(0.75, 0.82));
-      start->set_y(latch_side * U(0.0, 0.2));
-    }
-    if (h.kind() == ajar::config::PULL_HANDLE || coin(0.3)) {
-      auto& c = *d.mutable_closer();
-      c.set_enabled(true);
-      c.set_stiffness(U(0.5, 3.0));
-      c.set_damping(U(2.0, 6.0));
-      c.set_torque_closed(U(1.5, 4.0));
-    }
+    w.mutable_door()->set_locked(locked);
+    if (blocked) w.mutable_door()->set_blocked_at(r.U(0.12, 0.35));
   }
   apply_defaults(w);
   if (w.has_door()) {

@@ -165,8 +165,8 @@ TEST(RandomWorld, SameSeedSameWorldAndEveryOneLoads) {
       ++doors;
       EXPECT_GE(a.door().width(), 0.75);
       EXPECT_LE(a.door().width(), 1.2);
-      EXPECT_GE(a.door().handle().height(), 0.9);
-      EXPECT_LE(a.door().handle().height(), 1.1);
+      EXPECT_GE(a.door().handle().height(), 0.85);
+      EXPECT_LE(a.door().handle().height(), 1.15);
       EXPECT_GE(a.door().damping(), 1.0);
       EXPECT_LE(a.door().damping(), 1.9);
       EXPECT_LE(opening_force_at_handle(a, 1.5708), 22.0) << "seed " << seed;

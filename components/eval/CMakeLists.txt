@@ -1,0 +1,20 @@
+# components/eval: `ajar eval` (issue 12).
+#   ajar_eval_core      judging from sim/truth, summary, shards, merge, tables (no DDS; unit-tested)
+#   ajar_eval_observer  the lockstep observer of emulated runs (header only; tests use it too)
+#   ajar_eval_run       a trial through `ajar launch`, and the campaign (DDS, trace recorder)
+#   ajar_eval_cli       the `ajar eval` verb, linked into the `ajar` command
+# Built after hw_emulators (it uses the world's truth and the trace recorder).
+add_library(ajar_eval_core STATIC src/judge.cpp src/summary.cpp src/campaign.cpp src/tables.cpp)
+target_include_directories(ajar_eval_core PUBLIC include)
+target_link_libraries(ajar_eval_core PUBLIC ajar_config ajar_sim_core)
+
+add_library(ajar_eval_observer INTERFACE)
+target_include_directories(ajar_eval_observer INTERFACE run/include)
+target_link_libraries(ajar_eval_observer INTERFACE ajar_runtime ajar_msgs)
+
+add_library(ajar_eval_run STATIC run/trial_runner.cpp run/campaign_runner.cpp)
+target_include_directories(ajar_eval_run PUBLIC run/include)
+target_link_libraries(ajar_eval_run PUBLIC ajar_eval_core ajar_eval_observer PRIVATE ajar_trace_dds ajar_sim_cli Threads::Threads)
+
+add_library(ajar_eval_cli STATIC cli/eval_cli.cpp)
+target_link_libraries(ajar_eval_cli PUBLIC CLI11::CLI11 PRIVATE ajar_eval_run)

@@ -1,0 +1,97 @@
+// `ajar eval`: the papers' tables, measured on worlds ajar has never seen (issue 12).
+//   ajar eval --worlds N --seed S [--strategy fused|ft_only|tactile_only|all]
+//             [--perception geometric|recognition|colour] [--json OUT] [--report DIR] [--jobs J]
+//             [--shard K/M] [--time-limit S] [--domain D] [--deployment FILE]
+//   ajar eval --world FILE... [same options]
+//   ajar eval merge A.json B.json ... -o ALL.json
+// Progress on stderr, tables on stdout, the JSON (idl/config/eval.proto) to --json (default
+// DIR/eval.json). Exit 0 when every trial ran (whatever its outcome), 1 when one could not run,
+// 2 for bad options.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "ajar/eval/campaign.hpp"
+#include "ajar/eval/campaign_runner.hpp"
+#include "ajar/eval/tables.hpp"
+
+namespace ajar::eval {
+namespace {
+
+void print_tables(const ajar::config::EvalReport& r, std::ostream& out) {
+  out << "\nTrials (outcome judged from sim/truth; monitor = its final task/event)\n" << trials_table(r);
+  out << "\nPer door type, seed 001 Table I shape (stages passed)\n" << stage_table(r);
+  out << "\nSummary (success = opened / openable; peak = contact force at the handle, sim/truth)\n" << summary_table(r);
+  if (r.options().strategies_size() > 1) out << "\nStrategies on the same worlds (seed 000's comparison)\n" << strategy_table(r);
+  out << "\nwall time: " << r.summary().wall_time_total() << " s in all, " << r.summary().wall_time_mean()
+      << " s per trial\n";
+}
+
+}  // namespace
+
+void add_cli_verbs(CLI::App& app) {
+  auto* eval = app.add_subcommand("eval", "run worlds through the real deployment and judge them from sim/truth");
+  auto o = std::make_shared<CampaignOptions>();
+  auto json = std::make_shared<std::string>();
+  eval->add_option("--worlds", o->worlds, "random worlds to draw (ajar world random)");
+  eval->add_option("--seed", o->seed, "campaign seed (same seed and options, same JSON but for wall times)")->capture_default_str();
+  eval->add_option("--world", o->world_files, "world files to run instead of random ones")->check(CLI::ExistingFile);
+  eval->add_option("--strategy", o->strategy, "fused, ft_only, tactile_only or all")->capture_default_str();
+  eval->add_option("--perception", o->perception, "geometric, recognition or colour")->capture_default_str();
+  eval->add_option("--knowledge-base", o->knowledge_base, "recognition's knowledge base (ajar kb build)");
+  eval->add_option("--json", *json, "JSON report (default DIR/eval.json)");
+  eval->add_option("--report", o->report_dir, "folder for worlds, deployments, logs, traces and the JSON")->capture_default_str();
+  eval->add_option("--jobs", o->jobs, "trials at once, each in its own DDS domain")->capture_default_str();
+  eval->add_option("--shard", o->shard, "K/M: the trials whose index % M == K (0 <= K < M)");
+  eval->add_option("--time-limit", o->sim_time_limit, "sim-time limit per trial [s]")->capture_default_str();
+  eval->add_option("--domain", o->domain, "first DDS domain of the trials")->capture_default_str();
+  eval->add_option("--deployment", o->deployment, "deployment every trial is made from")->capture_default_str();
+  eval->add_option("--robot", o->robot, "robot file of the random worlds")->capture_default_str();
+  eval->add_option("--kinect-downsample", o->kinect_downsample, "1, 2 or 4 (0 = the world's)")->capture_default_str();
+  eval->add_flag("!--no-trace", o->trace, "do not record an MCAP per trial");
+
+  auto* merge_cmd = eval->add_subcommand("merge", "join the JSON of shards into one report");
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  auto merged = std::make_shared<std::string>();
+  merge_cmd->add_option("inputs", *inputs, "shard JSON files")->required()->check(CLI::ExistingFile);
+  merge_cmd->add_option("-o,--output", *merged, "merged JSON")->required();
+  merge_cmd->callback([inputs, merged] {
+    try {
+      std::vector<ajar::config::EvalReport> parts;
+      for (const auto& f : *inputs) parts.push_back(read_report(f));
+      const auto all = merge(parts);
+      write_report(all, *merged);
+      if (static_cast<uint32_t>(all.trials_size()) != all.options().total_trials()) {
+        std::cerr << "ajar eval merge: " << all.trials_size() << " of " << all.options().total_trials()
+                  << " trials (a shard is missing)\n";
+      }
+      print_tables(all, std::cout);
+    } catch (const EvalError& e) {
+      std::cerr << "ajar eval merge: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    }
+  });
+
+  eval->callback([eval, merge_cmd, o, json] {
+    if (merge_cmd->parsed()) return;
+    ajar::config::EvalReport report;
+    try {
+      report = run_campaign(*o, std::cerr);
+      const std::string out = json->empty() ? (std::filesystem::path(o->report_dir) / "eval.json").string() : *json;
+      write_report(report, out);
+      print_tables(report, std::cout);
+      std::cerr << "[eval] JSON: " << out << "\n";
+    } catch (const EvalError& e) {
+      std::cerr << "ajar eval: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    }
+    for (const auto& t : report.trials()) {
+      if (!t.error().empty()) throw CLI::RuntimeError(1);
+    }
+    (void)eval;
+  });
+}
+
+}  // namespace ajar::eval

@@ -1,0 +1,218 @@
+// Joining an emulated run as one of its components, for tools and tests (`ajar eval`, the e2e and
+// lockstep tests): a deployment made runnable from a temporary file (its paths made absolute), and
+// an Observer that joins the run as the deployment's `external: true` component kObserverName, so
+// the lockstep world waits for it too: it takes every sample of task/goal, task/status,
+// task/event, door/observation, sim/truth and ft/wrench_world, whatever the machine's load, and
+// what it publishes (a test's perfect perception) arrives at the same sim time on every run.
+// Times are sim time [s] (the samples' source stamps); forces [N]; positions in W [m].
+#pragma once
+
+#include <google/protobuf/text_format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "ajar/DoorObservationPubSubTypes.h"
+#include "ajar/SemanticEventPubSubTypes.h"
+#include "ajar/SimTruthPubSubTypes.h"
+#include "ajar/TaskGoalPubSubTypes.h"
+#include "ajar/TaskStatusPubSubTypes.h"
+#include "ajar/runtime/config.hpp"
+#include "ajar/runtime/node.hpp"
+#include "geometry_msgs/WrenchStampedPubSubTypes.h"
+
+namespace ajar::eval {
+
+/// State shared between DDS listener threads and the waiting thread (condition variable with a
+/// timeout, never a sleep).
+class SampleBox {
+ public:
+  template <class Fn>
+  void update(Fn&& fn) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      fn();
+    }
+    cv_.notify_all();
+  }
+  /// Waits until `pred` (called under the lock) holds. False on timeout.
+  bool wait(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, timeout, pred);
+  }
+  template <class Fn>
+  auto read(Fn&& fn) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return fn();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+};
+
+
+constexpr const char* kObserverName = "observer";
+
+/// `source` (a deployment file) written to `out` with every path made absolute, the domain set,
+/// an external component named kObserverName added, and `edit` applied before writing.
+inline void write_runnable_deployment(const std::string& source, const std::string& out, int domain,
+                                      const std::function<void(ajar::config::Deployment&)>& edit = {}) {
+  auto d = ajar::runtime::load_deployment(source);
+  auto abs = [&](std::string* path) {
+    if (!path->empty()) *path = ajar::runtime::resolve_relative_to(source, *path);
+  };
+  d.set_domain_id(static_cast<uint32_t>(domain));
+  abs(d.mutable_qos_file());
+  for (auto& c : *d.mutable_components()) {
+    abs(c.mutable_trace());
+    if (c.has_sim()) abs(c.mutable_sim()->mutable_world());
+    if (c.has_arm()) abs(c.mutable_arm()->mutable_robot());
+    if (c.has_camera()) abs(c.mutable_camera()->mutable_robot());
+    if (c.has_planner()) abs(c.mutable_planner()->mutable_knowledge_base());
+    if (c.has_perception()) abs(c.mutable_perception()->mutable_knowledge_base());
+  }
+  auto* observer = d.add_components();
+  observer->set_name(kObserverName);
+  observer->set_kind("observer");
+  observer->set_external(true);
+  if (edit) edit(d);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(d, &text);
+  std::ofstream(out) << "# written from " << source << " (ajar/eval/lockstep_observer.hpp)\n" << text;
+}
+
+/// What a run showed, as the observer took it (every sample: it is in the lockstep).
+struct RunRecord {
+  struct Stamped {
+    double t;  // sim time [s]
+    int value;
+    bool operator==(const Stamped& o) const { return t == o.t && value == o.value; }
+  };
+  std::vector<Stamped> phases;  // task/status phase changes
+  std::vector<Stamped> events;  // task/event kinds
+  std::vector<ajar::msg::SemanticEvent> event_samples;
+  std::vector<std::pair<double, ajar::msg::SimTruth>> truth;  // (sim time, sample)
+  double max_force = 0;         // |F| on ft/wrench_world [N]
+  double status_max_force = 0;  // the planner's own figure
+  std::string outcome;
+  double sim_now = 0;           // of the latest sim/truth
+  double goal_at = -1;          // stamp of the first task/goal, -1 none
+  // task/status samples that changed phase, variant, attempt or outcome (the first of each).
+  std::vector<ajar::msg::TaskStatus> status_changes;
+  std::vector<ajar::msg::DoorObservation> observations;  // every door/observation
+
+  const ajar::msg::SemanticEvent* final_event() const {
+    for (const auto& e : event_samples) if (e.final()) return &e;
+    return nullptr;
+  }
+  /// The latest sim/truth at or before sim time t (nullptr when none).
+  const ajar::msg::SimTruth* truth_at(double t) const {
+    const ajar::msg::SimTruth* best = nullptr;
+    for (const auto& [ts, s] : truth) if (ts <= t + 1e-12) best = &s;
+    return best;
+  }
+};
+
+inline double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + 1e-9 * t.nanosec(); }
+
+class Observer {
+ public:
+  /// Joins `deployment` (written by write_runnable_deployment) on `domain`. `on_goal` / `on_status`,
+  /// when set, run in the DDS callbacks (under no lock of this class) with a writer they may use.
+  Observer(const std::string& deployment, int domain)
+      : ctx_(std::make_unique<ajar::runtime::NodeContext>(deployment, kObserverName, domain)) {}
+
+  ajar::runtime::NodeContext& context() { return *ctx_; }
+
+  /// Subscribes and becomes active (the world waits for this before its first step).
+  void start(std::function<void(const ajar::msg::TaskGoal&)> on_goal = {},
+             std::function<void(const ajar::msg::TaskStatus&, double sim_now)> on_status = {}) {
+    on_goal_ = std::move(on_goal);
+    on_status_ = std::move(on_status);
+    namespace msg = ajar::msg;
+    goals_ = ctx_->make_reader<msg::TaskGoalPubSubType>("task/goal", "event", [this](const msg::TaskGoal& g) {
+      box_.update([&] {
+        if (record_.goal_at < 0) record_.goal_at = seconds(g.header().stamp());
+      });
+      if (on_goal_) on_goal_(g);
+    });
+    observations_ = ctx_->make_reader<msg::DoorObservationPubSubType>(
+        "door/observation", "state",
+        [this](const msg::DoorObservation& o) { box_.update([&] { record_.observations.push_back(o); }); });
+    events_ = ctx_->make_reader<msg::SemanticEventPubSubType>("task/event", "event", [this](const msg::SemanticEvent& e) {
+      box_.update([&] {
+        record_.events.push_back({seconds(e.header().stamp()), e.kind()});
+        record_.event_samples.push_back(e);
+      });
+    });
+    truth_ = ctx_->make_reader<msg::SimTruthPubSubType>("sim/truth", "sensor", [this](const msg::SimTruth& t) {
+      box_.update([&] {
+        record_.sim_now = seconds(t.header().stamp());
+        record_.truth.emplace_back(record_.sim_now, t);
+      });
+    });
+    wrench_ = ctx_->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+        "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+          const auto& f = w.wrench().force();
+          const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
+          box_.update([&] { record_.max_force = std::max(record_.max_force, n); });
+        });
+    status_ = ctx_->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [this](const msg::TaskStatus& s) {
+      double now = 0;
+      box_.update([&] {
+        record_.status_max_force = std::max(record_.status_max_force, s.max_force());
+        if (!s.outcome().empty()) record_.outcome = s.outcome();
+        if (record_.phases.empty() || record_.phases.back().value != s.phase()) {
+          record_.phases.push_back({seconds(s.header().stamp()), s.phase()});
+        }
+        const auto* last = record_.status_changes.empty() ? nullptr : &record_.status_changes.back();
+        if (!last || last->phase() != s.phase() || last->variant() != s.variant() || last->attempt() != s.attempt() ||
+            last->outcome() != s.outcome()) {
+          record_.status_changes.push_back(s);
+        }
+        now = record_.sim_now;
+      });
+      if (on_status_) on_status_(s, now);
+    });
+    ctx_->set_state(ajar::runtime::LifecycleState::kActive);
+  }
+
+  /// Waits (wall time) until a final event has arrived.
+  bool wait_for_final(std::chrono::milliseconds timeout) {
+    return box_.wait([&] { return record_.final_event() != nullptr; }, timeout);
+  }
+  /// Waits (wall time) until `pred` holds for the record so far (called under the lock).
+  bool wait(const std::function<bool(const RunRecord&)>& pred, std::chrono::milliseconds timeout) {
+    return box_.wait([&] { return pred(record_); }, timeout);
+  }
+  /// Sim time [s] of the latest sim/truth taken.
+  double sim_now() { return box_.read([&] { return record_.sim_now; }); }
+  /// Wakes every wait() to test its predicate again (e.g. after the launch ended).
+  void notify() { box_.update([] {}); }
+
+  /// Leaves the run and returns what it saw.
+  RunRecord finish() {
+    ctx_->set_state(ajar::runtime::LifecycleState::kInactive);
+    goals_.reset(); observations_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset();
+    return box_.read([&] { return record_; });
+  }
+
+ private:
+  std::unique_ptr<ajar::runtime::NodeContext> ctx_;
+  SampleBox box_;
+  RunRecord record_;
+  std::function<void(const ajar::msg::TaskGoal&)> on_goal_;
+  std::function<void(const ajar::msg::TaskStatus&, double)> on_status_;
+  std::shared_ptr<ajar::runtime::ReaderBase> goals_, observations_, events_, truth_, wrench_, status_;
+};
+
+}  // namespace ajar::eval

@@ -14,7 +14,7 @@ target_link_libraries(ajar_eval_observer INTERFACE ajar_runtime ajar_msgs)
 
 add_library(ajar_eval_run STATIC run/trial_runner.cpp run/campaign_runner.cpp)
 target_include_directories(ajar_eval_run PUBLIC run/include)
-target_link_libraries(ajar_eval_run PUBLIC ajar_eval_core ajar_eval_observer PRIVATE ajar_trace_dds ajar_sim_cli Threads::Threads)
+target_link_libraries(ajar_eval_run PUBLIC ajar_eval_core ajar_eval_observer PRIVATE ajar_sim_cli Threads::Threads)
 
 add_library(ajar_eval_cli STATIC cli/eval_cli.cpp)
 target_link_libraries(ajar_eval_cli PUBLIC CLI11::CLI11 PRIVATE ajar_eval_run)

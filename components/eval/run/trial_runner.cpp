@@ -6,7 +6,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,9 +14,7 @@
 #include "ajar/eval/campaign.hpp"
 #include "ajar/eval/judge.hpp"
 #include "ajar/eval/lockstep_observer.hpp"
-#include "ajar/runtime/graph.hpp"
 #include "ajar/sim/world_file.hpp"
-#include "ajar/trace/recorder.hpp"
 
 extern char** environ;
 
@@ -40,15 +37,16 @@ std::string self_exe() {
   return ec ? std::string("ajar") : p.string();
 }
 
-// `ajar launch FILE --domain D`, its output to `log`. Returns the pid or -1.
-pid_t spawn_launch(const std::string& deployment, int domain, const std::string& log) {
+// `ajar ARGS...` (this very binary), its output to `log`. Returns the pid or -1.
+pid_t spawn_ajar(const std::vector<std::string>& verb_args, const std::string& log) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  const std::string exe = self_exe(), dom = std::to_string(domain);
-  std::vector<std::string> args = {exe, "launch", deployment, "--domain", dom};
+  const std::string exe = self_exe();
+  std::vector<std::string> args = {exe};
+  args.insert(args.end(), verb_args.begin(), verb_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -58,8 +56,9 @@ pid_t spawn_launch(const std::string& deployment, int domain, const std::string&
   return rc == 0 ? pid : -1;
 }
 
-// Stops the launch (SIGTERM: it stops its components), SIGKILL after `grace`. Returns its status.
-int stop_launch(pid_t pid, std::chrono::seconds grace) {
+// Stops a child (SIGTERM: a launch stops its components, a recorder closes its trace), SIGKILL
+// after `grace`. Returns its wait status.
+int stop_child(pid_t pid, std::chrono::seconds grace) {
   kill(pid, SIGTERM);
   const auto deadline = Clock::now() + grace;
   int status = 0;
@@ -168,7 +167,10 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
   const std::string deployment = (fs::path(s.report_dir) / "trials" / (stem + ".pbtxt")).string();
   const std::string log = (fs::path(s.report_dir) / "trials" / (stem + ".log")).string();
   trial.set_log("trials/" + stem + ".log");
+  std::string qos_file;
   try {
+    qos_file = ajar::runtime::resolve_relative_to(s.deployment_template,
+                                                  ajar::runtime::load_deployment(s.deployment_template).qos_file());
     write_runnable_deployment(s.deployment_template, deployment, s.domain,
                               [&](ajar::config::Deployment& d) { edit_deployment(d, s, world, point); });
   } catch (const std::exception& e) {
@@ -181,28 +183,20 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
   {
     Observer observer(deployment, s.domain);
     observer.start();
-    std::unique_ptr<ajar::runtime::Participant> participant;
-    std::unique_ptr<ajar::runtime::GraphMonitor> graph;
-    std::unique_ptr<ajar::trace::Recorder> recorder;
-    std::atomic<bool> stop_recording{false};
-    std::thread recording;
+    // The trace: `ajar record` of the task topics, a process of its own beside the launch (it is
+    // not in the lockstep: a sample it misses is missing from the trace only).
+    pid_t recorder = -1;
     if (s.record_trace) {
-      ajar::runtime::ParticipantOptions po;
-      po.domain_id = static_cast<uint32_t>(s.domain);
-      po.name = "ajar_eval_record";
-      participant = std::make_unique<ajar::runtime::Participant>(po);
-      graph = std::make_unique<ajar::runtime::GraphMonitor>(static_cast<uint32_t>(s.domain), "ajar_eval_graph");
-      ajar::trace::RecordOptions ro;
-      ro.output = (fs::path(s.report_dir) / "traces" / (stem + ".mcap")).string();
-      ro.topics = kTraceTopics;
-      recorder = std::make_unique<ajar::trace::Recorder>(*participant, *graph, ro);
-      trial.set_trace("traces/" + stem + ".mcap");
-      recording = std::thread([&] { recorder->poll_until(stop_recording); });
+      const std::string trace = "traces/" + stem + ".mcap";
+      std::vector<std::string> args = {"record", "-o", (fs::path(s.report_dir) / trace).string(), "--domain",
+                                       std::to_string(s.domain), "--qos-file", qos_file};
+      args.insert(args.end(), kTraceTopics.begin(), kTraceTopics.end());
+      recorder = spawn_ajar(args, (fs::path(s.report_dir) / "trials" / (stem + ".record.log")).string());
+      if (recorder > 0) trial.set_trace(trace);
     }
-    const pid_t pid = spawn_launch(deployment, s.domain, log);
+    const pid_t pid = spawn_ajar({"launch", deployment, "--domain", std::to_string(s.domain)}, log);
     if (pid < 0) {
-      stop_recording = true;
-      if (recording.joinable()) recording.join();
+      if (recorder > 0) stop_child(recorder, std::chrono::seconds(10));
       return fail("cannot start `ajar launch` (" + self_exe() + ")");
     }
     double last_sim = -1;
@@ -222,12 +216,8 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
         break;
       }
     }
-    if (!exited) status = stop_launch(pid, std::chrono::seconds(15));
-    if (s.record_trace) {
-      stop_recording = true;
-      recording.join();
-      recorder->close();
-    }
+    if (!exited) status = stop_child(pid, std::chrono::seconds(15));
+    if (recorder > 0) stop_child(recorder, std::chrono::seconds(10));
     run = observer.finish();
   }
   TrialRecord record = to_record(run);

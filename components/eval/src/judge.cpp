@@ -95,8 +95,8 @@ void judge(const TrialRecord& r, const ajar::sim::HandleTruth& truth, double lim
   }
   t.set_max_opening(max_open);
   t.set_final_opening(final_open);
-  t.set_peak_handle_force(peak);
-  t.set_peak_wrench_force(r.peak_wrench_force);
+  t.set_peak_contact_force(peak);
+  t.set_peak_force(r.peak_wrench_force);
   t.set_sim_time(std::min(end, limit));
   t.set_launch_exit_code(r.stopped_at_limit ? -1 : r.launch_exit_code);
 

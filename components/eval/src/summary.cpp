@@ -38,8 +38,8 @@ ajar::config::GroupSummary summarize_group(const std::vector<const ajar::config:
     if (o == ajar::config::FAILED) g.set_failed(g.failed() + 1);
     if (o == ajar::config::TIMED_OUT) g.set_timed_out(g.timed_out() + 1);
     if (o == ajar::config::OPENED && t->time_to_open() >= 0) times.push_back(t->time_to_open());
-    forces.push_back(t->peak_handle_force());
-    if (t->peak_handle_force() > kForceLimit) g.set_above_force_limit(g.above_force_limit() + 1);
+    forces.push_back(t->peak_force());
+    if (t->peak_force() > kForceLimit) g.set_above_force_limit(g.above_force_limit() + 1);
     if (t->monitor_agrees()) g.set_monitor_agrees(g.monitor_agrees() + 1);
     if (t->perception_check().first_found()) {
       ++perceived;

@@ -63,7 +63,7 @@ std::string trials_table(const ajar::config::EvalReport& r) {
                     t.locked() ? "locked" : t.blocked() ? "blocked" : "free", t.strategy(), outcome_name(t.outcome()),
                     t.monitor_final_event().empty() ? "-" : t.monitor_final_event(),
                     drawer ? fmt("%.2f m", t.max_opening()) : fmt("%.0f deg", t.max_opening() * 180 / M_PI),
-                    t.time_to_open() >= 0 ? fmt("%.1f", t.time_to_open()) : "-", fmt("%.1f", t.peak_handle_force()),
+                    t.time_to_open() >= 0 ? fmt("%.1f", t.time_to_open()) : "-", fmt("%.1f", t.peak_force()),
                     std::to_string(t.retries()), t.failure_phase().empty() ? "-" : t.failure_phase(),
                     fmt("%.0f", t.wall_time())});
   }

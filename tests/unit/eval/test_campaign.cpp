@@ -27,7 +27,7 @@ Trial trial(uint32_t i, ajar::config::TrialOutcome o, bool openable, double t_op
   t.set_locked(!openable);
   t.set_outcome(o);
   t.set_time_to_open(t_open);
-  t.set_peak_handle_force(force);
+  t.set_peak_force(force);
   t.set_wall_time(100 + i);
   return t;
 }

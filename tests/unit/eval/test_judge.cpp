@@ -42,6 +42,7 @@ TrialRecord swing(double peak, double end, const std::string& final_kind = "", d
   r.statuses.push_back({6.0, "OPEN", 2, "pull/up", "", 20});
   if (!final_kind.empty()) r.events.push_back({final_at, final_kind, true, "evidence"});
   r.sim_time = end;
+  r.peak_wrench_force = 25.0;
   return r;
 }
 
@@ -61,7 +62,8 @@ TEST(Judge, OpenedFromTheTruthWhateverTheMonitorSaid) {
   // 35 degrees = 0.611 rad at t = 5 + 6.11 s (10 Hz samples: the first at or past it).
   EXPECT_NEAR(t.opened_at(), 11.2, 0.051);
   EXPECT_NEAR(t.time_to_open(), t.opened_at() - 0.5, 1e-9);
-  EXPECT_DOUBLE_EQ(t.peak_handle_force(), 30.0);
+  EXPECT_DOUBLE_EQ(t.peak_force(), 25.0);          // the wrist's
+  EXPECT_DOUBLE_EQ(t.peak_contact_force(), 30.0);  // sim/truth's contact sum
   EXPECT_EQ(t.retries(), 1u);
   ASSERT_EQ(t.variants_size(), 2);
   EXPECT_EQ(t.variants(1), "pull/up");

@@ -1,6 +1,6 @@
 // The tables `ajar eval` prints (plain text, fixed columns), as the papers print them:
 //   trials_table     one line per trial: world, type, direction, outcome (truth), the monitor's
-//                    verdict, time to open, peak handle force, wall time;
+//                    verdict, time to open, peak force at the wrist, wall time;
 //   stage_table      seed 001's Table I shape, per door type (fixture/handle/direction): how many
 //                    passed each stage. Stages from the planner's phases on task/status:
 //                      approach            reached GRASP or later (the arm at the handle),

@@ -130,3 +130,19 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   gtest_discover_tests(lockstep_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e;lockstep" DISCOVERY_TIMEOUT 30)
 endif()
+
+# --- ajar eval (issue 12): kEvalDeterminism* (tests/support/domains.hpp) ------------------------
+# Two eval runs of two worlds through the real deployment (minutes): with the e2e group, alone on
+# the machine (resource lock ajar_e2e).
+if(TARGET ajar_eval_core AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
+   AND TARGET ajar_tactile AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
+  add_executable(eval_determinism_test eval_determinism_test.cpp)
+  target_link_libraries(eval_determinism_test PRIVATE ajar_eval_core GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(eval_determinism_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(eval_determinism_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(eval_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
+    ajar_ft_sensor ajar_camera ajar_perception)
+  gtest_discover_tests(eval_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e;eval" DISCOVERY_TIMEOUT 30)
+endif()

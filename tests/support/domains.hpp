@@ -81,10 +81,15 @@ inline constexpr int kLockstepLoaded = 89;  // lockstep_determinism_test, run un
 inline constexpr int kSimDeployment = 90;   // deployments/sim.pbtxt as a CTest case (tests/integration/CMakeLists.txt)
 inline constexpr int kE2eFirst = 100;       // e2e_door_test: one domain per case, 100-139
 inline constexpr int kE2eCount = 40;
+// ajar eval (components/eval): its trials claim their domains with the same lock files
+inline constexpr int kEvalDeterminismFirst = 141;  // eval_determinism_test: `ajar eval --jobs 2` from 141 (140 kept free)
+inline constexpr int kEvalDeterminismCount = 2;
+inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-231
+inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 35> kEntries{{
+inline constexpr std::array<Entry, 37> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -120,6 +125,8 @@ inline constexpr std::array<Entry, 35> kEntries{{
     {"lockstep_determinism loaded", kLockstepLoaded, 1, "lockstep_determinism_test"},
     {"sim deployment", kSimDeployment, 1, "sim_deployment_runs_to_a_verdict"},
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
+    {"eval determinism (2 job slots)", kEvalDeterminismFirst, kEvalDeterminismCount, "eval_determinism_test"},
+    {"ajar eval default trial slots", kEvalDefaultFirst, kEvalDefaultCount, "ajar eval (not a test: its default --domain)"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

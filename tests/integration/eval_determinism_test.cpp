@@ -1,0 +1,64 @@
+// `ajar eval` twice on two small worlds (issue 12: "same seed and options, same JSON but for wall
+// times"): the real deployment of each trial (every component a process, the world in lockstep,
+// the Kinect rendered, camera and perception in the loop), first two trials at once (--jobs 2,
+// each in its own DDS domain), then one at a time. A short sim-time limit keeps it to a few
+// minutes; by then perception has answered and the planner has approached and touched the handle,
+// so the compared JSON holds the perception errors, phases, forces and truth of a real run.
+// Domains kEvalDeterminismFirst.. (tests/support/domains.hpp; `ajar eval --domain` claims them).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "../support/child_process.hpp"
+#include "../support/domains.hpp"
+#include "../support/process.hpp"
+#include "ajar/eval/campaign.hpp"
+
+namespace {
+
+using ajar::test::bin;
+using ajar::test::source_dir;
+
+constexpr const char* kTimeLimit = "12";  // [s] sim time per trial
+
+ajar::config::EvalReport run_eval(const std::string& name, const std::string& jobs) {
+  const std::string dir = testing::TempDir() + "ajar_eval_" + name;
+  const std::string json = dir + "/eval.json";
+  std::filesystem::remove_all(dir);
+  const std::string src = source_dir();
+  ajar::test::ChildProcess eval({bin("ajar"), "eval", "--world", src + "/hw_emulators/worlds/lever_push.pbtxt",
+                                 src + "/hw_emulators/worlds/drawer.pbtxt", "--seed", "3", "--time-limit", kTimeLimit,
+                                 "--jobs", jobs, "--domain", std::to_string(ajar::test::domain::kEvalDeterminismFirst),
+                                 "--deployment", src + "/deployments/sim.pbtxt", "--report", dir, "--json", json});
+  EXPECT_TRUE(eval.started());
+  int code = -1;
+  const bool ended = eval.wait_for_exit(std::chrono::minutes(8), code);
+  if (!ended) eval.stop();
+  EXPECT_TRUE(ended) << "ajar eval did not end";
+  EXPECT_EQ(code, 0) << "ajar eval failed (its output is above)";
+  return ajar::eval::read_report(json);
+}
+
+TEST(EvalDeterminism, SameSeedSameJsonButForWallTimes) {
+  const auto parallel = run_eval("jobs2", "2");
+  const auto serial = run_eval("jobs1", "1");
+  ASSERT_EQ(parallel.trials_size(), 2);
+  ASSERT_EQ(serial.trials_size(), 2);
+  for (const auto& t : serial.trials()) {
+    std::printf("EVAL trial %u %s: %s, monitor '%s', max opening %.4f, peak %.2f N, perception found %u, error %.4f m, "
+                "wall %.1f s\n", t.index(), t.world().c_str(), ajar::config::TrialOutcome_Name(t.outcome()).c_str(),
+                t.monitor_final_event().c_str(), t.max_opening(), t.peak_force(), t.perception_check().found(),
+                t.perception_check().handle_position_error(), t.wall_time());
+    EXPECT_TRUE(t.error().empty()) << t.error();
+    EXPECT_GE(t.sim_time(), 11.0) << "the trial ran to its limit";
+    EXPECT_GT(t.phases_size(), 1) << "the planner went past PERCEIVE";
+  }
+  EXPECT_GT(serial.trials(0).wall_time(), 0.0);
+  const std::string a = ajar::eval::to_json(ajar::eval::without_wall_times(parallel));
+  const std::string b = ajar::eval::to_json(ajar::eval::without_wall_times(serial));
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace

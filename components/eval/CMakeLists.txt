@@ -4,7 +4,8 @@
 #   ajar_eval_run       a trial through `ajar launch`, and the campaign (DDS, trace recorder)
 #   ajar_eval_cli       the `ajar eval` verb, linked into the `ajar` command
 # Built after hw_emulators (it uses the world's truth and the trace recorder).
-add_library(ajar_eval_core STATIC src/judge.cpp src/summary.cpp src/campaign.cpp src/tables.cpp)
+add_library(ajar_eval_core STATIC src/judge.cpp src/summary.cpp src/campaign.cpp src/tables.cpp src/svg.cpp
+  src/index_page.cpp)
 target_include_directories(ajar_eval_core PUBLIC include)
 target_link_libraries(ajar_eval_core PUBLIC ajar_config ajar_sim_core)
 
@@ -18,3 +19,10 @@ target_link_libraries(ajar_eval_run PUBLIC ajar_eval_core ajar_eval_observer PRI
 
 add_library(ajar_eval_cli STATIC cli/eval_cli.cpp)
 target_link_libraries(ajar_eval_cli PUBLIC CLI11::CLI11 PRIVATE ajar_eval_run)
+
+#   ajar_eval_report    `ajar report TRACE.mcap`: a trace read with the compiled types, one HTML page
+add_library(ajar_eval_report STATIC report/trace_series.cpp report/trace_page.cpp)
+target_include_directories(ajar_eval_report PUBLIC report/include)
+target_link_libraries(ajar_eval_report PUBLIC ajar_eval_core PRIVATE ajar_mcap ajar_msgs)
+target_link_libraries(ajar_eval_run PRIVATE ajar_eval_report)
+target_link_libraries(ajar_eval_cli PRIVATE ajar_eval_report)

@@ -3,19 +3,23 @@
 //             [--perception geometric|recognition|colour] [--json OUT] [--report DIR] [--jobs J]
 //             [--shard K/M] [--time-limit S] [--domain D] [--deployment FILE]
 //   ajar eval --world FILE... [same options]
-//   ajar eval merge A.json B.json ... -o ALL.json
+//   ajar eval merge A.json B.json ... -o ALL.json   (and index.html beside ALL.json)
+//   ajar report TRACE.mcap -o OUT.html
 // Progress on stderr, tables on stdout, the JSON (idl/config/eval.proto) to --json (default
 // DIR/eval.json). Exit 0 when every trial ran (whatever its outcome), 1 when one could not run,
 // 2 for bad options.
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "ajar/eval/campaign.hpp"
 #include "ajar/eval/campaign_runner.hpp"
+#include "ajar/eval/index_page.hpp"
 #include "ajar/eval/tables.hpp"
+#include "ajar/eval/trace_page.hpp"
 
 namespace ajar::eval {
 namespace {
@@ -63,6 +67,8 @@ void add_cli_verbs(CLI::App& app) {
       for (const auto& f : *inputs) parts.push_back(read_report(f));
       const auto all = merge(parts);
       write_report(all, *merged);
+      const auto dir = std::filesystem::path(*merged).parent_path();
+      std::ofstream((dir.empty() ? std::filesystem::path(".") : dir) / "index.html") << index_page(all);
       if (static_cast<uint32_t>(all.trials_size()) != all.options().total_trials()) {
         std::cerr << "ajar eval merge: " << all.trials_size() << " of " << all.options().total_trials()
                   << " trials (a shard is missing)\n";
@@ -74,6 +80,22 @@ void add_cli_verbs(CLI::App& app) {
     }
   });
 
+  auto* report = app.add_subcommand("report", "one self-contained HTML page of a task's trace (MCAP)");
+  auto trace = std::make_shared<std::string>();
+  auto html = std::make_shared<std::string>();
+  report->add_option("trace", *trace, "trace (.mcap) with the task topics (an eval trial's, or ajar record's)")
+      ->required()->check(CLI::ExistingFile);
+  report->add_option("-o,--output", *html, "page to write (.html)")->required();
+  report->callback([trace, html] {
+    try {
+      write_trace_page(*trace, *html);
+      std::cout << *html << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "ajar report: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    }
+  });
+
   eval->callback([eval, merge_cmd, o, json] {
     if (merge_cmd->parsed()) return;
     ajar::config::EvalReport report;
@@ -81,8 +103,10 @@ void add_cli_verbs(CLI::App& app) {
       report = run_campaign(*o, std::cerr);
       const std::string out = json->empty() ? (std::filesystem::path(o->report_dir) / "eval.json").string() : *json;
       write_report(report, out);
+      const std::string index = (std::filesystem::path(o->report_dir) / "index.html").string();
+      std::ofstream(index) << index_page(report);
       print_tables(report, std::cout);
-      std::cerr << "[eval] JSON: " << out << "\n";
+      std::cerr << "[eval] JSON: " << out << ", report: " << index << "\n";
     } catch (const EvalError& e) {
       std::cerr << "ajar eval: " << e.what() << "\n";
       throw CLI::RuntimeError(2);

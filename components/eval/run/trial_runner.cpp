@@ -14,6 +14,8 @@
 #include "ajar/eval/campaign.hpp"
 #include "ajar/eval/judge.hpp"
 #include "ajar/eval/lockstep_observer.hpp"
+#include "ajar/eval/trace_page.hpp"
+#include "ajar/eval/index_page.hpp"
 #include "ajar/sim/world_file.hpp"
 
 extern char** environ;
@@ -227,6 +229,16 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
   if (!stopped && trial.outcome() == ajar::config::FAILED && record.events.empty() && record.truth.empty()) {
     trial.set_error("the deployment ended before the world ran (exit " + std::to_string(record.launch_exit_code) +
                     "): see " + trial.log());
+  }
+  if (!trial.trace().empty()) {
+    // The trial's own page (`ajar report` of its trace); a trace that cannot be read is noted.
+    try {
+      write_trace_page((fs::path(s.report_dir) / trial.trace()).string(),
+                       (fs::path(s.report_dir) / trial_page_of(trial)).string(),
+                       "trial " + std::to_string(s.index) + ": " + world.name() + " (" + s.strategy + ")");
+    } catch (const std::exception& e) {
+      trial.set_error(std::string("trace report: ") + e.what());
+    }
   }
   trial.set_wall_time(std::chrono::duration<double>(Clock::now() - wall0).count());
   return trial;

@@ -13,6 +13,7 @@ add_library(ajar_sim_core STATIC
   src/world_truth.cpp
   src/mjcf_builder.cpp
   src/mjcf_fixture.cpp
+  src/mjcf_external.cpp
   src/world.cpp
   src/world_sensors.cpp
   src/tactile_model.cpp

@@ -27,6 +27,7 @@ namespace {
 void print_tables(const ajar::config::EvalReport& r, std::ostream& out) {
   out << "\nTrials (outcome judged from sim/truth; monitor = its final task/event)\n" << trials_table(r);
   out << "\nPer door type, seed 001 Table I shape (stages passed)\n" << stage_table(r);
+  out << "\nPerception against the truth (first FOUND observation of each trial)\n" << perception_table(r);
   out << "\nSummary (success = opened / openable; peak = largest |f| on ft/wrench_world, the way home included)\n" << summary_table(r);
   if (r.options().strategies_size() > 1) out << "\nStrategies on the same worlds (seed 000's comparison)\n" << strategy_table(r);
   out << "\nwall time: " << r.summary().wall_time_total() << " s in all, " << r.summary().wall_time_mean()

@@ -60,6 +60,7 @@ std::string index_page(const ajar::config::EvalReport& r) {
     << "drawer at least 25 cm); the monitor's verdict is shown beside them.</p>\n";
   h << "<h2>Summary</h2>\n<pre>" << escape(summary_table(r)) << "</pre>\n";
   h << "<h2>Per door type (seed 001 Table I shape)</h2>\n<pre>" << escape(stage_table(r)) << "</pre>\n";
+  h << "<h2>Perception against the truth</h2>\n<pre>" << escape(perception_table(r)) << "</pre>\n";
   if (o.strategies_size() > 1) h << "<h2>Strategies (seed 000)</h2>\n<pre>" << escape(strategy_table(r)) << "</pre>\n";
   h << "<h2>Success per handle type and direction</h2>\n<div>" << success_bars(r.summary().by_handle_type(), "per handle type")
     << success_bars(r.summary().by_direction(), "per direction") << "</div>\n";

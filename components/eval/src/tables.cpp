@@ -132,4 +132,27 @@ std::string strategy_table(const ajar::config::EvalReport& r) {
   return format(rows);
 }
 
+std::string perception_table(const ajar::config::EvalReport& r) {
+  struct Counts { unsigned n = 0, found = 0, type = 0; double grip = 0, normal = 0; };
+  std::map<std::string, Counts> by;
+  for (const auto& t : r.trials()) {
+    for (const std::string& key : {t.fixture() + "/" + t.handle_type(), std::string("~all")}) {
+      Counts& c = by[key];
+      ++c.n;
+      const auto& p = t.perception_check();
+      if (!p.first_found()) continue;
+      ++c.found;
+      if (p.handle_type_right()) ++c.type;
+      c.grip += p.handle_position_error();
+      c.normal += p.door_normal_error_deg();
+    }
+  }
+  std::vector<Row> rows{{"handle type", "trials", "found", "type right", "grip error", "normal error"}};
+  for (const auto& [k, c] : by) {
+    rows.push_back({k == "~all" ? "all" : k, std::to_string(c.n), frac(c.found, c.n), frac(c.type, c.found),
+                    c.found ? fmt("%.1f cm", 100 * c.grip / c.found) : "-", c.found ? fmt("%.1f deg", c.normal / c.found) : "-"});
+  }
+  return format(rows);
+}
+
 }  // namespace ajar::eval

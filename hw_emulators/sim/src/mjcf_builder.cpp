@@ -202,6 +202,7 @@ std::string build_mjcf(const ajar::config::RobotModel& r, const ajar::config::Wo
        "<map znear=\"0.05\" zfar=\"20\"/></visual>\n";
   // Fixed extent, so the renderer's near / far planes (znear, zfar times extent) are known.
   x << "<statistic extent=\"2\" center=\"0.8 0 1\"/>\n";
+  if (!options.robot_only) x << detail::fixture_preamble(w, world_path);
   x << "<worldbody>\n";
   x << "<light directional=\"true\" pos=\"0 0 4\" dir=\"0.3 0.2 -1\" diffuse=\"0.6 0.6 0.6\"/>\n";
   x << "<geom name=\"floor\" type=\"plane\" size=\"6 6 0.1\" rgba=\"0.45 0.42 0.38 1\" contype=\"1\" conaffinity=\"2\"/>\n";
@@ -241,6 +242,7 @@ std::string build_mjcf(const ajar::config::RobotModel& r, const ajar::config::Wo
   if (!options.robot_only) x << detail::fixture_mjcf(w, world_path);
   x << options.extra_worldbody_xml << "\n";
   x << "</worldbody>\n";
+  if (!options.robot_only) x << detail::fixture_postamble(w, world_path);
   actuators(x, r);
   x << "<sensor>\n<force name=\"" << names::kFtForce << "\" site=\"" << names::kFtSite << "\"/>\n<torque name=\""
     << names::kFtTorque << "\" site=\"" << names::kFtSite << "\"/>\n</sensor>\n";

@@ -8,6 +8,7 @@
 
 #include "ajar/sim/mjcf_builder.hpp"
 #include "ajar/sim/world_file.hpp"
+#include "mjcf_external.hpp"
 
 namespace ajar::sim {
 namespace {
@@ -190,35 +191,34 @@ std::string drawer(const ajar::config::Drawer& d) {
   return x.str();
 }
 
-std::string external(const ajar::config::ExternalDoor& e, const std::string& world_path) {
-  const std::string path = resolve_relative_to(world_path, e.mjcf());
-  std::ifstream in(path);
-  if (!in) throw WorldError(world_path + ": external.mjcf: cannot open '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  // The file is <mujoco> ... </mujoco> holding bodies for frame D; its inner text is spliced in.
-  const auto open = s.find("<mujoco");
-  const auto open_end = open == std::string::npos ? open : s.find('>', open);
-  const auto close = s.rfind("</mujoco>");
-  if (open_end == std::string::npos || close == std::string::npos || close < open_end) {
-    throw WorldError(path + ": not an MJCF fragment: expected <mujoco> <body ...> ... </mujoco> (bodies placed in frame D)");
-  }
-  return s.substr(open_end + 1, close - open_end - 1);
-}
-
 }  // namespace
 
 std::string detail::fixture_mjcf(const ajar::config::World& w, const std::string& world_path) {
   const PlanarPose X = X_WD_of(w);
   std::ostringstream x;
   x << "<body name=\"fixture_frame\" pos=\"" << n(X.x) << ' ' << n(X.y) << " 0\" quat=\"" << n(std::cos(X.yaw / 2))
-    << " 0 0 " << n(std::sin(X.yaw / 2)) << "\">\n";
+    << " 0 0 " << n(std::sin(X.yaw / 2)) << "\"" << (w.has_external() ? std::string(" childclass=\"") + kExternalClass + "\"" : "")
+    << ">\n";
   if (w.has_door()) x << door(w.door());
   else if (w.has_drawer()) x << drawer(w.drawer());
-  else x << external(w.external(), world_path);
+  else x << read_external_mjcf(resolve_relative_to(world_path, w.external().mjcf()), world_path).bodies;
   x << "</body>\n";
   return x.str();
+}
+
+std::string detail::fixture_preamble(const ajar::config::World& w, const std::string& world_path) {
+  if (!w.has_external()) return "";
+  const ExternalMjcf e = read_external_mjcf(resolve_relative_to(world_path, w.external().mjcf()), world_path);
+  std::string x;
+  if (!e.assets.empty()) x += "<asset>\n" + e.assets + "\n</asset>\n";
+  x += std::string("<default><default class=\"") + kExternalClass + "\">\n" + e.defaults + "\n</default></default>\n";
+  return x;
+}
+
+std::string detail::fixture_postamble(const ajar::config::World& w, const std::string& world_path) {
+  if (!w.has_external()) return "";
+  const ExternalMjcf e = read_external_mjcf(resolve_relative_to(world_path, w.external().mjcf()), world_path);
+  return e.contact.empty() ? "" : "<contact>\n" + e.contact + "\n</contact>\n";
 }
 
 }  // namespace ajar::sim

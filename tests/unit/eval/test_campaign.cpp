@@ -184,6 +184,7 @@ TEST(Tables, PrintEveryTrialAndGroup) {
   EXPECT_NE(s.find("door/knob"), std::string::npos);
   EXPECT_NE(st.find("door/lever/pull"), std::string::npos);
   EXPECT_NE(strategy_table(r).find("fused"), std::string::npos);
+  EXPECT_NE(perception_table(r).find("door/lever"), std::string::npos);
 }
 
 }  // namespace

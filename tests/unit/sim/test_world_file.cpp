@@ -154,6 +154,61 @@ TEST(WorldFile, ExternalDoorModelIsSplicedAndDriven) {
   EXPECT_GT(w->truth().fixture_position, 0.05);
 }
 
+// A whole MJCF file as other projects ship door models: compiler meshdir, a mesh asset (path
+// relative to the file), default classes, contact settings, a <worldbody>.
+TEST(WorldFile, ExternalDoorFileWithAssetsDefaultsAndContact) {
+  std::filesystem::create_directories(::testing::TempDir() + "ext_meshes");
+  std::ofstream(::testing::TempDir() + "ext_meshes/lever.obj")
+      << "v -0.01 -0.01 -0.01\nv 0.01 -0.01 -0.01\nv 0.01 0.01 -0.01\nv -0.01 0.01 -0.01\n"
+         "v -0.01 -0.01 0.11\nv 0.01 -0.01 0.11\nv 0.01 0.01 0.11\nv -0.01 0.01 0.11\n"
+         "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  write_temp("ext_full.xml", R"(<mujoco model="doorgym_like">
+  <compiler angle="radian" meshdir="ext_meshes"/>
+  <option timestep="0.002"/>
+  <asset><mesh name="lever_mesh" file="lever.obj"/></asset>
+  <default>
+    <geom contype="1" conaffinity="2" friction="0.9 0.005 0.0001"/>
+    <default class="door_leaf"><geom rgba="0.5 0.3 0.2 1"/></default>
+  </default>
+  <worldbody>
+    <body name="my_door" pos="0 -0.8 0">
+      <joint name="my_hinge" type="hinge" axis="0 0 1" range="0 1.5" damping="1"/>
+      <geom class="door_leaf" type="box" pos="0.02 0.4 1" size="0.02 0.4 1" mass="15"/>
+      <body name="my_handle" pos="-0.06 0.8 1">
+        <joint name="my_latch" type="hinge" axis="1 0 0" range="-1 1" stiffness="1"/>
+        <geom type="mesh" mesh="lever_mesh" mass="0.2"/>
+      </body>
+    </body>
+  </worldbody>
+  <contact><exclude body1="my_door" body2="my_handle"/></contact>
+</mujoco>
+)");
+  const auto path = write_temp("ext_full.pbtxt", "robot: \"" + source_dir() + "/deployments/robots/iiwa14.pbtxt\"\n"
+                                                 "external { mjcf: \"ext_full.xml\" hinge_joint: \"my_hinge\" latch_joint: \"my_latch\" handle_body: \"my_handle\" }\n");
+  auto w = World::load(path, {});
+  ASSERT_NE(w, nullptr);
+  EXPECT_TRUE(w->truth().latched);
+  w->set_arm_state({0, 0, 0, 0, 0, 0, 0});
+  w->set_latch_effort(-2.0);
+  w->set_fixture_effort(5.0);
+  for (int s = 0; s < 1000; ++s) {
+    w->set_arm_torque(w->gravity_compensation());
+    w->step();
+  }
+  EXPECT_FALSE(w->truth().latched);
+  EXPECT_GT(w->truth().fixture_position, 0.05);
+  // Degrees would be read as radians: refused with the reason.
+  write_temp("ext_deg.xml", "<mujoco><compiler angle=\"degree\"/><worldbody><body name=\"my_door\"/></worldbody></mujoco>\n");
+  const auto deg = write_temp("ext_deg.pbtxt", "robot: \"" + source_dir() + "/deployments/robots/iiwa14.pbtxt\"\n"
+                                                  "external { mjcf: \"ext_deg.xml\" hinge_joint: \"my_hinge\" }\n");
+  try {
+    World::load(deg, {});
+    ADD_FAILURE() << "a degree file was accepted";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("radians"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RandomWorld, SameSeedSameWorldAndEveryOneLoads) {
   int doors = 0, drawers = 0;
   for (uint64_t seed = 1; seed <= 60; ++seed) {

@@ -11,6 +11,9 @@
 //                      determine if locked the locked / blocked reported as such, and the
 //                                          openable not reported so (of all);
 //   summary_table    the GroupSummary rows (all, per handle type, per direction);
+//   perception_table per handle type, as seed 002's Table I counts it but on the trials' own views:
+//                    found (a FOUND door/observation), type right, mean grip-point error and door
+//                    normal error of the first FOUND observation against the truth;
 //   strategy_table   seed 000's comparison for `--strategy all`: success, peak force, time to open
 //                    per strategy over the same worlds (orientation error is not measured).
 #pragma once
@@ -25,6 +28,7 @@ std::string trials_table(const ajar::config::EvalReport& report);
 std::string stage_table(const ajar::config::EvalReport& report);
 std::string summary_table(const ajar::config::EvalReport& report);
 std::string strategy_table(const ajar::config::EvalReport& report);
+std::string perception_table(const ajar::config::EvalReport& report);
 
 /// Short name of an outcome ("OPENED", "TIMED_OUT", ...).
 std::string outcome_name(ajar::config::TrialOutcome outcome);

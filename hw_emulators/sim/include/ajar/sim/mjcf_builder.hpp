@@ -75,6 +75,10 @@ namespace detail {
 std::string vec(const double* v, int n = 3);
 std::string quat_from_rpy(double roll, double pitch, double yaw);
 std::string fixture_mjcf(const ajar::config::World& world, const std::string& world_path);
+/// What the fixture needs before <worldbody> (an external door's assets and default classes) and
+/// after it (its contact settings); empty for the built-in door and drawer.
+std::string fixture_preamble(const ajar::config::World& world, const std::string& world_path);
+std::string fixture_postamble(const ajar::config::World& world, const std::string& world_path);
 }  // namespace detail
 
 }  // namespace ajar::sim

@@ -10,6 +10,8 @@
 // 2 for bad options.
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,6 +25,9 @@
 
 namespace ajar::eval {
 namespace {
+
+std::atomic<bool> g_cancel{false};
+void on_signal(int) { g_cancel = true; }
 
 void print_tables(const ajar::config::EvalReport& r, std::ostream& out) {
   out << "\nTrials (outcome judged from sim/truth; monitor = its final task/event)\n" << trials_table(r);
@@ -101,12 +106,22 @@ void add_cli_verbs(CLI::App& app) {
     if (merge_cmd->parsed()) return;
     ajar::config::EvalReport report;
     try {
-      report = run_campaign(*o, std::cerr);
       const std::string out = json->empty() ? (std::filesystem::path(o->report_dir) / "eval.json").string() : *json;
-      write_report(report, out);
       const std::string index = (std::filesystem::path(o->report_dir) / "index.html").string();
-      std::ofstream(index) << index_page(report);
+      // Ctrl-C / SIGTERM: the running trials are stopped, the trials done are written.
+      struct sigaction sa {};
+      sa.sa_handler = on_signal;
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGINT, &sa, nullptr);
+      sigaction(SIGTERM, &sa, nullptr);
+      auto write = [&](const ajar::config::EvalReport& r) {
+        write_report(r, out);
+        std::ofstream(index) << index_page(r);
+      };
+      report = run_campaign(*o, std::cerr, write, &g_cancel);
+      write(report);
       print_tables(report, std::cout);
+      if (g_cancel) std::cerr << "[eval] stopped by a signal: " << report.trials_size() << " trials written\n";
       std::cerr << "[eval] JSON: " << out << ", report: " << index << "\n";
     } catch (const EvalError& e) {
       std::cerr << "ajar eval: " << e.what() << "\n";

@@ -95,7 +95,9 @@ std::string eta(double seconds) {
 
 }  // namespace
 
-ajar::config::EvalReport run_campaign(const CampaignOptions& o, std::ostream& progress) {
+ajar::config::EvalReport run_campaign(const CampaignOptions& o, std::ostream& progress,
+                                      const std::function<void(const ajar::config::EvalReport&)>& on_trial,
+                                      const std::atomic<bool>* cancel) {
   if ((o.worlds == 0) == o.world_files.empty()) throw EvalError("give --worlds N (random worlds) or --world FILE..., one of them");
   const auto strategies = parse_strategies(o.strategy);
   check_perception(o.perception);
@@ -146,7 +148,7 @@ ajar::config::EvalReport run_campaign(const CampaignOptions& o, std::ostream& pr
            << domains.front()->id() << (jobs > 1 ? "-" + std::to_string(domains.back()->id()) : "") << ", report in "
            << report_dir << "\n" << std::flush;
   auto worker = [&](int domain) {
-    for (size_t k; (k = next.fetch_add(1)) < selected.size();) {
+    for (size_t k; !(cancel && cancel->load()) && (k = next.fetch_add(1)) < selected.size();) {
       const uint32_t i = selected[k];
       const PlannedWorld& w = worlds[i / strategies.size()];
       TrialSpec spec;
@@ -163,6 +165,7 @@ ajar::config::EvalReport run_campaign(const CampaignOptions& o, std::ostream& pr
       spec.domain = domain;
       spec.kinect_downsample = o.kinect_downsample;
       spec.record_trace = o.trace;
+      spec.cancel = cancel;
       ajar::config::Trial t = run_trial(spec);
       std::lock_guard<std::mutex> lock(mutex);
       if (t.openable()) {
@@ -181,6 +184,12 @@ ajar::config::EvalReport run_campaign(const CampaignOptions& o, std::ostream& pr
                << ", sim " << static_cast<int>(t.sim_time()) << " s, wall " << static_cast<int>(t.wall_time()) << " s)"
                << (t.error().empty() ? "" : " error: " + t.error()) << "  | opened " << opened << "/" << openable << " ("
                << rate << "), time left " << eta(left) << "\n" << std::flush;
+      if (on_trial) {
+        ajar::config::EvalReport so_far = report;
+        for (auto& [index, trial] : done) *so_far.add_trials() = trial;
+        *so_far.mutable_summary() = summarize(so_far);
+        on_trial(so_far);
+      }
     }
   };
   std::vector<std::thread> threads;

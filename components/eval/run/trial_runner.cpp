@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,8 +17,6 @@
 #include "ajar/eval/trace_page.hpp"
 #include "ajar/eval/index_page.hpp"
 #include "ajar/sim/world_file.hpp"
-
-extern char** environ;
 
 namespace ajar::eval {
 namespace {
@@ -39,23 +37,32 @@ std::string self_exe() {
   return ec ? std::string("ajar") : p.string();
 }
 
-// `ajar ARGS...` (this very binary), its output to `log`. Returns the pid or -1.
+// `ajar ARGS...` (this very binary), its output to `log`. Returns the pid or -1. The child gets
+// SIGTERM when the eval dies (a launch then stops its components), however the eval ends.
 pid_t spawn_ajar(const std::vector<std::string>& verb_args, const std::string& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   const std::string exe = self_exe();
   std::vector<std::string> args = {exe};
   args.insert(args.end(), verb_args.begin(), verb_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  if (out < 0 || in < 0) return -1;
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) {  // only async-signal-safe calls until exec
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);
+    dup2(out, STDOUT_FILENO);
+    dup2(out, STDERR_FILENO);
+    dup2(in, STDIN_FILENO);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  ::close(out);
+  ::close(in);
+  return pid;
 }
 
 // Stops a child (SIGTERM: a launch stops its components, a recorder closes its trace), SIGKILL
@@ -209,6 +216,11 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
                                           std::chrono::milliseconds(200));
       if (waitpid(pid, &status, WNOHANG) == pid) { exited = true; break; }
       if (at_limit) { stopped = true; break; }
+      if (s.cancel && s.cancel->load()) {
+        trial.set_error("stopped by a signal before its end");
+        stopped = true;
+        break;
+      }
       const double sim_now = observer.sim_now();
       if (sim_now > last_sim) { last_sim = sim_now; last_progress = Clock::now(); }
       if (Clock::now() - last_progress > std::chrono::duration<double>(s.stall_timeout)) {

@@ -4,7 +4,9 @@
 // never share one), prints a progress line per trial on `progress`, and returns the report.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -32,7 +34,11 @@ struct CampaignOptions {
 };
 
 /// Throws EvalError for bad options (missing files, bad shard, unknown strategy); a trial that
-/// fails to run is a FAILED trial with its `error`, not an exception.
-ajar::config::EvalReport run_campaign(const CampaignOptions& options, std::ostream& progress);
+/// fails to run is a FAILED trial with its `error`, not an exception. `on_trial` gets the report
+/// so far (trials done, summary) after each trial, so a campaign cut short leaves its results;
+/// `cancel`, once set, stops the running trials and starts no new one.
+ajar::config::EvalReport run_campaign(const CampaignOptions& options, std::ostream& progress,
+                                      const std::function<void(const ajar::config::EvalReport&)>& on_trial = {},
+                                      const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace ajar::eval

@@ -9,6 +9,7 @@
 // output), traces/<stem>.mcap.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -31,6 +32,7 @@ struct TrialSpec {
   uint32_t kinect_downsample = 2;   // 0 = the world's (1 = 640 x 480 rendered)
   bool record_trace = true;
   double stall_timeout = 180;       // [s] wall time without sim progress before the trial is given up
+  const std::atomic<bool>* cancel = nullptr;  // set (e.g. by a signal): stop the trial now
 };
 
 /// Runs the trial and returns it judged. Never throws for a bad world or a failed run: the

@@ -1,6 +1,7 @@
 #include "ajar/eval/campaign.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
@@ -82,6 +83,9 @@ ajar::config::EvalReport read_report(const std::string& path) {
 }
 
 void write_report(const ajar::config::EvalReport& report, const std::string& path) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
   std::ofstream out(path);
   if (!out) throw EvalError(path + ": cannot write");
   out << to_json(report);

@@ -31,10 +31,17 @@ const std::vector<std::string> kTraceTopics = {
     "ft/wrench_world", "tactile/features", "tactile/frame", "arm/gripper_pose", "arm/equilibrium_point",
     "gripper/cmd", "camera/scan"};
 
+// This binary. A rebuild while the eval runs replaces it: the kernel then names the running one
+// "PATH (deleted)", and the new one at PATH is what the next trial runs.
 std::string self_exe() {
   std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("ajar") : p.string();
+  std::string p = fs::read_symlink("/proc/self/exe", ec).string();
+  if (ec) return "ajar";
+  const std::string deleted = " (deleted)";
+  if (p.size() > deleted.size() && p.compare(p.size() - deleted.size(), deleted.size(), deleted) == 0) {
+    p.resize(p.size() - deleted.size());
+  }
+  return p;
 }
 
 // `ajar ARGS...` (this very binary), its output to `log`. Returns the pid or -1. The child gets
@@ -242,6 +249,7 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
     trial.set_error("the deployment ended before the world ran (exit " + std::to_string(record.launch_exit_code) +
                     "): see " + trial.log());
   }
+  if (!trial.trace().empty() && !fs::exists(fs::path(s.report_dir) / trial.trace())) trial.clear_trace();
   if (!trial.trace().empty()) {
     // The trial's own page (`ajar report` of its trace); a trace that cannot be read is noted.
     try {
@@ -249,7 +257,7 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
                        (fs::path(s.report_dir) / trial_page_of(trial)).string(),
                        "trial " + std::to_string(s.index) + ": " + world.name() + " (" + s.strategy + ")");
     } catch (const std::exception& e) {
-      trial.set_error(std::string("trace report: ") + e.what());
+      if (trial.error().empty()) trial.set_error(std::string("trace report: ") + e.what());
     }
   }
   trial.set_wall_time(std::chrono::duration<double>(Clock::now() - wall0).count());

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <set>
 
 #include "ajar/sim/random_world.hpp"
 #include "ajar/sim/world.hpp"
@@ -232,6 +233,54 @@ TEST(RandomWorld, SameSeedSameWorldAndEveryOneLoads) {
   EXPECT_GT(doors, 30);
   EXPECT_GT(drawers, 0);
   EXPECT_NE(random_world(1, "r").SerializeAsString(), random_world(2, "r").SerializeAsString());
+}
+
+// What the draw covers (random_world.hpp): every handle type of doors and drawers, both
+// directions and hinge sides, turning both ways, starts and yaws in range, about 15 % locked and
+// 10 % blocked, knobs of 2.4-3.5 cm, handles at 0.85-1.15 m.
+TEST(RandomWorld, CoversWhatABuildingHas) {
+  std::set<std::string> seen;
+  int locked = 0, blocked = 0;
+  const int n = 400;
+  for (uint64_t seed = 1; seed <= n; ++seed) {
+    const auto w = random_world(seed, "r");
+    const auto& s = w.robot_start();
+    EXPECT_GE(-s.x(), 0.75);
+    EXPECT_LE(-s.x(), 1.5);
+    EXPECT_LE(std::abs(s.y()), 0.35);
+    EXPECT_LE(std::abs(s.yaw()), 0.15);
+    const bool door = w.has_door();
+    const auto& h = door ? w.door().handle() : w.drawer().handle();
+    const double height = door ? h.height() : w.drawer().front_height();
+    EXPECT_GE(height, 0.85);
+    EXPECT_LE(height, 1.15);
+    if (h.kind() == ajar::config::KNOB) {
+      EXPECT_GE(h.radius(), 0.024);
+      EXPECT_LE(h.radius(), 0.035);
+    }
+    std::string key = std::string(door ? "door/" : "drawer/") + ajar::config::HandleKind_Name(h.kind());
+    seen.insert(key);
+    if (door) {
+      seen.insert(std::string("door/") + ajar::config::OpenDirection_Name(w.door().opens()));
+      seen.insert(std::string("door/") + ajar::config::HingeSide_Name(w.door().hinge()));
+      if (w.door().closer().enabled()) seen.insert("door/closer");
+      if (h.kind() == ajar::config::LEVER) seen.insert("lever/" + ajar::config::TurnDirection_Name(h.turn()));
+      locked += w.door().locked();
+      blocked += w.door().blocked_at() > 0;
+      if (w.door().blocked_at() > 0) EXPECT_LT(w.door().blocked_at(), 0.61);  // below "opened"
+    } else {
+      locked += w.drawer().locked();
+      blocked += w.drawer().blocked_at() > 0;
+      if (w.drawer().blocked_at() > 0) EXPECT_LT(w.drawer().blocked_at(), 0.25);
+    }
+  }
+  for (const char* k : {"door/LEVER", "door/KNOB", "door/PULL_HANDLE", "drawer/CABINET_BAR", "drawer/PULL_HANDLE",
+                        "drawer/KNOB", "door/PUSH", "door/PULL", "door/HINGE_LEFT", "door/HINGE_RIGHT", "door/closer",
+                        "lever/TURN_DOWN", "lever/TURN_UP"}) {
+    EXPECT_TRUE(seen.count(k)) << k << " never drawn";
+  }
+  EXPECT_NEAR(locked / double(n), 0.15, 0.05);
+  EXPECT_NEAR(blocked / double(n), 0.10, 0.05);
 }
 
 TEST(RandomWorld, ARandomWorldBuildsAndSteps) {

@@ -38,6 +38,18 @@
         <type>UDPv4</type>
       </transport_descriptor>
     </transport_descriptors>
+    <participant profile_name="ajar_participant">
+      <!-- Every ajar participant's (components/runtime Participant takes it when none is named):
+           UDPv4 only, no shared-memory transport. Fast DDS 2.9.1's SHM transport crashes a live
+           participant at deletion (SharedMemTransport::delete_input_channel, SIGSEGV) when another
+           participant on the domain was killed (SIGKILL) before: 3 of 12 runs of
+           ft_sensor_driver_test's domain reuse case here (FACTS.md). Same-host samples still go
+           zero-copy where a profile below turns data sharing on; it needs no SHM transport. -->
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>udp</transport_id></userTransports>
+      </rtps>
+    </participant>
     <participant profile_name="ajar_udp_only">
       <!-- For deployments (or tests) whose hosts share /dev/shm but must talk over the network. -->
       <rtps>

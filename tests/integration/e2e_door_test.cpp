@@ -39,6 +39,10 @@ namespace msg = ajar::msg;
 namespace K = ajar::msg::SemanticEvent_Constants;
 
 constexpr double kForceLimit = 45.0;
+// The planner's default motion_points (idl/config/planner.proto): moved scan beams that count as
+// door motion.
+constexpr uint32_t kMotionPoints = 20;
+constexpr char kTwistStoppedByMotion[] = "door motion while twisting";  // the planner's reason
 
 // What the test knows of a world file (hw_emulators/worlds/*.pbtxt), enough to play perception.
 // World frame of the file: door face at x = 0, handle mount at y = 0; the robot stands at
@@ -56,6 +60,9 @@ struct WorldCase {
   std::string robot = "deployments/robots/iiwa14.pbtxt";  // for the arm driver (the world names its own)
   std::set<uint8_t> expected;  // acceptable final verdicts / exceptions
   uint8_t must_see = 255;      // an event that must be raised on the way (e.g. SLIP), 255 none
+  // Seed 001 VI-C: the twist must end on door motion seen by scan differencing (door/motion with
+  // at least kMotionPoints moved beams against the reference scan taken as the twist began).
+  bool twist_stopped_by_scan = false;
   double min_open = 0.0;       // sim/truth door angle [rad] or drawer travel [m] at least
   double max_open = 1e9;       // and at most
   // Where SUCCESS is said, sim/truth must show at least this much opening then: seed 001's 35
@@ -180,6 +187,19 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   EXPECT_TRUE(c.expected.count(final_event->kind())) << "final event " << final_event->kind_name() << ": "
                                                      << final_event->evidence();
   EXPECT_TRUE(seen) << "expected event kind " << int(c.must_see) << " on the way; events: " << kinds;
+  if (c.twist_stopped_by_scan) {
+    const auto* stop = fig.first_reason(kTwistStoppedByMotion);
+    ASSERT_NE(stop, nullptr) << "the twist never ended on door motion; reasons: " << fig.reason_list();
+    EXPECT_NE(stop->sub_operation.find("twist"), std::string::npos) << "ended in " << stop->sub_operation;
+    // The scan difference that stopped it: a door/motion sample before the planner said so.
+    const auto moved = std::find_if(fig.motion.begin(), fig.motion.end(), [&](const auto& m) {
+      return m.t <= stop->t + 1e-9 && m.moved_points >= kMotionPoints;
+    });
+    ASSERT_NE(moved, fig.motion.end()) << "no door/motion sample with " << kMotionPoints
+                                       << " moved beams before " << stop->t << " s";
+    std::printf("E2E %s twist stopped at %.3f s by door/motion at %.3f s (%u of %u beams moved)\n", c.name.c_str(),
+                stop->t, moved->t, moved->moved_points, moved->compared_points);
+  }
   EXPECT_GE(max_open, c.min_open) << "the true opening (sim/truth)";
   EXPECT_LE(max_open, c.max_open) << "the true opening (sim/truth)";
   if (final_event->kind() == K::SUCCESS) {
@@ -227,6 +247,7 @@ std::vector<WorldCase> worlds() {
   WorldCase push = make_case("lever_push", "lever_push.pbtxt");
   push.door.robot_x = -0.75; push.door.robot_y = 0.15; push.door.length = 0.13;
   push.expected = {K::SUCCESS}; push.min_open = 0.2;
+  push.twist_stopped_by_scan = true;
   push.success_open_issue = "a push ends at push_distance of travel, not at 35 degrees (0.283 rad seen)";
   v.push_back(push);
   WorldCase knob = make_case("knob_pull", "knob_pull.pbtxt");

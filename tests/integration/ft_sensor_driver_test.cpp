@@ -6,6 +6,7 @@
 // backend stops cleanly with a message.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cmath>
 
 #include "ajar/GripperPosePubSubTypes.h"
@@ -28,10 +29,11 @@ using ajar::test::Latest;
 const std::string kBuild = ajar::test::build_dir();
 const std::string kSource = ajar::test::source_dir();
 
-ChildProcess start(const std::string& deployment, const std::string& log_name) {
-  return ChildProcess({kBuild + "/bin/ajar_ft_sensor", "--deployment",
-                       kSource + "/tests/integration/data/" + deployment, "--component", "ft_sensor"},
-                      kBuild + "/" + log_name);
+ChildProcess start(const std::string& deployment, const std::string& log_name, int domain = -1) {
+  std::vector<std::string> args = {kBuild + "/bin/ajar_ft_sensor", "--deployment",
+                                   kSource + "/tests/integration/data/" + deployment, "--component", "ft_sensor"};
+  if (domain >= 0) args.insert(args.end(), {"--domain", std::to_string(domain)});
+  return ChildProcess(args, kBuild + "/" + log_name);
 }
 
 bool near(const geometry_msgs::msg::Wrench& w, const std::array<double, 6>& v, double tol) {
@@ -143,6 +145,59 @@ TEST(FtSensorDriver, RawWrenchComesOutFilteredCompensatedInSensorAndWorldFrames)
   EXPECT_FALSE(s.saturated()[5]);
 
   EXPECT_EQ(driver.stop(20s), 0) << driver.log();
+}
+
+// One domain, one run after another, the way e2e cases and repeated launches reuse domains: the
+// driver once segfaulted when a domain was used again. Each run has a new test participant and a
+// new driver; the first two drivers are killed with SIGKILL (their shared-memory segments and
+// data-sharing pools stay behind, as after a crash), the last is stopped cleanly. Every run must
+// filter samples and the clean stop must exit 0.
+TEST(FtSensorDriver, ServesEveryRunOnADomainReusedAfterKilledRuns) {
+  const int domain = ajar::test::domain::kFtSensorReuse;
+  ajar::test::domain::Claim claim(domain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
+  constexpr int kRuns = 3;
+  for (int run = 0; run < kRuns; ++run) {
+    SCOPED_TRACE("run " + std::to_string(run + 1) + " of " + std::to_string(kRuns));
+    ajar::runtime::ParticipantOptions options;
+    options.domain_id = domain;
+    options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
+    options.name = "ft_sensor_reuse_test";
+    ajar::runtime::Participant participant(options);
+    auto raw_writer = participant.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
+    auto pose_writer = participant.make_writer<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state");
+    Latest<geometry_msgs::msg::WrenchStamped> world;
+    auto world_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+        "ft/wrench_world", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) { world.set(m); });
+    ChildProcess driver = start("ft_sensor_driver.pbtxt", "ft_sensor_reuse_test_" + std::to_string(run) + ".log", domain);
+    ASSERT_TRUE(driver.started());
+    ASSERT_TRUE(raw_writer->wait_for_matched(1, 30s)) << driver.log();
+    ASSERT_TRUE(pose_writer->wait_for_matched(1, 30s)) << driver.log();
+    ASSERT_TRUE(world_reader->wait_for_matched(1, 30s)) << driver.log();
+    // The first test's pose and gripper weight: a pull of 5 + run N along +x_S comes out on +x_W,
+    // a figure that tells this run's samples from a stale run's.
+    ajar::msg::GripperPose pose;
+    pose.header().frame_id("world");
+    pose.X_WG().orientation().x(1.0);
+    pose.X_WG().orientation().w(0.0);
+    device::msg::RawWrench raw;
+    raw.force_S({5.0 + run, 0.0, 0.9 * 9.81});
+    bool through = false;
+    for (std::uint32_t seq = 1; seq <= 10000 && !through; ++seq) {
+      raw.sequence_number(seq);
+      raw.stamp().sec(200 + seq / 1000);
+      raw.stamp().nanosec((seq % 1000) * 1000000);
+      raw_writer->publish(raw);
+      if (seq % 10 == 1) pose_writer->publish(pose);
+      through = world.wait_for(2ms, [&](const auto& m) { return std::fabs(m.wrench().force().x() - (5.0 + run)) < 1e-6; });
+    }
+    ASSERT_TRUE(through) << "run " << run + 1 << ": no filtered sample of this run\n" << driver.log();
+    if (run + 1 < kRuns) {
+      EXPECT_EQ(driver.kill_now(20s), -SIGKILL) << driver.log();
+    } else {
+      EXPECT_EQ(driver.stop(20s), 0) << driver.log();
+    }
+  }
 }
 
 TEST(FtSensorDriver, HardwareSourceWithoutABackendStopsWithWhatToDo) {

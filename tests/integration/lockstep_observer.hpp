@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ajar/DoorMotionPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
 #include "ajar/SimTruthPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
@@ -67,6 +68,18 @@ struct RunRecord {
   std::vector<Stamped> events;  // task/event kinds
   std::vector<ajar::msg::SemanticEvent> event_samples;
   std::vector<std::pair<double, ajar::msg::SimTruth>> truth;  // (sim time, sample)
+  struct Reason {
+    double t;                   // sim time of the task/status that first carried it [s]
+    std::string sub_operation;  // the planner's step then
+    std::string text;           // task/status reason
+  };
+  std::vector<Reason> reasons;  // each change of task/status reason
+  struct Motion {
+    double t;                   // sim time of the door/motion sample [s]
+    uint32_t moved_points;      // against the reference scan
+    uint32_t compared_points;
+  };
+  std::vector<Motion> motion;   // door/motion samples with a valid reference (seed 001 VI-C)
   double max_force = 0;         // |F| on ft/wrench_world [N]
   double status_max_force = 0;  // the planner's own figure
   std::string outcome;
@@ -81,6 +94,16 @@ struct RunRecord {
     const ajar::msg::SimTruth* best = nullptr;
     for (const auto& [ts, s] : truth) if (ts <= t + 1e-12) best = &s;
     return best;
+  }
+  std::string reason_list() const {
+    std::string out;
+    for (const auto& r : reasons) out += (out.empty() ? "" : "; ") + r.sub_operation + ": " + r.text;
+    return out;
+  }
+  /// The first reason equal to `text` (nullptr when never given).
+  const Reason* first_reason(const std::string& text) const {
+    for (const auto& r : reasons) if (r.text == text) return &r;
+    return nullptr;
   }
 };
 
@@ -123,6 +146,10 @@ class Observer {
           const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
           box_.update([&] { record_.max_force = std::max(record_.max_force, n); });
         });
+    motion_ = ctx_->make_reader<msg::DoorMotionPubSubType>("door/motion", "sensor", [this](const msg::DoorMotion& m) {
+      if (!m.reference_valid()) return;
+      box_.update([&] { record_.motion.push_back({seconds(m.header().stamp()), m.moved_points(), m.compared_points()}); });
+    });
     status_ = ctx_->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [this](const msg::TaskStatus& s) {
       double now = 0;
       box_.update([&] {
@@ -130,6 +157,9 @@ class Observer {
         if (!s.outcome().empty()) record_.outcome = s.outcome();
         if (record_.phases.empty() || record_.phases.back().value != s.phase()) {
           record_.phases.push_back({seconds(s.header().stamp()), s.phase()});
+        }
+        if (!s.reason().empty() && (record_.reasons.empty() || record_.reasons.back().text != s.reason())) {
+          record_.reasons.push_back({seconds(s.header().stamp()), s.sub_operation(), s.reason()});
         }
         now = record_.sim_now;
       });
@@ -146,7 +176,7 @@ class Observer {
   /// Leaves the run and returns what it saw.
   RunRecord finish() {
     ctx_->set_state(ajar::runtime::LifecycleState::kInactive);
-    goals_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset();
+    goals_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset(); motion_.reset();
     return box_.read([&] { return record_; });
   }
 
@@ -156,7 +186,7 @@ class Observer {
   RunRecord record_;
   std::function<void(const ajar::msg::TaskGoal&)> on_goal_;
   std::function<void(const ajar::msg::TaskStatus&, double)> on_status_;
-  std::shared_ptr<ajar::runtime::ReaderBase> goals_, events_, truth_, wrench_, status_;
+  std::shared_ptr<ajar::runtime::ReaderBase> goals_, events_, truth_, wrench_, status_, motion_;
 };
 
 }  // namespace ajar::test

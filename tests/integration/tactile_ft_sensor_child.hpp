@@ -72,6 +72,15 @@ class ChildProcess {
     return exit_code();
   }
 
+  // SIGKILL, as a crash or `kill -9` ends it: no destructor runs, so its shared-memory segments
+  // and ports are left behind for the next run on the domain. The signal, negated, once it died.
+  int kill_now(std::chrono::milliseconds timeout) {
+    if (pid_ <= 0) return -1000;
+    if (!wait_for_exit(std::chrono::milliseconds(0))) kill(pid_, SIGKILL);
+    if (!wait_for_exit(timeout)) return -1000;
+    return exit_code();
+  }
+
   int exit_code() {
     std::lock_guard<std::mutex> lock(mutex_);
     return exit_code_;

@@ -227,16 +227,23 @@ Participant::Participant(const ParticipantOptions& options)
     throw std::runtime_error("cannot load Fast DDS XML profiles '" + options.qos_file +
                              "' (check the deployment's qos_file and the XML syntax)");
   }
-  if (options.participant_profile.empty()) {
-    dds::DomainParticipantQos qos = factory->get_default_participant_qos();
-    qos.name(options.name);
-    participant_ = factory->create_participant(options.domain_id, qos);
-  } else {
-    participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile);
+  // The participant's QoS: the named profile, else the QoS file's kDefaultParticipantProfile when it
+  // has one (ajar's own file turns the shared-memory transport off, see there), else Fast DDS's.
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  const std::string profile =
+      !options.participant_profile.empty() ? options.participant_profile
+      : factory->get_participant_qos_from_profile(kDefaultParticipantProfile, qos) == ReturnCode_t::RETCODE_OK
+          ? std::string(kDefaultParticipantProfile)
+          : std::string();
+  if (!profile.empty() && factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("no participant profile '" + profile + "' in '" + options.qos_file +
+                             "' (define it as <participant profile_name=...> there, or name another)");
   }
+  qos.name(options.name);
+  participant_ = factory->create_participant(options.domain_id, qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
-                             (options.participant_profile.empty() ? "" : " with profile '" + options.participant_profile + "'"));
+                             (profile.empty() ? "" : " with profile '" + profile + "'"));
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

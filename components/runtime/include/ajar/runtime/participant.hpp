@@ -44,10 +44,15 @@ class Participant;
 
 namespace dds = eprosima::fastdds::dds;
 
+/// The participant profile a QoS file may define for every participant that names none.
+inline constexpr char kDefaultParticipantProfile[] = "ajar_participant";
+
 struct ParticipantOptions {
   uint32_t domain_id = 0;
   std::string qos_file;            // Fast DDS XML profiles; empty = Fast DDS defaults
-  std::string participant_profile; // participant profile name in qos_file; empty = default QoS
+  // Participant profile name in qos_file; empty = kDefaultParticipantProfile when qos_file has it,
+  // else Fast DDS's default participant QoS.
+  std::string participant_profile;
   std::string name = "ajar";
 };
 

@@ -39,7 +39,7 @@ using FramePubSub = ajar::msg::CameraFramePubSubType;
 struct Path {
   const char* name;
   const char* qos_file;             // relative to the source root
-  const char* participant_profile;  // empty = Fast DDS defaults (SHM + UDP)
+  const char* participant_profile;  // empty = the file's ajar_participant (UDPv4), else Fast DDS defaults
   const char* endpoint_profile;
   bool loan;
 };

@@ -8,11 +8,14 @@
 //      deployment (best effort: no acknowledgement per 1 ms clock sample);
 //   3. with --answerer also the same against a minimal gravity-compensating answerer process
 //      (this binary with --answer): the floor the DDS round trip sets.
+//   4. deployments/sim.pbtxt through `ajar launch`, every component in lockstep (camera and
+//      perception included), for --deployment-seconds of sim time (0: left out) or to its verdict.
 // Usage: bench_sim [--seconds S] [--answerer] [--no-kinect] [--control-profile P] [--clock-profile P]
-//                  [--clock-every N] [--qos FILE] [--world FILE]
+//                  [--clock-every N] [--qos FILE] [--world FILE] [--deployment-seconds S] [--deployment-only]
 //        bench_sim --answer DOMAIN QOS_FILE PROFILE   (the answerer; started by the bench itself)
 // --control-profile binds hw/arm/state + hw/arm/torque_cmd on both ends to profile P of the QoS
 // file (default: the sim's lockstep default), to compare profiles.
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -25,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <mutex>
 #include <string>
@@ -55,6 +59,8 @@ struct Options {
   int clock_every = 0;          // SimParameters.clock_every_steps, 0 = the default
   std::string qos;
   std::string world;
+  double deployment_seconds = 20.0;  // [sim s] of deployments/sim.pbtxt; 0 = leave that figure out
+  bool deployment_only = false;      // only that figure
 };
 
 // Deployments are written to /tmp, so every path in them must be absolute.
@@ -274,6 +280,108 @@ Run lockstep(const Options& o, int figure, double kinect_rate_hz, bool with_arm,
   return run;
 }
 
+// The ajar processes a launch started (its children), from /proc.
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> out;
+  std::ifstream f("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children");
+  pid_t c = 0;
+  while (f >> c) out.push_back(c);
+  return out;
+}
+
+// RTF of a whole deployment in lockstep (issue 10): `ajar launch FILE` with every component (the
+// world, drivers, camera with the Kinect rendered, perception, planner, monitor), measured on the
+// `clock` topic by this process, which reads it outside the lockstep as `ajar echo` would. From
+// 0.3 s of sim time until `--deployment-seconds` more or the launch's end (the planner's verdict).
+Run deployment_lockstep(const Options& o, const std::string& deployment) {
+  const int domain = ajar::test::domain::kBenchSimDeployment;
+  ajar::runtime::ParticipantOptions po;
+  po.domain_id = static_cast<uint32_t>(domain);
+  po.qos_file = o.qos;
+  po.name = "bench_sim";
+  ajar::runtime::Participant p(po);
+  std::mutex m;
+  std::condition_variable cv;
+  double sim_now = 0;
+  auto reader = p.make_reader<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock", [&](const rosgraph_msgs::msg::Clock& c) {
+    std::lock_guard<std::mutex> lock(m);
+    sim_now = std::max(sim_now, ajar::runtime::to_seconds(ajar::runtime::from_msg(c.clock())));
+    cv.notify_all();
+  });
+  std::vector<std::string> args = {self_dir() + "/ajar", "launch", deployment, "--domain", std::to_string(domain)};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t quiet;
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&quiet, STDOUT_FILENO, STDERR_FILENO);
+  pid_t launch = -1;
+  if (posix_spawn(&launch, argv[0], &quiet, nullptr, argv.data(), environ) != 0) launch = -1;
+  posix_spawn_file_actions_destroy(&quiet);
+  Run run;
+  if (launch <= 0) {
+    std::fprintf(stderr, "bench_sim: cannot start %s\n", args[0].c_str());
+    return run;
+  }
+  // CPU per component (its --component argument), while it lives.
+  std::map<std::string, double> cpu0, cpu1;
+  auto component_of = [](pid_t pid) {
+    std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string arg, prev, name = std::to_string(pid);
+    while (std::getline(f, arg, '\0')) {
+      if (prev == "--component") name = arg;
+      prev = arg;
+    }
+    return name;
+  };
+  auto sample = [&](std::map<std::string, double>& into) {
+    for (pid_t c : children_of(launch)) {
+      double& v = into[component_of(c)];
+      v = std::max(v, cpu_seconds(c));
+    }
+  };
+  auto total = [](const std::map<std::string, double>& m) {
+    double sum = 0;
+    for (const auto& [name, v] : m) sum += v;
+    return sum;
+  };
+  auto cpu_of_launch = [&] {
+    sample(cpu1);
+    return total(cpu1);
+  };
+  auto ended = [&] { return waitpid(launch, nullptr, WNOHANG) == launch; };
+  bool exited = false;
+  {
+    std::unique_lock<std::mutex> lock(m);
+    if (cv.wait_for(lock, std::chrono::seconds(120), [&] { return sim_now >= 0.3; })) {
+      const double s0 = sim_now;
+      const auto t0 = Clock::now();
+      sample(cpu0);
+      const double c0 = total(cpu0);
+      double c1 = c0;
+      while (!exited && sim_now < s0 + o.deployment_seconds) {
+        c1 = std::max(c1, cpu_of_launch());  // children's CPU while they live
+        cv.wait_for(lock, std::chrono::milliseconds(200));
+        lock.unlock();
+        exited = ended();
+        lock.lock();
+      }
+      const double advanced = sim_now - s0;
+      run.rtf = advanced / std::chrono::duration<double>(Clock::now() - t0).count();
+      run.sim_cpu = (c1 - c0) / advanced;  // every component together
+      std::printf("  %.1f s of sim time%s; CPU s per sim s by component:", advanced,
+                  exited ? " (the launch ended: the planner's verdict)" : "");
+      for (const auto& [name, v] : cpu1) std::printf(" %s %.2f", name.c_str(), (v - cpu0[name]) / advanced);
+      std::printf("\n");
+    } else {
+      std::fprintf(stderr, "bench_sim: the deployment's clock did not start within 120 s\n");
+    }
+  }
+  if (!exited) stop(launch);
+  return run;
+}
+
 void figure(const char* what, double rtf) {
   std::printf("%-58s: real-time factor %6.2f   (%s)\n", what, rtf, load_average().c_str());
   std::fflush(stdout);
@@ -295,6 +403,8 @@ int main(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     if (a == "--seconds" && has_value) o.seconds = std::atof(argv[++i]);
     else if (a == "--answerer") o.answerer = true;
+    else if (a == "--deployment-only") o.deployment_only = true;
+    else if (a == "--deployment-seconds" && has_value) o.deployment_seconds = std::atof(argv[++i]);
     else if (a == "--no-kinect") o.kinect = false;
     else if (a == "--control-profile" && has_value) o.control_profile = argv[++i];
     else if (a == "--clock-profile" && has_value) o.clock_profile = argv[++i];
@@ -303,7 +413,7 @@ int main(int argc, char** argv) {
     else if (a == "--world" && has_value) o.world = absolute(argv[++i]);
     else {
       std::fprintf(stderr, "bench_sim: unknown argument '%s'\nusage: bench_sim [--seconds S] [--answerer] "
-                   "[--no-kinect] [--control-profile P] [--clock-profile P] [--clock-every N] [--qos FILE] [--world FILE]\n", a.c_str());
+                   "[--no-kinect] [--control-profile P] [--clock-profile P] [--clock-every N] [--qos FILE] [--world FILE] [--deployment-seconds S] [--deployment-only]\n", a.c_str());
       return 2;
     }
   }
@@ -312,6 +422,12 @@ int main(int argc, char** argv) {
   std::printf("bench_sim: %s, 1 ms steps, %.1f s of sim time per figure, %ld cores online\n", o.world.c_str(),
               o.seconds, sysconf(_SC_NPROCESSORS_ONLN));
   if (!o.control_profile.empty()) std::printf("hw/arm/state + hw/arm/torque_cmd on QoS profile '%s'\n", o.control_profile.c_str());
+  if (o.deployment_only) {
+    const Run r = deployment_lockstep(o, source_dir() + "/deployments/sim.pbtxt");
+    std::printf("%-58s: real-time factor %6.2f   (%s; CPU s per sim s, all components: %.2f)\n",
+                "deployments/sim.pbtxt, every component in lockstep", r.rtf, load_average().c_str(), r.sim_cpu);
+    return r.rtf > 0 ? 0 : 1;
+  }
   figure("world alone (physics + sensor readings, no DDS)", world_alone(o));
   if (o.kinect) {
     for (int ds : {1, 2, 4}) kinect_cost(o, 20, ds);
@@ -328,6 +444,11 @@ int main(int argc, char** argv) {
     figure("lockstep, ajar_sim + ajar_arm processes, Kinect 30 Hz", lockstep(o, 3, 30, true));
     figure("  the same, Kinect rendered at 320 x 240 (downsample 2)", lockstep(o, 4, 30, true, 2));
     figure("  the same, Kinect rendered at 160 x 120 (downsample 4)", lockstep(o, 5, 30, true, 4));
+  }
+  if (o.deployment_seconds > 0) {
+    const Run r = deployment_lockstep(o, source_dir() + "/deployments/sim.pbtxt");
+    std::printf("%-58s: real-time factor %6.2f   (%s; CPU s per sim s, all components: %.2f)\n",
+                "deployments/sim.pbtxt, every component in lockstep", r.rtf, load_average().c_str(), r.sim_cpu);
   }
   if (o.answerer) {
     figure("lockstep, ajar_sim + minimal answerer, Kinect off", lockstep(o, 6, -1, false));

@@ -190,7 +190,7 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
   if (c.twist_stopped_by_scan) {
     const auto* stop = fig.first_reason(kTwistStoppedByMotion);
     ASSERT_NE(stop, nullptr) << "the twist never ended on door motion; reasons: " << fig.reason_list();
-    EXPECT_NE(stop->sub_operation.find("twist"), std::string::npos) << "ended in " << stop->sub_operation;
+    EXPECT_NE(stop->left.find("twist"), std::string::npos) << "ended " << stop->left << " -> " << stop->sub_operation;
     // The scan difference that stopped it: a door/motion sample before the planner said so.
     const auto moved = std::find_if(fig.motion.begin(), fig.motion.end(), [&](const auto& m) {
       return m.t <= stop->t + 1e-9 && m.moved_points >= kMotionPoints;

@@ -70,7 +70,8 @@ struct RunRecord {
   std::vector<std::pair<double, ajar::msg::SimTruth>> truth;  // (sim time, sample)
   struct Reason {
     double t;                   // sim time of the task/status that first carried it [s]
-    std::string sub_operation;  // the planner's step then
+    std::string sub_operation;  // the planner's step then (the one the transition entered)
+    std::string left;           // the step of the status before (the one it left)
     std::string text;           // task/status reason
   };
   std::vector<Reason> reasons;  // each change of task/status reason
@@ -97,7 +98,7 @@ struct RunRecord {
   }
   std::string reason_list() const {
     std::string out;
-    for (const auto& r : reasons) out += (out.empty() ? "" : "; ") + r.sub_operation + ": " + r.text;
+    for (const auto& r : reasons) out += (out.empty() ? "" : "; ") + r.left + " -> " + r.sub_operation + ": " + r.text;
     return out;
   }
   /// The first reason equal to `text` (nullptr when never given).
@@ -159,8 +160,9 @@ class Observer {
           record_.phases.push_back({seconds(s.header().stamp()), s.phase()});
         }
         if (!s.reason().empty() && (record_.reasons.empty() || record_.reasons.back().text != s.reason())) {
-          record_.reasons.push_back({seconds(s.header().stamp()), s.sub_operation(), s.reason()});
+          record_.reasons.push_back({seconds(s.header().stamp()), s.sub_operation(), last_sub_operation_, s.reason()});
         }
+        last_sub_operation_ = s.sub_operation();
         now = record_.sim_now;
       });
       if (on_status_) on_status_(s, now);
@@ -184,6 +186,7 @@ class Observer {
   std::unique_ptr<ajar::runtime::NodeContext> ctx_;
   Box box_;
   RunRecord record_;
+  std::string last_sub_operation_;  // of the latest task/status (under box_)
   std::function<void(const ajar::msg::TaskGoal&)> on_goal_;
   std::function<void(const ajar::msg::TaskStatus&, double)> on_status_;
   std::shared_ptr<ajar::runtime::ReaderBase> goals_, events_, truth_, wrench_, status_, motion_;

@@ -80,12 +80,13 @@ inline constexpr int kMonitorNode = 87;        // data/monitor_node.pbtxt
 inline constexpr int kLockstepQuiet = 88;   // lockstep_determinism_test, first run
 inline constexpr int kLockstepLoaded = 89;  // lockstep_determinism_test, run under stress-ng
 inline constexpr int kSimDeployment = 90;   // deployments/sim.pbtxt as a CTest case (tests/integration/CMakeLists.txt)
+inline constexpr int kBenchSimDeployment = 91;  // bench_sim's deployments/sim.pbtxt figure
 inline constexpr int kE2eFirst = 100;       // e2e_door_test: one domain per case, 100-139
 inline constexpr int kE2eCount = 40;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 36> kEntries{{
+inline constexpr std::array<Entry, 37> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -121,6 +122,7 @@ inline constexpr std::array<Entry, 36> kEntries{{
     {"lockstep_determinism quiet", kLockstepQuiet, 1, "lockstep_determinism_test"},
     {"lockstep_determinism loaded", kLockstepLoaded, 1, "lockstep_determinism_test"},
     {"sim deployment", kSimDeployment, 1, "sim_deployment_runs_to_a_verdict"},
+    {"bench sim deployment", kBenchSimDeployment, 1, "bench_sim"},
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
 }};
 

@@ -7,9 +7,17 @@ add_library(ajar_planner_core STATIC
   src/controllers.cpp
   src/door_path.cpp
   src/planner.cpp
-  src/planner_ops.cpp)
+  src/planner_phases.cpp
+  src/ops/op_context.cpp
+  src/ops/grasp.cpp
+  src/ops/hook.cpp
+  src/ops/twist.cpp
+  src/ops/rotate.cpp
+  src/ops/pull.cpp
+  src/ops/push.cpp
+  src/ops/retreat.cpp)
 target_include_directories(ajar_planner_core PUBLIC include)
-target_link_libraries(ajar_planner_core PUBLIC ajar_config Eigen3::Eigen)
+target_link_libraries(ajar_planner_core PUBLIC ajar_config ajar_task_vocabulary Eigen3::Eigen)
 
 # The node: the core bound to DDS (node/planner_node.hpp states topics and QoS).
 if(TARGET ajar_runtime)

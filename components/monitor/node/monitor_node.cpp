@@ -4,27 +4,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include "ajar/task/vocabulary_idl.hpp"
+#include "convert.hpp"
+
 namespace ajar::monitor {
-namespace {
-
-TaskView view(const ajar::msg::TaskStatus& s) {
-  TaskView t;
-  t.task_id = s.task_id();
-  t.phase = static_cast<Phase>(s.phase());
-  t.sub_operation = s.sub_operation();
-  t.variant = s.variant();
-  t.variants_total = s.variants_total();
-  t.object_kind = s.object_kind();
-  t.angle = s.angle();
-  t.travel = s.travel();
-  t.attempt = s.attempt();
-  t.grasped = s.grasped();
-  t.outcome = s.outcome();
-  return t;
-}
-
-}  // namespace
-
 MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
   MonitorSettings s;
   std::string error;
@@ -36,7 +19,7 @@ MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
   status_reader_ = ctx.make_reader<ajar::msg::TaskStatusPubSubType>(
       "task/status", "state", [this](const ajar::msg::TaskStatus& m) {
         std::lock_guard<std::mutex> lock(mutex_);
-        status_ = view(m);
+        status_ = from_msg(m);
       });
   tactile_reader_ = ctx.make_reader<ajar::msg::TactileFeaturesPubSubType>(
       "tactile/features", "sensor", [this](const ajar::msg::TactileFeatures& f) {
@@ -130,7 +113,7 @@ void MonitorNode::publish(const Event& e, runtime::Time now) {
   m.header().stamp(runtime::to_msg(now));
   m.header().frame_id("world");
   m.task_id(e.task_id);
-  m.kind(static_cast<uint8_t>(e.kind));
+  m.kind(task::wire(e.kind));
   m.kind_name(to_string(e.kind));
   m.final(e.final);
   m.source(e.source);

@@ -52,7 +52,7 @@ std::vector<Event> Monitor::step(const Inputs& in, double now) {
     figures_.max_travel = std::max(figures_.max_travel, t.travel);
     figures_.max_angle = std::max(figures_.max_angle, t.angle);
   }
-  if (is_active && t.object_kind != 0) figures_.object_kind = t.object_kind;
+  if (is_active && t.object_kind != ObjectKind::kUnknown) figures_.object_kind = t.object_kind;
 
   if (auto f = slip_.step(t, in.force_a, in.force_b, now)) out.push_back(make(*f));
   if (auto f = wrong_direction_.step(t, force)) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "ajar/task/vocabulary_idl.hpp"
+
 namespace ajar::planner {
 namespace {
 
@@ -135,19 +137,23 @@ bool from_msg(const ajar::msg::TaskGoal& g, Strategy default_strategy, Goal& out
 ajar::msg::TaskStatus to_msg(const Status& s) {
   ajar::msg::TaskStatus m;
   m.task_id(s.task_id);
-  m.phase(static_cast<uint8_t>(s.phase));
+  m.phase(task::wire(s.phase));
   m.phase_name(to_string(s.phase));
+  m.operation(task::wire(s.operation));
   m.sub_operation(s.sub_operation);
   m.progress(s.progress);
-  m.object_kind(static_cast<uint8_t>(s.object_kind));
+  m.object_kind(task::wire(s.object_kind));
   m.angle(s.angle);
   m.travel(s.travel);
   m.attempt(s.attempt);
   m.max_force(s.max_force);
-  m.variant(s.variant);
+  m.direction(task::wire(s.variant.direction));
+  m.side(task::wire(s.variant.side));
+  m.variant(task::to_string(s.variant));
   m.variants_total(s.variants_total);
   m.grasped(s.grasped);
-  m.outcome(s.outcome);
+  m.outcome_kind(task::wire(s.outcome));
+  m.outcome(to_string(s.outcome));
   m.reason(s.reason);
   return m;
 }

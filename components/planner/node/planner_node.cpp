@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "ajar/task/vocabulary_idl.hpp"
 #include "convert.hpp"
 
 namespace ajar::planner {
@@ -181,7 +182,9 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
                     to_string(in.goal->direction));
   }
   for (const auto& e : events) {
-    if (e.kind() <= ajar::msg::SemanticEvent_Constants::PARTIAL) {
+    EventKind kind;
+    if (!task::event_kind_from_wire(e.kind(), kind)) continue;  // a kind this planner does not know
+    if (task::is_verdict(kind)) {
       // The monitor's verdict on the finished task: the planner reports it, it does not act on it.
       if (finished_ || !planner_->running()) {
         verdict_seen_ = true;
@@ -190,7 +193,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
       continue;
     }
     ctx_.log().warn("monitor: {} from {}: {}", e.kind_name(), e.source(), e.evidence());
-    in.events.push_back(static_cast<EventKind>(e.kind()));
+    in.events.push_back(kind);
   }
   // Never move the arm blindly: without a fresh gripper pose (or, in contact, a fresh wrench)
   // the core waits and the arm holds its current pose compliantly.
@@ -211,7 +214,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   const Outputs out = planner_->step(in, t, dt);
   if (out.status.phase != before || out.status.sub_operation != before_op) {
     ctx_.log().info("{:7.2f} s {}/{} [{}] attempt {}: {} (peak |F| {:.1f} N in {})", t - task_start_,
-                    to_string(out.status.phase), out.status.sub_operation, out.status.variant,
+                    to_string(out.status.phase), out.status.sub_operation, task::to_string(out.status.variant),
                     out.status.attempt, out.status.reason, op_peak_force_, before_op);
     op_peak_force_ = 0.0;
   }
@@ -224,13 +227,13 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
     finished_ = true;
     finished_at_ = t;
     ctx_.log().info("task '{}' {}: outcome {} ({}); max force {:.1f} N", out.status.task_id,
-                    to_string(out.status.phase), out.status.outcome, out.status.reason, out.status.max_force);
+                    to_string(out.status.phase), to_string(out.status.outcome), out.status.reason, out.status.max_force);
   }
   if (finished_ && settings_.exit_when_done && !exit_sent_ &&
       (verdict_seen_ || t - finished_at_ >= exit_grace_)) {
     const Status& s = planner_->status();
-    const bool success = s.phase == Phase::kDone && s.outcome == "success";
-    ctx_.log().info("OUTCOME task '{}': planner {} {}; monitor {}", s.task_id, to_string(s.phase), s.outcome,
+    const bool success = s.phase == Phase::kDone && s.outcome == task::Outcome::kSuccess;
+    ctx_.log().info("OUTCOME task '{}': planner {} {}; monitor {}", s.task_id, to_string(s.phase), to_string(s.outcome),
                     verdict_seen_ ? verdict_ : std::string("gave no verdict within exit_grace"));
     exit_sent_ = true;
     ctx_.request_exit(success ? 0 : 3);

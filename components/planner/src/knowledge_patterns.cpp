@@ -7,18 +7,6 @@
 
 namespace ajar::planner {
 
-namespace {
-
-// Names of the sides as BuiltinPatterns makes them, for the knob's turning sense.
-constexpr const char* kCcw = "ccw";
-constexpr const char* kCw = "cw";
-
-std::string side_of(const Variant& v) {
-  const auto slash = v.name.find('/');
-  return slash == std::string::npos ? "" : v.name.substr(slash + 1);
-}
-
-}  // namespace
 
 std::unique_ptr<KnowledgeBasePatterns> KnowledgeBasePatterns::open(const std::string& path, std::string& error) {
   ajar::config::KnowledgeBase kb;
@@ -55,25 +43,29 @@ ajar::config::HandleTypeKnowledge& KnowledgeBasePatterns::entry(HandleType type)
   return *t;
 }
 
-// BuiltinPatterns scores "type/direction" and "type/direction/<direction>/<side>"; the knowledge
-// base counts successes per direction and per turning sense (failures are not per direction, so
-// they do not reorder).
+// BuiltinPatterns scores a direction and a side of a direction (PriorKey); the knowledge base
+// counts successes per direction and per turning sense (failures are not per direction, so they
+// do not reorder). The file names handle types and directions by their words (types.hpp,
+// vocabulary.hpp); an entry whose handle type is not one of ajar's is kept but not used.
 void KnowledgeBasePatterns::refresh_prior() {
-  std::map<std::string, int> prior;
+  std::map<PriorKey, int> prior;
   for (const auto& t : kb_.types()) {
-    const std::string& n = t.handle_type();
+    const HandleType type = parse_handle_type(t.handle_type());
+    if (type == HandleType::kUnknown && t.handle_type() != to_string(HandleType::kUnknown)) continue;
     const auto& p = t.prior();
-    prior[n + "/push"] = static_cast<int>(p.push_successes());
-    prior[n + "/pull"] = static_cast<int>(p.pull_successes());
+    int push = static_cast<int>(p.push_successes());
+    int pull = static_cast<int>(p.pull_successes());
     // The last success breaks a tie.
-    if (p.push_successes() == p.pull_successes() && !p.last_successful_direction().empty()) {
-      if (p.last_successful_direction() == "push") prior[n + "/push"] += 1;
-      if (p.last_successful_direction() == "pull") prior[n + "/pull"] += 1;
+    Direction last = Direction::kAuto;
+    if (p.push_successes() == p.pull_successes() && task::parse(p.last_successful_direction(), last)) {
+      if (last == Direction::kPush) push += 1;
+      if (last == Direction::kPull) pull += 1;
     }
-    for (const char* d : {"push", "pull"}) {
-      const std::string key = n + "/" + d + "/" + d + "/";
-      prior[key + kCcw] = static_cast<int>(p.rotate_counterclockwise_successes());
-      prior[key + kCw] = static_cast<int>(p.rotate_clockwise_successes());
+    prior[{type, Direction::kPush, std::nullopt}] = push;
+    prior[{type, Direction::kPull, std::nullopt}] = pull;
+    for (Direction d : {Direction::kPush, Direction::kPull}) {
+      prior[{type, d, Side::kCounterClockwise}] = static_cast<int>(p.rotate_counterclockwise_successes());
+      prior[{type, d, Side::kClockwise}] = static_cast<int>(p.rotate_clockwise_successes());
     }
   }
   order_.set_prior(std::move(prior));
@@ -90,10 +82,10 @@ void KnowledgeBasePatterns::record(HandleType type, const Variant& v, bool succe
     const bool push = v.direction == Direction::kPush;
     if (push) p.set_push_successes(p.push_successes() + 1);
     else p.set_pull_successes(p.pull_successes() + 1);
-    p.set_last_successful_direction(push ? "push" : "pull");
-    const std::string side = side_of(v);
-    if (side == kCcw) p.set_rotate_counterclockwise_successes(p.rotate_counterclockwise_successes() + 1);
-    if (side == kCw) p.set_rotate_clockwise_successes(p.rotate_clockwise_successes() + 1);
+    p.set_last_successful_direction(task::to_string(v.direction));
+    if (v.side == Side::kCounterClockwise)
+      p.set_rotate_counterclockwise_successes(p.rotate_counterclockwise_successes() + 1);
+    if (v.side == Side::kClockwise) p.set_rotate_clockwise_successes(p.rotate_clockwise_successes() + 1);
   } else {
     p.set_failures(p.failures() + 1);
   }

@@ -105,7 +105,21 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.base_speed(), "base_speed", s.base_speed, error) &&
             take(p.stiffness_scale(), "stiffness_scale", s.stiffness_scale, error) &&
             take(p.perceive_timeout(), "perceive_timeout", s.perceive_timeout, error) &&
-            take(p.phase_timeout(), "phase_timeout", s.phase_timeout, error);
+            take(p.phase_timeout(), "phase_timeout", s.phase_timeout, error) &&
+            take(p.pre_pose_settle_time(), "pre_pose_settle_time", s.pre_pose_settle_time, error) &&
+            take(p.release_settle_time(), "release_settle_time", s.release_settle_time, error) &&
+            take(p.twist_motion_delay(), "twist_motion_delay", s.twist_motion_delay, error) &&
+            take(p.pull_runaway_distance(), "pull_runaway_distance", s.pull_runaway_distance, error) &&
+            take(p.gripper_closed_width(), "gripper_closed_width", s.gripper_closed_width, error) &&
+            take(p.hook_reach_past_standoff(), "hook_reach_past_standoff", s.hook_reach_past_standoff, error) &&
+            take(p.hook_reach_below_tip(), "hook_reach_below_tip", s.hook_reach_below_tip, error) &&
+            take(p.check_wait(), "check_wait", s.check_wait, error) &&
+            take(p.depart_time(), "depart_time", s.depart_time, error) &&
+            take(p.grasp_bump_force(), "grasp_bump_force", s.grasp_bump_force, error) &&
+            take(p.twist_unload(), "twist_unload", s.twist_unload, error) &&
+            take(p.pull_unload(), "pull_unload", s.pull_unload, error) &&
+            take(p.retreat_speed(), "retreat_speed", s.retreat_speed, error) &&
+            take(p.approach_margin(), "approach_margin", s.approach_margin, error);
   if (!ok) return false;
   if (rate > 0.0) {
     if (rate < 10.0 || rate > 100.0) {
@@ -118,6 +132,12 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
   if (twist_rate > 0.0) s.twist_period = 1.0 / twist_rate;
   if (p.motion_points() > 0) s.motion_points = p.motion_points();
   if (p.max_attempts() > 0) s.max_attempts = p.max_attempts();
+  if (p.pull_limit_steps() > 0) s.pull_limit_steps = p.pull_limit_steps();
+  if (p.max_approaches() > 0) s.max_approaches = p.max_approaches();
+  if (s.approach_margin >= s.reach) {
+    error = "planner parameter approach_margin must be below reach";
+    return false;
+  }
   if (s.force_stop_margin >= s.force_limit) {
     error = "planner parameter force_stop_margin must be below force_limit";
     return false;

@@ -2,22 +2,6 @@
 
 namespace ajar::planner {
 
-const char* to_string(Phase p) {
-  switch (p) {
-    case Phase::kIdle: return "IDLE";
-    case Phase::kPerceive: return "PERCEIVE";
-    case Phase::kApproach: return "APPROACH";
-    case Phase::kGrasp: return "GRASP";
-    case Phase::kOperateHandle: return "OPERATE_HANDLE";
-    case Phase::kOpen: return "OPEN";
-    case Phase::kCheck: return "CHECK";
-    case Phase::kRetreat: return "RETREAT";
-    case Phase::kDone: return "DONE";
-    case Phase::kFailed: return "FAILED";
-  }
-  return "?";
-}
-
 bool parse_strategy(const std::string& s, Strategy fallback, Strategy& out) {
   if (s.empty()) { out = fallback; return true; }
   if (s == "fused") { out = Strategy::kFused; return true; }
@@ -26,12 +10,7 @@ bool parse_strategy(const std::string& s, Strategy fallback, Strategy& out) {
   return false;
 }
 
-bool parse_direction(const std::string& s, Direction& out) {
-  if (s.empty() || s == "auto") { out = Direction::kAuto; return true; }
-  if (s == "push") { out = Direction::kPush; return true; }
-  if (s == "pull") { out = Direction::kPull; return true; }
-  return false;
-}
+bool parse_direction(const std::string& s, Direction& out) { return task::parse(s, out); }
 
 HandleType parse_handle_type(const std::string& s) {
   if (s == "lever") return HandleType::kLever;
@@ -50,15 +29,6 @@ const char* to_string(Strategy s) {
   return "?";
 }
 
-const char* to_string(Direction d) {
-  switch (d) {
-    case Direction::kAuto: return "auto";
-    case Direction::kPush: return "push";
-    case Direction::kPull: return "pull";
-  }
-  return "?";
-}
-
 const char* to_string(HandleType t) {
   switch (t) {
     case HandleType::kLever: return "lever";
@@ -66,21 +36,6 @@ const char* to_string(HandleType t) {
     case HandleType::kPull: return "pull";
     case HandleType::kBar: return "bar";
     case HandleType::kUnknown: return "unknown";
-  }
-  return "?";
-}
-
-const char* to_string(EventKind k) {
-  switch (k) {
-    case EventKind::kSuccess: return "SUCCESS";
-    case EventKind::kFail: return "FAIL";
-    case EventKind::kPartial: return "PARTIAL";
-    case EventKind::kSlip: return "SLIP";
-    case EventKind::kLocked: return "LOCKED";
-    case EventKind::kBlocked: return "BLOCKED";
-    case EventKind::kWrongDirection: return "WRONG_DIRECTION";
-    case EventKind::kSensorLost: return "SENSOR_LOST";
-    case EventKind::kComponentLost: return "COMPONENT_LOST";
   }
   return "?";
 }

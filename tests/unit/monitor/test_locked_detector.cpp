@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "ajar/monitor/detectors/locked.hpp"
+#include "variants.hpp"
 
 namespace ajar::monitor {
 namespace {
+
+using namespace test;
 
 struct Planner {
   LockedDetector d{MonitorSettings{}};
@@ -19,7 +22,7 @@ struct Planner {
     prev = t;
   }
   // One variant: 0.3 s operating the handle and 0.3 s opening at `force`, then 0.3 s retreat.
-  void variant(const char* v, double force, bool moved = false) {
+  void variant(VariantId v, double force, bool moved = false) {
     t.variant = v;
     for (int i = 0; i < 30; ++i) step(Phase::kOperateHandle, force, moved);
     for (int i = 0; i < 30; ++i) step(Phase::kOpen, force, moved);
@@ -29,10 +32,10 @@ struct Planner {
 
 TEST(MonitorLockedDetector, RaisedWhenBothTipsReachTheForceWithoutMotion) {
   Planner s;
-  s.variant("push/left", 31.0);
+  s.variant(kPushLeft, 31.0);
   EXPECT_TRUE(s.found.empty());
-  EXPECT_EQ(s.d.failed_variants(), (std::set<std::string>{"push/left"}));
-  s.variant("push/right", 31.0);
+  EXPECT_EQ(s.d.failed_variants(), (std::set<VariantId>{kPushLeft}));
+  s.variant(kPushRight, 31.0);
   ASSERT_EQ(s.found.size(), 1u);  // when push/right retreated
   EXPECT_EQ(s.found[0].kind, EventKind::kLocked);
   EXPECT_TRUE(s.found[0].final);
@@ -43,8 +46,8 @@ TEST(MonitorLockedDetector, RaisedWhenBothTipsReachTheForceWithoutMotion) {
 
 TEST(MonitorLockedDetector, DecidedWhenTheVariantEndsNotWhileItPushes) {
   Planner s;
-  s.variant("push/left", 31.0);
-  s.t.variant = "pull/down";
+  s.variant(kPushLeft, 31.0);
+  s.t.variant = kPullDown;
   for (int i = 0; i < 30; ++i) s.step(Phase::kOpen, 40.0);
   EXPECT_TRUE(s.found.empty());
   s.step(Phase::kRetreat, 1.0);
@@ -53,20 +56,20 @@ TEST(MonitorLockedDetector, DecidedWhenTheVariantEndsNotWhileItPushes) {
 
 TEST(MonitorLockedDetector, NotRaisedWhenAVariantMovedTheDoorOrStayedBelowTheForce) {
   Planner moved;
-  moved.variant("push/left", 31.0);
-  moved.variant("pull/down", 31.0, true);
+  moved.variant(kPushLeft, 31.0);
+  moved.variant(kPullDown, 31.0, true);
   EXPECT_TRUE(moved.found.empty());
-  EXPECT_EQ(moved.d.failed_variants(), (std::set<std::string>{"push/left"}));
+  EXPECT_EQ(moved.d.failed_variants(), (std::set<VariantId>{kPushLeft}));
   Planner weak;
-  weak.variant("push/left", 26.9);
-  weak.variant("push/right", 26.9);
+  weak.variant(kPushLeft, 26.9);
+  weak.variant(kPushRight, 26.9);
   EXPECT_TRUE(weak.found.empty());
   EXPECT_TRUE(weak.d.failed_variants().empty());
 }
 
 TEST(MonitorLockedDetector, ForceOutsideTheActingPhasesDoesNotCount) {
   Planner s;
-  for (const char* v : {"push/left", "push/right"}) {
+  for (const VariantId v : {kPushLeft, kPushRight}) {
     s.t.variant = v;
     for (int i = 0; i < 30; ++i) s.step(Phase::kApproach, 40.0);
     for (int i = 0; i < 30; ++i) s.step(Phase::kRetreat, 40.0);
@@ -77,32 +80,32 @@ TEST(MonitorLockedDetector, ForceOutsideTheActingPhasesDoesNotCount) {
 
 TEST(MonitorLockedDetector, TheSameVariantTwiceIsOneVariant) {
   Planner s;
-  s.variant("push/left", 31.0);
-  s.variant("push/right", 5.0);
-  s.variant("push/left", 31.0);  // the planner's retry after a slip
+  s.variant(kPushLeft, 31.0);
+  s.variant(kPushRight, 5.0);
+  s.variant(kPushLeft, 31.0);  // the planner's retry after a slip
   EXPECT_TRUE(s.found.empty());
 }
 
 TEST(MonitorLockedDetector, AWrongDirectionIsAMistakeUnlessEveryVariantFailed) {
   Planner four;
-  four.variant("pull/up", 31.0);
-  four.d.mark_wrong_direction("pull/up");
-  four.variant("pull/down", 31.0);
+  four.variant(kPullUp, 31.0);
+  four.d.mark_wrong_direction(kPullUp);
+  four.variant(kPullDown, 31.0);
   EXPECT_TRUE(four.found.empty());  // only pull/down counts
   Planner two(2);
-  two.variant("pull/up", 31.0);
-  two.d.mark_wrong_direction("pull/up");
-  two.variant("pull/down", 31.0);
+  two.variant(kPullUp, 31.0);
+  two.d.mark_wrong_direction(kPullUp);
+  two.variant(kPullDown, 31.0);
   ASSERT_EQ(two.found.size(), 1u);  // every variant of the pattern failed
 }
 
 TEST(MonitorLockedDetector, TheCurrentVariantIsEmptyOutsideATask) {
   Planner s;
-  s.t.variant = "push/left";
+  s.t.variant = kPushLeft;
   s.step(Phase::kOpen, 5.0);
-  EXPECT_EQ(s.d.current_variant(), "push/left");
+  EXPECT_EQ(s.d.current_variant(), kPushLeft);
   s.step(Phase::kDone, 5.0);
-  EXPECT_EQ(s.d.current_variant(), "");
+  EXPECT_TRUE(s.d.current_variant().empty());
 }
 
 }  // namespace

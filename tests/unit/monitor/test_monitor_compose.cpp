@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "ajar/monitor/monitor.hpp"
+#include "variants.hpp"
 
 namespace ajar::monitor {
 namespace {
+
+using namespace test;
 
 struct Task {
   Monitor m{MonitorSettings{}};
@@ -36,7 +39,7 @@ struct Task {
 
 TEST(MonitorCompose, BlockedIsDroppedAfterAFinalExceptionButTheVerdictIsNot) {
   Task r;
-  r.task.variant = "pull/none";
+  r.task.variant = kPullNone;
   r.task.phase = Phase::kOpen;
   for (int i = 0; i < 30; ++i) {
     r.task.travel = 0.005 * i;
@@ -58,17 +61,17 @@ TEST(MonitorCompose, BlockedIsDroppedAfterAFinalExceptionButTheVerdictIsNot) {
 TEST(MonitorCompose, AWrongDirectionExcusesItsVariantFromLocked) {
   for (bool wrong_direction : {true, false}) {
     Task r;
-    r.task.variant = "pull/up";
+    r.task.variant = kPullUp;
     r.task.phase = Phase::kOperateHandle;
-    r.task.sub_operation = wrong_direction ? "rotate_lever" : "twist";
+    r.task.operation = wrong_direction ? Operation::kRotateLever : Operation::kTwist;
     r.in.force = 44.0;
     r.run(30);
     r.task.phase = Phase::kRetreat;
     r.in.force = 1.0;
     r.run(30);
-    r.task.variant = "pull/down";
+    r.task.variant = kPullDown;
     r.task.phase = Phase::kOpen;
-    r.task.sub_operation = "pull";
+    r.task.operation = Operation::kPull;
     r.in.force = 31.0;
     r.run(30);
     r.task.phase = Phase::kRetreat;
@@ -80,7 +83,7 @@ TEST(MonitorCompose, AWrongDirectionExcusesItsVariantFromLocked) {
 
 TEST(MonitorCompose, DoorMotionCountsOnlyWhileAVariantActs) {
   Task r;
-  r.task.variant = "pull/none";
+  r.task.variant = kPullNone;
   r.task.phase = Phase::kApproach;
   r.in.motion_valid = true;
   r.in.moved_points = 200;  // the arm sweeping through the scan, not the door
@@ -93,7 +96,7 @@ TEST(MonitorCompose, DoorMotionCountsOnlyWhileAVariantActs) {
 
 TEST(MonitorCompose, EventsCarryTheTasksFigures) {
   Task r;
-  r.task.variant = "pull/none";
+  r.task.variant = kPullNone;
   r.task.phase = Phase::kOpen;
   r.task.grasped = true;
   r.task.travel = 0.12;

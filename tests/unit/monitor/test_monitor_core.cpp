@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "ajar/monitor/monitor.hpp"
+#include "variants.hpp"
 
 namespace ajar::monitor {
 namespace {
+
+using namespace test;
 
 constexpr double kDt = 0.01;
 
@@ -56,8 +59,8 @@ TEST(MonitorSettings, DefaultsAndBadValues) {
 TEST(Monitor, SlipWhenBothPadsDropWhileGrasped) {
   Script s;
   s.task.phase = Phase::kOpen;
-  s.task.sub_operation = "pull";
-  s.task.variant = "pull/none";
+  s.task.operation = Operation::kPull;
+  s.task.variant = kPullNone;
   s.task.grasped = false;
   s.in.force_a = s.in.force_b = 0.0;
   s.run(0.5);
@@ -81,20 +84,20 @@ TEST(Monitor, SlipWhenBothPadsDropWhileGrasped) {
 TEST(Monitor, LockedAfterBothTipsReachTheLimitWithoutMotion) {
   Script s;
   s.task.variants_total = 4;
-  for (const char* v : {"push/left", "push/right"}) {
+  for (const VariantId v : {kPushLeft, kPushRight}) {
     s.task.variant = v;
     s.task.phase = Phase::kOperateHandle;
-    s.task.sub_operation = "twist";
+    s.task.operation = Operation::kTwist;
     s.in.force = 46.0;
     s.run(0.3);
     s.task.phase = Phase::kOpen;
-    s.task.sub_operation = "push";
+    s.task.operation = Operation::kPush;
     s.in.force = 31.0;
     s.run(0.3);
     s.task.phase = Phase::kRetreat;
     s.in.force = 1.0;
     s.run(0.3);
-    if (std::string(v) == "push/left") EXPECT_EQ(s.count(EventKind::kLocked), 0);
+    if (v == kPushLeft) EXPECT_EQ(s.count(EventKind::kLocked), 0);
   }
   ASSERT_EQ(s.count(EventKind::kLocked), 1);
   const Event* e = s.find(EventKind::kLocked);
@@ -102,7 +105,7 @@ TEST(Monitor, LockedAfterBothTipsReachTheLimitWithoutMotion) {
   EXPECT_NE(e->evidence.find("push/left"), std::string::npos);
   EXPECT_NE(e->evidence.find("push/right"), std::string::npos);
   s.task.phase = Phase::kFailed;
-  s.task.outcome = "locked";
+  s.task.outcome = Outcome::kLocked;
   s.run(0.1);
   EXPECT_EQ(s.count(EventKind::kFail), 1);  // the semantic state: the door did not change
 }
@@ -110,16 +113,16 @@ TEST(Monitor, LockedAfterBothTipsReachTheLimitWithoutMotion) {
 TEST(Monitor, NotLockedWhenTheOtherVariantMovesTheDoor) {
   Script s;
   s.task.variants_total = 4;
-  s.task.variant = "push/left";
+  s.task.variant = kPushLeft;
   s.task.phase = Phase::kOpen;
-  s.task.sub_operation = "push";
+  s.task.operation = Operation::kPush;
   s.in.force = 31.0;
   s.run(0.3);
   s.task.phase = Phase::kRetreat;
   s.run(0.2);
-  s.task.variant = "pull/down";
+  s.task.variant = kPullDown;
   s.task.phase = Phase::kOpen;
-  s.task.sub_operation = "pull";
+  s.task.operation = Operation::kPull;
   s.in.force = 30.0;
   s.in.motion_valid = true;
   s.in.moved_points = 150;
@@ -134,10 +137,10 @@ TEST(Monitor, NotLockedWhenTheOtherVariantMovesTheDoor) {
 
 TEST(Monitor, BlockedWhenTheDoorStopsWithARisingForce) {
   Script s;
-  s.task.variant = "pull/none";
+  s.task.variant = kPullNone;
   s.task.phase = Phase::kOpen;
-  s.task.sub_operation = "pull";
-  s.task.object_kind = 1;
+  s.task.operation = Operation::kPull;
+  s.task.object_kind = ObjectKind::kDoor;
   for (int i = 0; i < 30; ++i) {  // moving freely
     s.task.travel = 0.005 * i;
     s.in.force = 8.0;
@@ -151,7 +154,7 @@ TEST(Monitor, BlockedWhenTheDoorStopsWithARisingForce) {
   ASSERT_EQ(s.count(EventKind::kBlocked), 1);
   EXPECT_TRUE(s.find(EventKind::kBlocked)->final);
   s.task.phase = Phase::kFailed;
-  s.task.outcome = "blocked";
+  s.task.outcome = Outcome::kBlocked;
   s.run(0.1);
   EXPECT_EQ(s.count(EventKind::kPartial), 1);  // the door is partly open
 }
@@ -160,10 +163,10 @@ TEST(Monitor, NotBlockedWhenAPushStallsWithASteadyForce) {
   // Seen in the lever_push world: the straight push line leaves the swinging door, the gripper
   // stops at 0.23 m with a steady 34 N; the planner ends its push by distance, which is no BLOCKED.
   Script s;
-  s.task.variant = "push/right";
+  s.task.variant = kPushRight;
   s.task.phase = Phase::kOpen;
-  s.task.sub_operation = "push";
-  s.task.object_kind = 1;
+  s.task.operation = Operation::kPush;
+  s.task.object_kind = ObjectKind::kDoor;
   for (int i = 0; i < 46; ++i) {
     s.task.travel = 0.005 * i;
     s.in.force = 34.5;  // pushing the door (and its closer) open
@@ -178,9 +181,9 @@ TEST(Monitor, NotBlockedWhenAPushStallsWithASteadyForce) {
 
 TEST(Monitor, WrongDirectionWhenAGraspedRotationHitsItsStop) {
   Script s;
-  s.task.variant = "pull/up";
+  s.task.variant = kPullUp;
   s.task.phase = Phase::kOperateHandle;
-  s.task.sub_operation = "rotate_lever";
+  s.task.operation = Operation::kRotateLever;
   s.task.attempt = 1;
   s.task.travel = 0.004;
   s.in.force = 20.0;
@@ -243,26 +246,26 @@ TEST(Monitor, ComponentLostOnLiveliness) {
 TEST(Monitor, VerdictsFromTheOpeningCriteria) {
   {
     Script s;
-    s.task.variant = "pull/none";
+    s.task.variant = kPullNone;
     s.task.phase = Phase::kOpen;
-    s.task.sub_operation = "pull";
-    s.task.object_kind = 1;
+    s.task.operation = Operation::kPull;
+    s.task.object_kind = ObjectKind::kDoor;
     for (int i = 0; i <= 36; ++i) {
       s.task.angle = i * 3.14159265358979 / 180.0;
       s.task.travel = 0.01 * i;
       s.run(0.05);
     }
     s.task.phase = Phase::kDone;
-    s.task.outcome = "success";
+    s.task.outcome = Outcome::kSuccess;
     s.run(0.1);
     ASSERT_EQ(s.count(EventKind::kSuccess), 1);
     EXPECT_NEAR(s.find(EventKind::kSuccess)->opening_angle, 36 * 3.14159265358979 / 180.0, 1e-9);
   }
   {
     Script s;  // the planner says done, but the drawer only moved 10 cm: partial
-    s.task.variant = "pull/none";
+    s.task.variant = kPullNone;
     s.task.phase = Phase::kOpen;
-    s.task.object_kind = 2;
+    s.task.object_kind = ObjectKind::kDrawer;
     s.task.travel = 0.10;
     s.run(0.2);
     s.task.phase = Phase::kDone;

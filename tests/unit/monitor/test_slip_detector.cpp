@@ -15,7 +15,7 @@ struct Fingers {
 
   Fingers() {
     t.phase = Phase::kOpen;
-    t.sub_operation = "pull";
+    t.operation = Operation::kPull;
     t.grasped = true;
   }
   // `steps` steps of 10 ms with these finger totals [N].

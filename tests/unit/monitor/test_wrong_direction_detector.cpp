@@ -2,15 +2,18 @@
 #include <gtest/gtest.h>
 
 #include "ajar/monitor/detectors/wrong_direction.hpp"
+#include "variants.hpp"
 
 namespace ajar::monitor {
 namespace {
 
-TaskView rotating(const char* sub_operation = "rotate_lever") {
+using namespace test;
+
+TaskView rotating(Operation operation = Operation::kRotateLever) {
   TaskView t;
   t.phase = Phase::kOperateHandle;
-  t.sub_operation = sub_operation;
-  t.variant = "pull/up";
+  t.operation = operation;
+  t.variant = kPullUp;
   t.attempt = 1;
   t.travel = 0.004;
   return t;
@@ -30,21 +33,21 @@ TEST(MonitorWrongDirectionDetector, RaisedOncePerAttemptWhenARotationReachesTheF
   EXPECT_FALSE(d.step(t, 44.0));  // the same attempt
   t.attempt = 2;
   EXPECT_TRUE(d.step(t, 44.0));
-  t.variant = "pull/down";
+  t.variant = kPullDown;
   EXPECT_TRUE(d.step(t, 44.0));
 }
 
 TEST(MonitorWrongDirectionDetector, NotRaisedOnceTheHandleMovedOrForOtherMotions) {
   WrongDirectionDetector d{MonitorSettings{}};
-  TaskView t = rotating("rotate_knob");
+  TaskView t = rotating(Operation::kRotateKnob);
   t.travel = 0.015;  // the handle turned: its stop, not the wrong way
   EXPECT_FALSE(d.step(t, 50.0));
-  t = rotating("twist");  // a twist's stop is the handle's
+  t = rotating(Operation::kTwist);  // a twist's stop is the handle's
   EXPECT_FALSE(d.step(t, 50.0));
   t = rotating();
   t.phase = Phase::kOpen;
   EXPECT_FALSE(d.step(t, 50.0));
-  t = rotating("rotate_knob");
+  t = rotating(Operation::kRotateKnob);
   t.travel = 0.0149;
   EXPECT_TRUE(d.step(t, 50.0));
 }

@@ -3,3 +3,11 @@ ajar_add_gtest(planner_core_test
   SOURCES test_planner_core.cpp test_knowledge_patterns.cpp test_door_path.cpp
   LIBS ajar_planner_core
   LABELS unit planner)
+# One test per sub-operation (components/planner/include/ajar/planner/ops/), each stepped alone
+# by op_harness.hpp.
+foreach(op grasp hook twist rotate pull push retreat)
+  ajar_add_gtest(planner_${op}_op_test
+    SOURCES test_${op}_op.cpp
+    LIBS ajar_planner_core
+    LABELS unit planner)
+endforeach()

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ajar/planner/knowledge_patterns.hpp"
+#include "ajar/planner/ops/op_context.hpp"
 
 namespace {
 
@@ -71,9 +72,9 @@ TEST(KnowledgePatterns, KnobTurningSenseThatWorkedGoesFirst) {
   DoorView d = lever_door();
   d.type = HandleType::kKnob;
   const auto first = kb->variants(HandleType::kKnob, Direction::kPull, d).front();
-  const Variant other = make_variant(HandleType::kKnob, Direction::kPull, -first.side);
+  const Variant other = make_variant(HandleType::kKnob, Direction::kPull, -side_sign(first.side));
   kb->record(HandleType::kKnob, other, true);
-  EXPECT_EQ(kb->variants(HandleType::kKnob, Direction::kPull, d).front().name, other.name);
+  EXPECT_EQ(kb->variants(HandleType::kKnob, Direction::kPull, d).front().name(), other.name());
 }
 
 TEST(KnowledgePatterns, CorruptFileIsAnErrorAndIsLeftAsItWas) {
@@ -115,6 +116,31 @@ TEST(KnowledgePatterns, KeepsThePerceptionTemplatesItDidNotWrite) {
   EXPECT_FLOAT_EQ(read.templates(0).views(0).vfh(0), 0.25f);
   ASSERT_EQ(read.types_size(), 1);
   EXPECT_EQ(read.types(0).prior().push_successes(), 1u);
+}
+
+TEST(PriorKey, NamesADirectionOrOneSideOfItAndReadsItsNameBack) {
+  const PriorKey direction{HandleType::kLever, Direction::kPush, std::nullopt};
+  const PriorKey side{HandleType::kKnob, Direction::kPull, Side::kCounterClockwise};
+  EXPECT_EQ(to_string(direction), "lever/push");
+  EXPECT_EQ(to_string(side), "knob/pull/ccw");
+  for (const PriorKey& k : {direction, side}) {
+    PriorKey read;
+    ASSERT_TRUE(parse_prior_key(to_string(k), read)) << to_string(k);
+    EXPECT_EQ(read, k);
+  }
+  PriorKey read;
+  EXPECT_FALSE(parse_prior_key("lever/push/push/left", read)) << "the old ad hoc key is not a key";
+  EXPECT_FALSE(parse_prior_key("lever/sideways", read));
+  EXPECT_FALSE(parse_prior_key("lever", read));
+}
+
+TEST(PriorKey, BuiltinPatternsCountADirectionAndItsSideApart) {
+  BuiltinPatterns b;
+  b.record(HandleType::kLever, make_variant(HandleType::kLever, Direction::kPull, -1), true);
+  const auto& prior = b.prior();
+  ASSERT_EQ(prior.size(), 2u);
+  EXPECT_EQ(prior.at(PriorKey{HandleType::kLever, Direction::kPull, std::nullopt}), 1);
+  EXPECT_EQ(prior.at(PriorKey{HandleType::kLever, Direction::kPull, Side::kUp}), 1);
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ RunResult run(Planner& p, World& w, const DoorView& door, const Goal& g, double 
     const std::string after = std::string(to_string(p.phase())) + "/" + p.status().sub_operation;
     if (std::getenv("AJAR_TEST_VERBOSE") && before != after)
       std::printf("%7.2f %-28s -> %-28s %s | %s\n", r.t, before.c_str(), after.c_str(),
-                  p.status().variant.c_str(), p.status().reason.c_str());
+                  task::to_string(p.status().variant).c_str(), p.status().reason.c_str());
     r.history.push_back(r.out);
     r.t += kDt;
     if (r.out.finished) break;
@@ -112,11 +112,11 @@ TEST(Patterns, LeverPushTriesBothTipsAndInterleavesDirections) {
   DoorView d = door_view(HandleType::kLever, {0.7, 0, 1});
   auto push = b.variants(HandleType::kLever, Direction::kPush, d);
   ASSERT_EQ(push.size(), 2u);
-  EXPECT_EQ(push[0].name, "push/left");
-  EXPECT_EQ(push[1].name, "push/right");
-  EXPECT_EQ(push[0].ops.front(), SubOp::kHook);
+  EXPECT_EQ(push[0].name(), "push/left");
+  EXPECT_EQ(push[1].name(), "push/right");
+  EXPECT_EQ(push[0].ops.front(), Operation::kHook);
   d.hinge_side = 2;  // right hinge: the free end is the right tip
-  EXPECT_EQ(b.variants(HandleType::kLever, Direction::kPush, d)[0].name, "push/right");
+  EXPECT_EQ(b.variants(HandleType::kLever, Direction::kPush, d)[0].name(), "push/right");
   auto all = b.variants(HandleType::kLever, Direction::kAuto, d);
   ASSERT_EQ(all.size(), 4u);
   EXPECT_EQ(all[0].direction, Direction::kPush);
@@ -127,7 +127,7 @@ TEST(Patterns, LeverPushTriesBothTipsAndInterleavesDirections) {
   EXPECT_EQ(b.variants(HandleType::kLever, Direction::kAuto, d)[0].direction, Direction::kPull);
   auto drawer = b.variants(HandleType::kPull, Direction::kAuto, d);
   ASSERT_EQ(drawer.size(), 2u);
-  EXPECT_EQ(drawer[0].name, "pull/none");
+  EXPECT_EQ(drawer[0].name(), "pull/none");
 }
 
 TEST(PullController, ProjectsTheForceNormalToTheTcpAxisAndSelectsLoops) {
@@ -175,7 +175,7 @@ TEST_P(PullDoor, DecidesDoorAfter20cmAndStopsAt35Degrees) {
                   decided_at_travel = pl.status().travel;
               });
   ASSERT_EQ(p.phase(), Phase::kDone) << p.status().reason;
-  EXPECT_EQ(p.status().outcome, "success");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kSuccess);
   EXPECT_EQ(p.status().object_kind, ObjectKind::kDoor);
   EXPECT_GE(decided_at_travel, s.door_decision_travel);
   EXPECT_LT(decided_at_travel, s.door_decision_travel + 0.01);
@@ -202,7 +202,7 @@ TEST(PlannerCore, APullStalledAtTheArmsReachEndsPartialAndStaysBackedOff) {
                       }
                     });
   ASSERT_EQ(p.phase(), Phase::kFailed) << p.status().reason;
-  EXPECT_EQ(p.status().outcome, "partial");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kPartial);
   ASSERT_GT(stalled_at, 0.0) << "the pull never reported a stall";
   EXPECT_LT(r.t, stalled_at + 5.0);             // well before phase_timeout
   EXPECT_GT(w.q, 5.0 * M_PI / 180.0);           // the door did move
@@ -225,7 +225,7 @@ TEST(PlannerCore, AfterABaseApproachTheWayHomeEndsAtTheStartPoseCarriedByTheBase
   for (const Outputs& o : r.history)
     if (o.base) driven += kDt * Eigen::Vector3d(o.base->vx, o.base->vy, 0.0);
   ASSERT_EQ(p.phase(), Phase::kFailed) << p.status().reason;
-  EXPECT_EQ(p.status().outcome, "locked");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kLocked);
   ASSERT_GT(driven.x(), 0.5) << "the base never approached";
   const Eigen::Vector3d home = test::start_pose().translation() + driven;
   EXPECT_LT((r.out.X_WG_eq.translation() - home).norm(), 0.01)
@@ -336,7 +336,7 @@ TEST(PlannerCore, SlipRetriesAreBounded) {
       });
   EXPECT_EQ(slips, 2);
   EXPECT_EQ(p.phase(), Phase::kFailed);
-  EXPECT_EQ(p.status().outcome, "mistakes");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kMistakes);
 }
 
 DoorView lever_view(const LeverWorld& w) {
@@ -376,13 +376,13 @@ TEST(PlannerCore, LockedLeverDoorStopsAt45NOnBothTipsAndFailsAsLocked) {
   std::vector<std::string> variants;
   int limit_stops = 0;
   run(p, w, lever_view(w), goal(Direction::kPush), 120.0, [&](double, Inputs&, const Planner& pl) {
-    if (variants.empty() || variants.back() != pl.status().variant) variants.push_back(pl.status().variant);
+    if (variants.empty() || variants.back() != task::to_string(pl.status().variant)) variants.push_back(task::to_string(pl.status().variant));
     if (pl.status().reason.find("force_limit") != std::string::npos && pl.phase() == Phase::kCheck &&
         pl.status().sub_operation == "check")
       ++limit_stops;
   });
   EXPECT_EQ(p.phase(), Phase::kFailed);
-  EXPECT_EQ(p.status().outcome, "locked");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kLocked);
   EXPECT_NE(std::find(variants.begin(), variants.end(), "push/left"), variants.end());
   EXPECT_NE(std::find(variants.begin(), variants.end(), "push/right"), variants.end());
   EXPECT_GT(limit_stops, 0);
@@ -416,7 +416,7 @@ TEST(PlannerCore, EnvironmentEventsEndTheTask) {
         if (pl.phase() == Phase::kOpen && pl.status().travel > 0.05) in.events.push_back(EventKind::kBlocked);
       });
   EXPECT_EQ(p.phase(), Phase::kFailed);
-  EXPECT_EQ(p.status().outcome, "blocked");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kBlocked);
   EXPECT_FALSE(p.status().grasped);
 }
 
@@ -431,7 +431,7 @@ TEST(PlannerCore, NoObservationFailsAfterTheTimeout) {
   Outputs o;
   for (double t = kDt; t < 2.0 && !o.finished; t += kDt) o = p.step(w.step(o, kDt), t, kDt);
   EXPECT_EQ(p.phase(), Phase::kFailed);
-  EXPECT_EQ(p.status().outcome, "not_found");
+  EXPECT_EQ(p.status().outcome, task::Outcome::kNotFound);
 }
 
 }  // namespace

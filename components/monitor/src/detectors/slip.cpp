@@ -17,7 +17,8 @@ std::optional<Finding> SlipDetector::step(const TaskView& t, std::optional<doubl
   return Finding{EventKind::kSlip, false, "tactile/features",
                  "finger A " + format_number(*force_a) + " N and finger B " + format_number(*force_b) +
                      " N below slip_force_threshold " + format_number(threshold_) +
-                     " N while grasped in " + t.sub_operation};
+                     " N while grasped in " +
+                     (t.operation != Operation::kNone ? to_string(t.operation) : to_string(t.phase))};
 }
 
 }  // namespace ajar::monitor

@@ -10,10 +10,10 @@ std::optional<Finding> VerdictDetector::step(const TaskView& t, const TaskFigure
   const bool moved = f.door_moved || f.max_travel >= partial_travel_;
   bool criteria = false;
   std::string why;
-  if (f.object_kind == 1) {
+  if (f.object_kind == ObjectKind::kDoor) {
     criteria = f.max_angle >= success_angle_;
     why = "door turned " + format_number(f.max_angle * 180.0 / 3.14159265358979323846) + " deg";
-  } else if (f.object_kind == 2) {
+  } else if (f.object_kind == ObjectKind::kDrawer) {
     criteria = f.max_travel >= success_travel_;
     why = "drawer travelled " + format_number(f.max_travel) + " m";
   } else {
@@ -26,7 +26,7 @@ std::optional<Finding> VerdictDetector::step(const TaskView& t, const TaskFigure
   else if (moved) k = EventKind::kPartial;
   return Finding{k, true, "task/status, door/motion",
                  "planner " + std::string(t.phase == Phase::kDone ? "DONE" : "FAILED") + " (" +
-                     t.outcome + "); " + why + "; max force " + format_number(f.max_force) + " N"};
+                     to_string(t.outcome) + "); " + why + "; max force " + format_number(f.max_force) + " N"};
 }
 
 }  // namespace ajar::monitor

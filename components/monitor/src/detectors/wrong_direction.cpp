@@ -4,11 +4,11 @@ namespace ajar::monitor {
 
 std::optional<Finding> WrongDirectionDetector::step(const TaskView& t, double force) {
   const bool rotating = t.phase == Phase::kOperateHandle &&
-                        (t.sub_operation == "rotate_lever" || t.sub_operation == "rotate_knob");
+                        (t.operation == Operation::kRotateLever || t.operation == Operation::kRotateKnob);
   if (!(rotating && force >= force_ && t.travel < travel_)) return std::nullopt;
-  if (!raised_.insert(t.variant + "#" + std::to_string(t.attempt)).second) return std::nullopt;
+  if (!raised_.insert({t.variant, t.attempt}).second) return std::nullopt;
   return Finding{EventKind::kWrongDirection, false, "ft/wrench_world, task/status",
-                 t.sub_operation + " reached " + format_number(force) + " N after " +
+                 std::string(to_string(t.operation)) + " reached " + format_number(force) + " N after " +
                      format_number(t.travel) + " m (< wrong_direction_travel " +
                      format_number(travel_) + " m)"};
 }

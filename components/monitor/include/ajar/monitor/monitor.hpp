@@ -64,7 +64,7 @@ class Monitor {
   explicit Monitor(MonitorSettings s);
   // now [s] on the node's clock.
   std::vector<Event> step(const Inputs& in, double now);
-  const std::set<std::string>& failed_variants() const { return locked_.failed_variants(); }
+  const std::set<VariantId>& failed_variants() const { return locked_.failed_variants(); }
 
  private:
   void reset_task(const TaskView& t, double now);

@@ -5,38 +5,35 @@
 #include <cstdint>
 #include <string>
 
+#include "ajar/task/vocabulary.hpp"
+
 namespace ajar::monitor {
 
-// Numbering equals ajar::msg::SemanticEvent_Constants.
-enum class EventKind : uint8_t {
-  kSuccess = 0, kFail = 1, kPartial = 2, kSlip = 3, kLocked = 4, kBlocked = 5,
-  kWrongDirection = 6, kSensorLost = 7, kComponentLost = 8
-};
-const char* to_string(EventKind k);
-
-// Numbering equals ajar::msg::TaskStatus_Constants.
-enum class Phase : uint8_t {
-  kIdle = 0, kPerceive = 1, kApproach = 2, kGrasp = 3, kOperateHandle = 4, kOpen = 5, kCheck = 6,
-  kRetreat = 7, kDone = 8, kFailed = 9
-};
-// A task runs from its first status until DONE or FAILED.
-bool active(Phase p);
+// The words shared with the planner are ajar/task/vocabulary.hpp's.
+using task::EventKind;
+using task::ObjectKind;
+using task::Operation;
+using task::Outcome;
+using task::Phase;
+using task::VariantId;
+using task::active;  // a task runs from its first status until DONE or FAILED
 // The gripper loads the handle or the door: the phases whose forces and motion count.
 bool acting(Phase p);
 
-// The latest task/status (idl/msg/ajar/TaskStatus.idl).
+// The latest task/status (idl/msg/ajar/TaskStatus.idl): its typed fields only, never its
+// display strings.
 struct TaskView {
   std::string task_id;
   Phase phase = Phase::kIdle;
-  std::string sub_operation;
-  std::string variant;      // "<direction>/<tip or turn>", e.g. "push/left"
+  Operation operation = Operation::kNone;  // the sub-operation acting (GRASP, OPERATE_HANDLE, OPEN)
+  VariantId variant;                       // being tried; empty before the first
   uint32_t variants_total = 0;
-  uint8_t object_kind = 0;  // 0 unknown, 1 door, 2 drawer
+  ObjectKind object_kind = ObjectKind::kUnknown;
   double angle = 0.0;       // [rad] gripper orientation change since the opening started
   double travel = 0.0;      // [m] gripper travel (world frame, a distance) since the opening started
   uint32_t attempt = 0;
   bool grasped = false;
-  std::string outcome;
+  Outcome outcome = Outcome::kNone;
 };
 
 // What the task achieved so far: the verdict's input, and carried by every event.
@@ -44,7 +41,7 @@ struct TaskFigures {
   double max_force = 0.0;   // [N] largest |F| of ft/wrench_world (world frame) during the task
   double max_travel = 0.0;  // [m] largest TaskView::travel in OPEN or CHECK
   double max_angle = 0.0;   // [rad] largest TaskView::angle in OPEN or CHECK
-  uint8_t object_kind = 0;  // the latest known during the task: 0 unknown, 1 door, 2 drawer
+  ObjectKind object_kind = ObjectKind::kUnknown;  // the latest known during the task
   bool door_moved = false;  // door motion seen while a variant acted
 };
 

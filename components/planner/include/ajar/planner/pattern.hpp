@@ -5,6 +5,8 @@
 #pragma once
 
 #include <map>
+#include <optional>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -12,25 +14,34 @@
 
 namespace ajar::planner {
 
-enum class SubOp {
-  kGrasp,        // seed 000 VI: coarse, fine, close (Procedure 1), align, depart
-  kHook,         // seed 001 VI-B: reach until contact with the door, back off, down onto the tip
-  kTwist,        // seed 001 VI-C: line at +-twist_angle from vertical with the bang-bang push
-  kRotateLever,  // grasped lever: arc about the lever pivot (normal to the door)
-  kRotateKnob,   // seed 002 II-B.3: arc about the knob axis
-  kPull,         // seed 000 VII: pull back along -z_G with the fused loops
-  kPush,         // seed 001 VI-D: straight line until push_distance or push_force_limit
-};
-const char* to_string(SubOp op);
+using task::Operation;
+using task::Side;
 
 struct Variant {
   Direction direction = Direction::kPull;  // kPush or kPull
-  // Hook: +1 left tip, -1 right tip (seen from the robot). Grasped lever: +1 free end down,
-  // -1 up. Knob: +1 counter-clockwise seen from the robot, -1 clockwise. 0: no choice.
-  int side = 0;
-  std::vector<SubOp> ops;
-  std::string name;  // "<direction>/<side>", e.g. "push/left", "pull/down", "pull/none"
+  // Hook: left or right tip (seen from the robot). Grasped lever: free end down or up. Knob:
+  // counter-clockwise or clockwise seen from the robot. kNone: the handle type has no choice.
+  Side side = Side::kNone;
+  std::vector<Operation> ops;
+  task::VariantId id() const { return {direction, side}; }
+  std::string name() const { return task::to_string(id()); }  // "push/left", "pull/none", ...
 };
+
+// What prior knowledge counts: a direction for a handle type, or one side of that direction.
+struct PriorKey {
+  HandleType handle = HandleType::kUnknown;
+  Direction direction = Direction::kPush;
+  std::optional<Side> side;  // none: the direction as a whole
+  friend bool operator<(const PriorKey& a, const PriorKey& b) {
+    return std::tie(a.handle, a.direction, a.side) < std::tie(b.handle, b.direction, b.side);
+  }
+  friend bool operator==(const PriorKey& a, const PriorKey& b) {
+    return a.handle == b.handle && a.direction == b.direction && a.side == b.side;
+  }
+};
+// "lever/push", "knob/pull/ccw", for logs and files; parse_prior_key is its inverse.
+std::string to_string(const PriorKey& k);
+bool parse_prior_key(const std::string& s, PriorKey& out);
 
 class PatternSource {
  public:
@@ -51,16 +62,18 @@ class BuiltinPatterns : public PatternSource {
   std::vector<Variant> variants(HandleType type, Direction requested,
                                 const DoorView& door) const override;
   void record(HandleType type, const Variant& v, bool success) override;
-  // Net successes (successes - failures) per "type/direction" and "type/direction/side" key.
-  const std::map<std::string, int>& prior() const { return prior_; }
+  // Net successes (successes - failures) per direction and per side of a direction.
+  const std::map<PriorKey, int>& prior() const { return prior_; }
   // Starts from knowledge gathered elsewhere (e.g. a knowledge base file), same keys.
-  void set_prior(std::map<std::string, int> prior) { prior_ = std::move(prior); }
+  void set_prior(std::map<PriorKey, int> prior) { prior_ = std::move(prior); }
 
  private:
-  int score(const std::string& key) const;
-  std::map<std::string, int> prior_;
+  int score(const PriorKey& key) const;
+  std::map<PriorKey, int> prior_;
 };
 
-Variant make_variant(HandleType type, Direction direction, int side);
+// The variant of `type` in direction `d` on its first side (sign > 0: left tip, free end down,
+// counter-clockwise), the other (< 0), or none (0, or a type without sides).
+Variant make_variant(HandleType type, Direction d, int sign);
 
 }  // namespace ajar::planner

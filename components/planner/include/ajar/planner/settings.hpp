@@ -27,6 +27,10 @@ struct PlannerSettings {
   double slip_force = 2.0;
   double twist_grace = 0.5;
   double twist_max_travel = 0.15;
+  // Door motion ends a twist only this long after it began: the reference scan requested at the
+  // start must have been taken first [s].
+  double twist_motion_delay = 0.5;
+  double twist_unload = 0.005;  // [m] after the force stop, the equilibrium point this far off the door
   // Seed 001 VI-D push.
   double push_distance = 0.30;
   double push_force_limit = 30.0;
@@ -41,6 +45,13 @@ struct PlannerSettings {
   // reach, an obstacle): pulling on only winds the equilibrium point up.
   double pull_stall_time = 5.0;
   double pull_stall_distance = 0.01;
+  // The pull's force stop: this many loop steps in a row at the stop level (a single spike is
+  // not the limit), whatever the loop rate.
+  uint32_t pull_limit_steps = 3;
+  double pull_unload = 0.01;            // [m] after the stop, the equilibrium point ahead of the gripper
+  // The pull stops moving its equilibrium point on while it is this far ahead of a gripper that
+  // does not follow [m].
+  double pull_runaway_distance = 0.08;
   double ft_position_gain = 0.003;
   double tactile_position_gain = 0.003;
   double ft_orientation_gain = 0.5;
@@ -61,12 +72,20 @@ struct PlannerSettings {
   double grasp_step_period = 0.1;
   double grasp_timeout = 10.0;
   double align_duration = 1.0;
+  // The coarse approach (grasp) and the pre-pose (hook) are left no sooner than this after the
+  // operation began, so the arm settles there before the slow approach [s].
+  double pre_pose_settle_time = 0.5;
+  double depart_time = 0.2;             // [s] the grasp settles before the handle is operated
+  double grasp_bump_force = 10.0;       // [N] against the approach: the fine approach stops there
+  double gripper_closed_width = 0.004;  // [m] Procedure 1 closed this far without touching: a miss
   // Seed 001 VI-B hook contact.
   double contact_force = 5.0;
   double back_off = 0.02;
   double hook_above = 0.06;
   double hook_standoff = 0.15;
   double tip_inset = 0.04;
+  double hook_reach_past_standoff = 0.15;  // [m] no door within hook_standoff + this: a miss
+  double hook_reach_below_tip = 0.08;      // [m] no lever within hook_above + this: a miss
   // Handle operation while grasped (seed 002 II-B.3).
   double lever_turn_angle = 45.0 * M_PI / 180.0;
   double knob_turn_angle = 70.0 * M_PI / 180.0;
@@ -75,12 +94,17 @@ struct PlannerSettings {
   uint32_t motion_points = 20;
   double check_travel = 0.05;
   double retreat_distance = 0.10;
+  double retreat_speed = 0.06;          // [m/s] backing off after the release
+  double release_settle_time = 0.5;     // [s] after opening the gripper, before backing off
   uint32_t max_attempts = 3;
   bool keep_holding_after_success = false;
+  double check_wait = 0.3;  // [s] CHECK gives door/motion this long to report the last scan
   // Reach and base.
   Eigen::Vector3d shoulder_W{0.0, 0.0, 0.91};
   double reach = 0.8;
   double base_speed = 0.2;
+  double approach_margin = 0.1;  // [m] the base stops with the handle this far inside the reach
+  uint32_t max_approaches = 2;   // base approaches before the handle counts as out of reach
   double stiffness_scale = 1.0;
   double perceive_timeout = 10.0;
   double phase_timeout = 60.0;

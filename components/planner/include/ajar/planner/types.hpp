@@ -17,21 +17,20 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ajar/task/vocabulary.hpp"
+
 namespace ajar::planner {
 
 using Pose = Eigen::Isometry3d;
 
-// Numbering equals ajar::msg::TaskStatus_Constants.
-enum class Phase : uint8_t {
-  kIdle = 0, kPerceive = 1, kApproach = 2, kGrasp = 3, kOperateHandle = 4, kOpen = 5, kCheck = 6,
-  kRetreat = 7, kDone = 8, kFailed = 9
-};
-const char* to_string(Phase p);
+// The words shared with the monitor (phases, sub-operations, directions, sides, outcomes, event
+// kinds) are ajar/task/vocabulary.hpp's.
+using task::Direction;
+using task::EventKind;
+using task::ObjectKind;
+using task::Phase;
 
 enum class Strategy { kFused, kFtOnly, kTactileOnly };
-enum class Direction { kAuto, kPush, kPull };
-// Numbering equals TaskStatus_Constants KIND_*.
-enum class ObjectKind : uint8_t { kUnknown = 0, kDoor = 1, kDrawer = 2 };
 enum class HandleType { kLever, kKnob, kPull, kBar, kUnknown };
 
 // Parses "fused"/"ft_only"/"tactile_only" (empty -> fallback); false on anything else.
@@ -39,15 +38,7 @@ bool parse_strategy(const std::string& s, Strategy fallback, Strategy& out);
 bool parse_direction(const std::string& s, Direction& out);  // "", "auto", "push", "pull"
 HandleType parse_handle_type(const std::string& s);
 const char* to_string(Strategy s);
-const char* to_string(Direction d);
 const char* to_string(HandleType t);
-
-// Numbering equals ajar::msg::SemanticEvent_Constants.
-enum class EventKind : uint8_t {
-  kSuccess = 0, kFail = 1, kPartial = 2, kSlip = 3, kLocked = 4, kBlocked = 5,
-  kWrongDirection = 6, kSensorLost = 7, kComponentLost = 8
-};
-const char* to_string(EventKind k);
 
 struct Goal {
   std::string task_id;
@@ -128,8 +119,12 @@ struct BaseCmd {
 struct Status {
   std::string task_id;
   Phase phase = Phase::kIdle;
-  std::string sub_operation;  // step of the door-opening pattern, e.g. "twist", "pull"
-  std::string variant;        // "<direction>/<tip or turn>", e.g. "push/left", "pull/down"
+  // The pattern's sub-operation acting (in GRASP, OPERATE_HANDLE, OPEN), else kNone.
+  task::Operation operation = task::Operation::kNone;
+  // For people: the stage of that operation ("coarse_approach", "close", ...) or the step of the
+  // phase ("perceive", "release", "back_off", "initial_pose", "check"). No consumer parses it.
+  std::string sub_operation;
+  task::VariantId variant;    // being tried (direction and side); empty before the pattern is known
   uint32_t variants_total = 0;
   double progress = 0.0;      // [0, 1]
   ObjectKind object_kind = ObjectKind::kUnknown;
@@ -138,7 +133,7 @@ struct Status {
   uint32_t attempt = 0;       // 1-based attempt counter (retries after mistakes)
   double max_force = 0.0;     // [N] largest contact force of the task so far
   bool grasped = false;       // the gripper holds the handle (Procedure 1 succeeded)
-  std::string outcome;        // on DONE/FAILED: "success", "partial", "locked", "blocked", ...
+  task::Outcome outcome = task::Outcome::kNone;  // on DONE / FAILED
   std::string reason;         // human readable why the last transition happened
 };
 

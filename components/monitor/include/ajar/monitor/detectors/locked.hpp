@@ -1,5 +1,5 @@
 // LOCKED (seed 001 VI-D, seed 002 II-C.3; an environment exception): the planner tries the
-// variants of the door-opening pattern ("<direction>/<tip or turn>", e.g. "push/left") one after
+// variants of the door-opening pattern (direction x side, e.g. push with the left tip) one after
 // the other. A variant failed when |F| reached locked_force while it acted on the handle or door
 // without door motion. The door is locked when two failed variants differ (both tips or both
 // turning senses of one direction, or both directions), not counting variants that were
@@ -27,11 +27,11 @@ class LockedDetector {
   // the largest since the last step. moved: the door moved in this step (the monitor's test).
   std::optional<Finding> step(const TaskView& t, const TaskView& prev, double force, bool moved);
   // A WRONG_DIRECTION on `variant`: its failure was the planner's mistake, not the door.
-  void mark_wrong_direction(const std::string& variant) { variants_[variant].wrong_direction = true; }
+  void mark_wrong_direction(const VariantId& variant) { variants_[variant].wrong_direction = true; }
 
   // The variant acting now; empty outside a task.
-  const std::string& current_variant() const { return current_; }
-  const std::set<std::string>& failed_variants() const { return failed_; }
+  const VariantId& current_variant() const { return current_; }
+  const std::set<VariantId>& failed_variants() const { return failed_; }
 
  private:
   struct VariantRecord {
@@ -43,9 +43,9 @@ class LockedDetector {
   bool locked_now(uint32_t variants_total) const;
 
   double locked_force_;  // [N]
-  std::string current_;
-  std::map<std::string, VariantRecord> variants_;
-  std::set<std::string> failed_;
+  VariantId current_;
+  std::map<VariantId, VariantRecord> variants_;
+  std::set<VariantId> failed_;
 };
 
 }  // namespace ajar::monitor

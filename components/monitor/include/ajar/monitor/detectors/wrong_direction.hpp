@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "ajar/monitor/settings.hpp"
 #include "ajar/monitor/types.hpp"
@@ -24,7 +25,7 @@ class WrongDirectionDetector {
  private:
   double force_;   // [N]
   double travel_;  // [m]
-  std::set<std::string> raised_;  // "<variant>#<attempt>"
+  std::set<std::pair<VariantId, uint32_t>> raised_;  // variant and attempt
 };
 
 }  // namespace ajar::monitor

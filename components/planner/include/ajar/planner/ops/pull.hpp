@@ -1,0 +1,40 @@
+// PULL the grasped handle (seed 000 VII): the equilibrium point moves back along -z_G at
+// pull_speed with the fused compliance loops (PullController, controllers.hpp). A lever's door is
+// a door; otherwise door or drawer is decided once after door_decision_travel by the gripper's
+// turn about the vertical (seed 000 VII-A). The door's angle is the angle the handle's path swept
+// (door_path.hpp) once it is long enough, the gripper's yaw before.
+// Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
+// the stop level for pull_limit_steps loop steps in a row (one spike is no limit; the equilibrium
+// point unloads pull_unload ahead of the gripper), or a stall (the gripper did not advance
+// pull_stall_distance in pull_stall_time). The equilibrium point stops running ahead of a gripper
+// that does not follow by more than pull_runaway_distance.
+// status.travel [m], status.angle [rad] since the pull began; status.object_kind.
+#pragma once
+
+#include "ajar/planner/controllers.hpp"
+#include "ajar/planner/door_path.hpp"
+#include "ajar/planner/ops/op_context.hpp"
+
+namespace ajar::planner {
+
+class PullOp {
+ public:
+  enum class Stage { kStart, kPulling };
+  static constexpr task::Operation kOperation = task::Operation::kPull;
+
+  explicit PullOp(const PlannerSettings& s) : controller_(s) {}
+  OpResult step(OpContext& c);
+  Stage stage() const { return stage_; }
+
+ private:
+  Stage stage_ = Stage::kStart;
+  PullController controller_;
+  DoorPath door_path_;                                   // the handle's path (the door's angle)
+  Eigen::Vector3d p0_W_ = Eigen::Vector3d::Zero();       // [m] measured TCP at the start
+  Eigen::Vector3d z0_W_ = Eigen::Vector3d::UnitZ();      // approach axis z_G at the start
+  Eigen::Vector3d progress_W_ = Eigen::Vector3d::Zero(); // [m] where the gripper last advanced
+  double progress_t_ = 0.0;                              // [s] and when
+  uint32_t steps_over_limit_ = 0;                        // consecutive steps at the stop level
+};
+
+}  // namespace ajar::planner

@@ -1,0 +1,35 @@
+// ROTATE the grasped handle (seed 002 II-B.3): the equilibrium point turns about an axis along
+// the door normal at turn_speed until the handle turned its angle (lever_turn_angle about the
+// lever's pivot, the tip farther from the grasp; knob_turn_angle about the knob's centre).
+// The variant's side picks the sense: lever free end down (+) or up, knob counter-clockwise (+)
+// or clockwise seen from the robot. Done also at the force stop level (the handle's end stop,
+// or the wrong sense: the monitor judges which).
+// status.angle: [rad] turned; status.travel: [m] the measured gripper's travel since the start.
+#pragma once
+
+#include "ajar/planner/ops/op_context.hpp"
+
+namespace ajar::planner {
+
+class RotateOp {
+ public:
+  enum class Handle { kLever, kKnob };
+  enum class Stage { kStart, kTurning };
+
+  explicit RotateOp(Handle handle) : handle_(handle) {}
+  OpResult step(OpContext& c);
+  Stage stage() const { return stage_; }
+  task::Operation operation() const {
+    return handle_ == Handle::kKnob ? task::Operation::kRotateKnob : task::Operation::kRotateLever;
+  }
+
+ private:
+  Handle handle_;
+  Stage stage_ = Stage::kStart;
+  Eigen::Vector3d pivot_W_ = Eigen::Vector3d::Zero();  // [m] a point of the rotation axis
+  double sense_ = 1.0;    // +1 / -1 about the door normal
+  double turned_ = 0.0;   // [rad]
+  Eigen::Vector3d p0_W_ = Eigen::Vector3d::Zero();  // [m] measured TCP at the start
+};
+
+}  // namespace ajar::planner

@@ -1,0 +1,31 @@
+#include "ajar/planner/ops/op_context.hpp"
+
+namespace ajar::planner {
+
+void OpContext::command_gripper(GripperCmd::Mode mode, double width, double force) const {
+  GripperCmd cmd;
+  cmd.mode = mode;
+  cmd.width = width;
+  cmd.max_force = force;
+  out.gripper = cmd;
+}
+
+bool door_moved(const Inputs& in, const AttemptEvidence& e, const PlannerSettings& s) {
+  if (e.door_motion_seen) return true;
+  return in.motion && in.motion->reference_valid && in.motion->moved_points >= s.motion_points;
+}
+
+int side_sign(task::Side s) {
+  switch (s) {
+    case task::Side::kLeft:
+    case task::Side::kDown:
+    case task::Side::kCounterClockwise: return 1;
+    case task::Side::kRight:
+    case task::Side::kUp:
+    case task::Side::kClockwise: return -1;
+    case task::Side::kNone: return 0;
+  }
+  return 0;
+}
+
+}  // namespace ajar::planner

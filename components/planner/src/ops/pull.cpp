@@ -1,0 +1,96 @@
+#include "ajar/planner/ops/pull.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ajar::planner {
+namespace {
+
+constexpr double kProgressStart = 0.4;  // status.progress runs from here to kProgressStart + kProgressSpan
+constexpr double kProgressSpan = 0.55;
+
+// Angle between two directions projected on the horizontal plane [rad]; the whole angle between
+// them when either is within about 12 degrees of the vertical (projection shorter than 0.2).
+double yaw_change(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector2d pa(a.x(), a.y()), pb(b.x(), b.y());
+  if (pa.norm() < 0.2 || pb.norm() < 0.2) return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+  return std::abs(std::atan2(pa.x() * pb.y() - pa.y() * pb.x(), pa.dot(pb)));
+}
+
+}  // namespace
+
+OpResult PullOp::step(OpContext& c) {
+  const PlannerSettings& s = c.settings;
+  const GripperView& g = c.gripper();
+  Status& st = c.status;
+  if (stage_ == Stage::kStart) {
+    p0_W_ = g.X_WG.translation();
+    z0_W_ = g.X_WG.linear().col(2);
+    controller_.reset();
+    st.object_kind = ObjectKind::kUnknown;
+    c.evidence.open_travel = 0.0;
+    progress_W_ = g.X_WG.translation();
+    progress_t_ = c.now;
+    door_path_.reset(g.X_WG.translation());
+    stage_ = Stage::kPulling;
+    return OpResult::kRunning;
+  }
+  const double travel = (g.X_WG.translation() - p0_W_).norm();
+  // Seed 000's measure: the gripper's turn about the vertical (the approach axis projected on
+  // the floor), not the whole relative rotation, which also holds the compliant twist of the
+  // grasp about the handle. It decides door or drawer. The door's angle, once the handle's path
+  // is long enough, is the angle that path swept about its circle (door_path.hpp): the gripper's
+  // yaw leads or lags a compliant grasp.
+  const double yaw = yaw_change(z0_W_, g.X_WG.linear().col(2));
+  door_path_.add(g.X_WG.translation());
+  const std::optional<double> swept = door_path_.swept_angle(s.door_decision_travel);
+  const double angle = st.object_kind == ObjectKind::kDoor && swept ? *swept : yaw;
+  st.travel = travel;
+  st.angle = angle;
+  c.evidence.open_travel = travel;
+  c.evidence.travel_proves_motion = true;
+  if (travel >= s.check_travel) c.evidence.door_motion_seen = true;
+  // A lever is on a door (seed 002's pattern per handle type). Otherwise seed 000 VII-A: door or
+  // drawer, decided once after door_decision_travel by the gripper's turn. (A knob keeps the turn
+  // test: its grasp turns about the knob, so the gripper's yaw lags the door and the pull would
+  // go on past the 35 degrees; seen: the knob slipped out and the retry hit 83 N.)
+  if (st.object_kind == ObjectKind::kUnknown && c.door.type == HandleType::kLever) st.object_kind = ObjectKind::kDoor;
+  if (st.object_kind == ObjectKind::kUnknown && travel >= s.door_decision_travel)
+    st.object_kind = yaw > s.door_decision_angle ? ObjectKind::kDoor : ObjectKind::kDrawer;
+  const bool door = st.object_kind == ObjectKind::kDoor;
+  const double goal_fraction = door ? angle / s.door_done_angle : travel / s.drawer_done_travel;
+  st.progress = kProgressStart + kProgressSpan * std::clamp(goal_fraction, 0.0, 1.0);
+  if ((door && angle >= s.door_done_angle) ||
+      (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_done_travel)) {
+    c.evidence.goal_reached = true;
+    st.reason = door ? "door turned past door_done_angle" : "drawer past drawer_done_travel";
+    return OpResult::kDone;
+  }
+  steps_over_limit_ = c.force_norm() > c.stop_force() ? steps_over_limit_ + 1 : 0;
+  if (steps_over_limit_ >= s.pull_limit_steps) {
+    // Unload: the equilibrium point goes ahead of the measured gripper, towards the handle, so
+    // the arm's spring stops pulling while q_eq catches up.
+    c.ep = g.X_WG;
+    c.ep.translation() += s.pull_unload * g.X_WG.linear().col(2);
+    st.reason = "pull force above force_limit";
+    return OpResult::kDone;
+  }
+  if ((g.X_WG.translation() - progress_W_).norm() >= s.pull_stall_distance) {
+    progress_W_ = g.X_WG.translation();
+    progress_t_ = c.now;
+  } else if (c.now - progress_t_ >= s.pull_stall_time) {
+    // The check decides what it was: partial if the door had moved, else this variant failed.
+    c.ep = g.X_WG;
+    st.reason = "the pull stalled (the gripper did not advance " +
+                std::to_string(static_cast<int>(s.pull_stall_distance * 1000.0)) + " mm in " +
+                std::to_string(static_cast<int>(s.pull_stall_time)) + " s)";
+    return OpResult::kDone;
+  }
+  // Stop pulling when the equilibrium point runs away from a gripper that does not follow.
+  const bool runaway = (c.ep.translation() - g.X_WG.translation()).norm() > s.pull_runaway_distance;
+  c.ep = controller_.update(c.ep, g.X_WG, c.in.wrench, c.in.tactile, c.strategy, c.dt, !runaway);
+  return OpResult::kRunning;
+}
+
+}  // namespace ajar::planner

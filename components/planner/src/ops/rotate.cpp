@@ -1,0 +1,52 @@
+#include "ajar/planner/ops/rotate.hpp"
+
+#include <algorithm>
+
+#include "ajar/planner/controllers.hpp"
+
+namespace ajar::planner {
+namespace {
+constexpr double kProgress = 0.35;
+}  // namespace
+
+OpResult RotateOp::step(OpContext& c) {
+  const PlannerSettings& s = c.settings;
+  const Eigen::Vector3d n = c.door.normal_W;
+  c.status.progress = kProgress;
+  const bool knob = handle_ == Handle::kKnob;
+  const double target = knob ? s.knob_turn_angle : s.lever_turn_angle;
+  const double side = side_sign(c.variant.side) >= 0 ? 1.0 : -1.0;
+  if (stage_ == Stage::kStart) {
+    if (knob) {
+      pivot_W_ = c.door.knob_center_W;
+      sense_ = side;  // +: counter-clockwise seen along -n
+    } else {
+      // The pivot is the tip farther from the grasp point (the grasp is near the free end).
+      const double dl = (c.door.tip_left_W - c.door.grasp_point_W).norm();
+      const double dr = (c.door.tip_right_W - c.door.grasp_point_W).norm();
+      pivot_W_ = dl > dr ? c.door.tip_left_W : c.door.tip_right_W;
+      const Eigen::Vector3d v = c.ep.translation() - pivot_W_;
+      const double down_sign = n.cross(v).dot(up_W()) < 0.0 ? 1.0 : -1.0;
+      sense_ = side * down_sign;
+    }
+    p0_W_ = c.gripper().X_WG.translation();
+    stage_ = Stage::kTurning;
+    return OpResult::kRunning;
+  }
+  c.status.angle = turned_;
+  c.status.travel = (c.gripper().X_WG.translation() - p0_W_).norm();
+  if (c.force_norm() > c.stop_force()) {
+    c.status.reason = "handle rotation above force_limit";
+    return OpResult::kDone;
+  }
+  if (turned_ >= target) {
+    c.status.reason = "handle turned";
+    return OpResult::kDone;
+  }
+  const double step = std::min(s.turn_speed * c.dt, target - turned_);
+  c.ep = rotate_about_axis(c.ep, pivot_W_, n, sense_ * step);
+  turned_ += step;
+  return OpResult::kRunning;
+}
+
+}  // namespace ajar::planner

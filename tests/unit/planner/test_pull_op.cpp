@@ -1,0 +1,118 @@
+// PullOp alone (ops/pull.hpp) with GraspWorld's handle already held: door and drawer goals, the
+// force stop counted in loop steps, the stall, the runaway guard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ajar/planner/ops/pull.hpp"
+#include "op_harness.hpp"
+
+namespace ajar::planner {
+namespace {
+
+using test::GraspWorld;
+using test::OpHarness;
+
+OpHarness holding(GraspWorld& w, HandleType type = HandleType::kPull) {
+  OpHarness h;
+  h.door = test::door_view(type, w.handle0);
+  h.variant = make_variant(type, Direction::kPull, 0);
+  test::hold_handle(w, h);
+  return h;
+}
+
+TEST(PullOp, ADoorIsDecidedAfterTheDecisionTravelAndDoneAtItsAngle) {
+  GraspWorld w;
+  OpHarness h = holding(w);
+  PullOp op(h.settings);
+  double decided_at = -1.0;
+  const OpResult r = h.run(w, op, 60.0, [&](const PullOp&) {
+    if (decided_at < 0.0 && h.status.object_kind != ObjectKind::kUnknown) decided_at = h.status.travel;
+  });
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
+  EXPECT_TRUE(h.evidence.goal_reached);
+  EXPECT_TRUE(h.evidence.door_motion_seen);
+  EXPECT_GE(decided_at, h.settings.door_decision_travel);
+  EXPECT_LT(decided_at, h.settings.door_decision_travel + 0.01);
+  EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
+  EXPECT_NEAR(h.evidence.open_travel, h.status.travel, 1e-12);
+  EXPECT_LT(w.max_force, h.settings.force_limit);
+}
+
+TEST(PullOp, ALeverIsOnADoorFromTheStart) {
+  GraspWorld w;
+  OpHarness h = holding(w, HandleType::kLever);
+  PullOp op(h.settings);
+  h.step(w, op);  // sets up
+  h.step(w, op);
+  EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
+}
+
+TEST(PullOp, ADrawerIsDoneAtItsTravel) {
+  GraspWorld w;
+  w.drawer = true;
+  OpHarness h = holding(w);
+  PullOp op(h.settings);
+  ASSERT_EQ(h.run(w, op, 60.0), OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "drawer past drawer_done_travel");
+  EXPECT_EQ(h.status.object_kind, ObjectKind::kDrawer);
+  EXPECT_NEAR(w.q, h.settings.drawer_done_travel, 0.01);
+}
+
+// The force stop waits pull_limit_steps loop steps above the stop level, at any loop rate: one
+// spike is not the limit.
+void expect_stop_after_limit_steps(double dt) {
+  GraspWorld w;
+  OpHarness h = holding(w);
+  h.dt = dt;
+  PullOp op(h.settings);
+  const double over = h.settings.force_limit - h.settings.force_stop_margin + 1.0;
+  auto press = [over](Inputs& in) { in.wrench->force_W = Eigen::Vector3d(over, 0, 0); };
+  ASSERT_EQ(h.step(w, op), OpResult::kRunning);         // sets up
+  ASSERT_EQ(h.step(w, op, press), OpResult::kRunning);  // a spike
+  ASSERT_EQ(h.step(w, op), OpResult::kRunning);         // gone
+  for (uint32_t i = 1; i < h.settings.pull_limit_steps; ++i)
+    ASSERT_EQ(h.step(w, op, press), OpResult::kRunning) << "step " << i << " above the stop level";
+  ASSERT_EQ(h.step(w, op, press), OpResult::kDone);
+  EXPECT_EQ(h.status.reason, "pull force above force_limit");
+  // Unloaded: the equilibrium point pull_unload ahead of the measured gripper, along z_G.
+  const Pose& X = w.X_WG;
+  EXPECT_NEAR((h.ep.translation() - X.translation() - h.settings.pull_unload * X.linear().col(2)).norm(), 0.0, 1e-9);
+}
+
+TEST(PullOp, TheForceStopCountsLoopStepsAt50Hz) { expect_stop_after_limit_steps(0.02); }
+TEST(PullOp, TheForceStopCountsLoopStepsAt100Hz) { expect_stop_after_limit_steps(0.01); }
+
+TEST(PullOp, AGripperThatDoesNotAdvanceStallsThePull) {
+  GraspWorld w;
+  w.reach_min_x = 0.62;  // the arm's reach stops the gripper a few degrees open
+  OpHarness h = holding(w);
+  PullOp op(h.settings);
+  const OpResult r = h.run(w, op, 60.0);
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "the pull stalled (the gripper did not advance 10 mm in 5 s)");
+  EXPECT_FALSE(h.evidence.goal_reached);
+  EXPECT_NEAR((h.ep.translation() - w.X_WG.translation()).norm(), 0.0, 1e-9);  // stopped where it is
+}
+
+TEST(PullOp, TheEquilibriumPointStopsRunningAheadOfAGripperThatDoesNotFollow) {
+  GraspWorld w;
+  w.locked = true;
+  OpHarness h = holding(w);
+  h.settings.force_limit = 1000.0;  // no force stop: the runaway guard alone
+  h.settings.pull_stall_time = 1000.0;
+  PullOp op(h.settings);
+  double farthest = 0.0;
+  for (int i = 0; i < 500; ++i) {
+    ASSERT_EQ(h.step(w, op), OpResult::kRunning) << h.status.reason;
+    farthest = std::max(farthest, (h.ep.translation() - w.X_WG.translation()).norm());
+  }
+  // At most one step of pull_speed past the guard (the corrections add a little).
+  EXPECT_GT(farthest, h.settings.pull_runaway_distance);
+  EXPECT_LT(farthest, h.settings.pull_runaway_distance + 0.005);
+}
+
+}  // namespace
+}  // namespace ajar::planner

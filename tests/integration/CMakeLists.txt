@@ -62,6 +62,11 @@ if(TARGET ajar_monitor)
     LABELS integration monitor)
   add_dependencies(monitor_node_test ajar_monitor)
 endif()
+if(TARGET ajar_planner_node AND TARGET ajar_monitor_node)
+  # The typed planner-monitor contract, converted in memory (no DDS).
+  ajar_add_gtest(task_contract_test SOURCES task_contract_test.cpp LIBS ajar_planner_node ajar_monitor_node
+    LABELS integration planner monitor)
+endif()
 
 # --- tactile and ft_sensor drivers (sensor-drivers issue 3) -----------------------------------
 # Each test starts the driver binary as a separate process with a deployment under data/.

@@ -65,12 +65,16 @@ class MonitorNodeTest : public ::testing::Test {
     monitor_.reset();
   }
 
+  // The monitor reads the typed fields; the display strings go along as the planner sends them.
   void send_status(const std::string& id, uint8_t phase, bool grasped, double angle, double travel,
-                   uint8_t kind = P::KIND_UNKNOWN, const std::string& outcome = "") {
+                   uint8_t kind = P::KIND_UNKNOWN, uint8_t outcome = P::OUTCOME_NONE) {
     msg::TaskStatus s;
     s.task_id(id);
     s.phase(phase);
+    s.operation(phase == P::OPEN ? P::OP_PULL : P::OP_NONE);
     s.sub_operation(phase == P::OPEN ? "pull" : "");
+    s.direction(P::DIRECTION_PULL);
+    s.side(P::SIDE_NONE);
     s.variant("pull/none");
     s.variants_total(1);
     s.attempt(1);
@@ -78,7 +82,8 @@ class MonitorNodeTest : public ::testing::Test {
     s.angle(angle);
     s.travel(travel);
     s.object_kind(kind);
-    s.outcome(outcome);
+    s.outcome_kind(outcome);
+    s.outcome(outcome == P::OUTCOME_SUCCESS ? "success" : "");
     status_->publish(s);
   }
   void send_sensors(double force_a, double force_b, double force) {
@@ -149,7 +154,7 @@ TEST_F(MonitorNodeTest, SlipSensorLostSuccessAndComponentLostWithEvidence) {
   ASSERT_TRUE(wait_event("m2", K::SLIP, e));
   EXPECT_NEAR(e.opening_angle(), 0.65, 1e-9);
   send_sensors(3.0, 3.0, 8.0);
-  send_status("m2", P::DONE, false, 0.65, 0.45, P::KIND_DOOR, "success");
+  send_status("m2", P::DONE, false, 0.65, 0.45, P::KIND_DOOR, P::OUTCOME_SUCCESS);
   ASSERT_TRUE(wait_event("m2", K::SUCCESS, e)) << "no SUCCESS verdict";
   EXPECT_TRUE(e.final());
   EXPECT_NE(e.evidence().find("door turned 37.2 deg"), std::string::npos) << e.evidence();

@@ -201,6 +201,7 @@ TEST_F(PlannerNodeTest, GraspsWithTrackPointsHoldsOnStaleInputsAndEndsOnLocked) 
   ASSERT_TRUE(wait([&] { return status_.phase() == msg::TaskStatus_Constants::RETREAT; }, 5s));
   ASSERT_TRUE(wait([&] { return status_.phase() == msg::TaskStatus_Constants::FAILED; }, 30s))
       << "retreat did not end; phase " << status_.phase_name() << "/" << status_.sub_operation();
+  EXPECT_EQ(status_.outcome_kind(), msg::TaskStatus_Constants::OUTCOME_LOCKED);
   EXPECT_EQ(status_.outcome(), "locked");
   EXPECT_LT(ajar::test::distance(last_ep_.X_WG(), start), 0.01) << "retreat ends at the initial pose";
   EXPECT_NEAR(last_gripper_.width(), 0.09, 1e-9) << "the gripper is opened before the retreat";

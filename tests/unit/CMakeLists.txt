@@ -1,4 +1,5 @@
 add_subdirectory(runtime)
+add_subdirectory(task)
 ajar_add_part(tactile)
 ajar_add_part(ft_sensor)
 ajar_add_part(camera)

@@ -80,6 +80,39 @@ TEST(PlannerSettings, DefaultsAreThePapersNumbers) {
   EXPECT_NEAR(s.door_done_angle, 35.0 * M_PI / 180.0, 1e-12);
   EXPECT_DOUBLE_EQ(s.drawer_done_travel, 0.25);
   EXPECT_FALSE(s.has_start_task);
+  // The sub-operations' tolerances, named (ops/*.hpp), at the values they had as literals.
+  EXPECT_DOUBLE_EQ(s.pre_pose_settle_time, 0.5);
+  EXPECT_DOUBLE_EQ(s.release_settle_time, 0.5);
+  EXPECT_DOUBLE_EQ(s.twist_motion_delay, 0.5);
+  EXPECT_EQ(s.pull_limit_steps, 3u);
+  EXPECT_DOUBLE_EQ(s.pull_runaway_distance, 0.08);
+  EXPECT_DOUBLE_EQ(s.gripper_closed_width, 0.004);
+  EXPECT_DOUBLE_EQ(s.hook_reach_past_standoff, 0.15);
+  EXPECT_DOUBLE_EQ(s.hook_reach_below_tip, 0.08);
+  EXPECT_DOUBLE_EQ(s.check_wait, 0.3);
+  EXPECT_DOUBLE_EQ(s.depart_time, 0.2);
+  EXPECT_DOUBLE_EQ(s.grasp_bump_force, 2.0 * s.contact_force);
+  EXPECT_DOUBLE_EQ(s.twist_unload, 0.25 * s.back_off);
+  EXPECT_DOUBLE_EQ(s.pull_unload, 0.5 * s.back_off);
+  EXPECT_DOUBLE_EQ(s.retreat_speed, 2.0 * s.fine_speed);
+  EXPECT_DOUBLE_EQ(s.approach_margin, 0.1);
+  EXPECT_EQ(s.max_approaches, 2u);
+}
+
+TEST(PlannerSettings, TheSubOperationsTolerancesComeFromTheParameters) {
+  config::PlannerParameters p;
+  p.set_check_wait(0.6);
+  p.set_pull_limit_steps(5);
+  p.set_pull_runaway_distance(0.05);
+  PlannerSettings s;
+  std::string err;
+  ASSERT_TRUE(resolve_settings(p, s, err)) << err;
+  EXPECT_DOUBLE_EQ(s.check_wait, 0.6);
+  EXPECT_EQ(s.pull_limit_steps, 5u);
+  EXPECT_DOUBLE_EQ(s.pull_runaway_distance, 0.05);
+  p.set_release_settle_time(-1.0);
+  EXPECT_FALSE(resolve_settings(p, s, err));
+  EXPECT_NE(err.find("release_settle_time"), std::string::npos) << err;
 }
 
 TEST(PlannerSettings, BadValuesAreReportedWithTheField) {

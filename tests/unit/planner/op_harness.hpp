@@ -1,7 +1,9 @@
 // Steps one sub-operation (ajar/planner/ops/*.hpp) alone against a quasi-static world of
 // door_world.hpp, as the planner would: each step the world answers the last equilibrium point
 // and gripper command, the operation gets a context over the harness's state, and its result
-// and stage are recorded. 50 Hz unless `dt` is changed.
+// and stage are recorded. 50 Hz unless `dt` is changed. A test builds the operation at the time
+// of its first step (`h.t`); the planner builds it one loop step earlier, at the end of the
+// operation before, so a stage's clock reads one step more there.
 #pragma once
 
 #include <cstddef>

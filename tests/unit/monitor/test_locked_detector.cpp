@@ -44,6 +44,15 @@ TEST(MonitorLockedDetector, RaisedWhenBothTipsReachTheForceWithoutMotion) {
             "force reached locked_force 27 N without door motion on: push/left (31 N), push/right (31 N)");
 }
 
+TEST(MonitorLockedDetector, TheEvidenceListsTheFailedVariantsByName) {
+  Planner s;
+  s.variant(kPushLeft, 31.0);
+  s.variant(kPullDown, 32.0);
+  ASSERT_EQ(s.found.size(), 1u);
+  EXPECT_EQ(s.found[0].evidence,
+            "force reached locked_force 27 N without door motion on: pull/down (32 N), push/left (31 N)");
+}
+
 TEST(MonitorLockedDetector, DecidedWhenTheVariantEndsNotWhileItPushes) {
   Planner s;
   s.variant(kPushLeft, 31.0);

@@ -32,9 +32,12 @@ std::optional<Finding> LockedDetector::step(const TaskView& t, const TaskView& p
     close_variant();
     current_ = is_active ? t.variant : VariantId{};
     if (locked_now(t.variants_total)) {
+      // Listed by name ("pull/down" before "push/left"), as people read them.
+      std::map<std::string, double> peaks;
+      for (const auto& v : failed_) peaks[to_string(v)] = variants_[v].peak;
       std::string list;
-      for (const auto& v : failed_)
-        list += (list.empty() ? "" : ", ") + to_string(v) + " (" + format_number(variants_[v].peak) + " N)";
+      for (const auto& [name, peak] : peaks)
+        list += (list.empty() ? "" : ", ") + name + " (" + format_number(peak) + " N)";
       found = Finding{EventKind::kLocked, true, "ft/wrench_world, door/motion",
                       "force reached locked_force " + format_number(locked_force_) +
                           " N without door motion on: " + list};

@@ -13,7 +13,6 @@ namespace ajar::planner {
 class GraspOp {
  public:
   enum class Stage { kOpenGripper, kCoarseApproach, kFineApproach, kClose, kAlign, kDepart };
-  static constexpr task::Operation kOperation = task::Operation::kGrasp;
 
   explicit GraspOp(double now) : stage_start_(now) {}
   OpResult step(OpContext& c);

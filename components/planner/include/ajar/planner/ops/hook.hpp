@@ -14,7 +14,6 @@ namespace ajar::planner {
 class HookOp {
  public:
   enum class Stage { kCloseGripper, kReachPrePose, kReachDoor, kBackOff, kDownToHandle };
-  static constexpr task::Operation kOperation = task::Operation::kHook;
 
   explicit HookOp(double now) : stage_start_(now) {}
   OpResult step(OpContext& c);

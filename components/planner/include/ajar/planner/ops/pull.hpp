@@ -20,7 +20,6 @@ namespace ajar::planner {
 class PullOp {
  public:
   enum class Stage { kStart, kPulling };
-  static constexpr task::Operation kOperation = task::Operation::kPull;
 
   explicit PullOp(const PlannerSettings& s) : controller_(s) {}
   OpResult step(OpContext& c);

@@ -13,7 +13,6 @@ namespace ajar::planner {
 class PushOp {
  public:
   enum class Stage { kStart, kPushing };
-  static constexpr task::Operation kOperation = task::Operation::kPush;
 
   OpResult step(OpContext& c);
   Stage stage() const { return stage_; }

@@ -19,9 +19,6 @@ class RotateOp {
   explicit RotateOp(Handle handle) : handle_(handle) {}
   OpResult step(OpContext& c);
   Stage stage() const { return stage_; }
-  task::Operation operation() const {
-    return handle_ == Handle::kKnob ? task::Operation::kRotateKnob : task::Operation::kRotateLever;
-  }
 
  private:
   Handle handle_;

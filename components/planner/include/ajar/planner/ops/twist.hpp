@@ -16,7 +16,6 @@ namespace ajar::planner {
 class TwistOp {
  public:
   enum class Stage { kStart, kTwisting };
-  static constexpr task::Operation kOperation = task::Operation::kTwist;
 
   explicit TwistOp(double now) : start_(now), last_twist_step_(now) {}
   OpResult step(OpContext& c);

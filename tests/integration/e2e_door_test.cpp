@@ -135,7 +135,10 @@ TEST_P(E2eTest, OpensOrReportsWithinTheForceLimit) {
     auto last_answer = std::make_shared<double>(-1.0);
     observer.start(
         [&c, obs_writer](const msg::TaskGoal& g) { obs_writer->publish(observation(c, g.task_id())); },
-        [&c, obs_writer, last_answer](const msg::TaskStatus& s, double sim_now) {
+        [&c, obs_writer, last_answer](const msg::TaskStatus& s, double) {
+          // The status's own stamp, not the latest sim/truth here: which of the two topics of one
+          // step arrives first is not fixed, and the answer must be the same in every run.
+          const double sim_now = ajar::test::seconds(s.header().stamp());
           if (s.phase() != msg::TaskStatus_Constants::PERCEIVE || sim_now <= *last_answer + 0.1) return;
           *last_answer = sim_now;
           auto o = observation(c, s.task_id());

@@ -57,15 +57,8 @@ std::optional<DoorLine> find_door_line(const std::vector<Eigen::Vector2d>& scan_
   cv::HoughLinesP(img, segments, 1.0, M_PI / 360.0, static_cast<int>(0.3 * min_len_px), min_len_px, 4.0);
   const Eigen::Vector2d heading(std::cos(robot_heading), std::sin(robot_heading));
   const double cos_max = std::cos(prm.max_facing_angle);
-  // Seed 001 takes the farthest segment (doors are recessed or flush with the wall). A door left
-  // ajar towards the robot breaks that: the wall beside it is then farther, and a door frame
-  // taken from the wall cuts the tilted leaf into a "handle" (seen: the default door after a push
-  // that unlatched it, "7x15 cm"). The handle is on the door, so a segment that spans the
-  // designated point (its projection within kSpanMargin of the segment) is the door before any
-  // that does not; among equals, the farthest, as in seed 001.
-  constexpr double kSpanMargin = 0.03;  // [m]
+  // Seed 001: of the segments that pass, the farthest (doors are recessed or flush with the wall).
   double best_dist = -1;
-  bool best_spans = false;
   Eigen::Vector2d best_a = Eigen::Vector2d::Zero(), best_b = Eigen::Vector2d::Zero();
   int rejected_far = 0, rejected_angle = 0;
   for (const auto& s : segments) {
@@ -77,11 +70,7 @@ std::optional<DoorLine> find_door_line(const std::vector<Eigen::Vector2d>& scan_
     const Eigen::Vector2d normal(-dir.y(), dir.x());
     if (std::abs(normal.dot(heading)) < cos_max) { ++rejected_angle; continue; }
     const double perp = std::abs((robot_xy - a).dot(normal));  // robot to the segment's line
-    const double along = (designated_xy - a).dot(dir);
-    const bool spans = along >= -kSpanMargin && along <= (b - a).norm() + kSpanMargin;
-    if ((spans && !best_spans) || (spans == best_spans && perp > best_dist)) {
-      best_dist = perp; best_spans = spans; best_a = a; best_b = b;
-    }
+    if (perp > best_dist) { best_dist = perp; best_a = a; best_b = b; }
   }
   if (best_dist < 0) {
     why = "no scan line segment longer than " + std::to_string(prm.min_length) + " m near the designated point (" +

@@ -45,21 +45,6 @@ TEST(DoorLine, ClosedDoorFlushWithTheWall) {
   EXPECT_NEAR(line->point.x(), 0.0, 0.01);
 }
 
-// The default door after a push unlatched it: released, it swings 9 degrees towards the robot.
-// The wall is then farther than the leaf; seed 001's "farthest segment" alone takes the wall.
-TEST(DoorLine, DoorAjarTowardsTheRobotIsTheLeafNotTheWall) {
-  for (double deg : {5.0, 9.0, 15.0}) {
-    const double a = deg * M_PI / 180.0;
-    // The handle moved with the leaf; the designated point is where the person gave it, on the
-    // closed door.
-    std::string why;
-    const auto line = find_door_line(scene(a), kHandle, kRobot, 0.0, DoorLineParams{}, why);
-    ASSERT_TRUE(line) << deg << " deg: " << why;
-    const Vector2d leaf_normal(-std::cos(a), -std::sin(a));
-    EXPECT_LT(angle_deg(line->normal, leaf_normal), 1.5) << deg << " deg ajar";
-  }
-}
-
 // Seed 001's reason for the farthest segment still holds: something flat in front of the door
 // that spans the designated point (a box, a cart) is not the door.
 TEST(DoorLine, ObjectInFrontOfTheDoorIsNotTheDoor) {

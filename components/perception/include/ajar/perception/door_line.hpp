@@ -2,9 +2,7 @@
 // Seed 001 IV-A: the door's orientation and distance from a planar scan. Line segments longer
 // than 0.3 m (OpenCV probabilistic Hough transform on the scan drawn into a 1 cm image), within
 // 0.5 m of the designated point, within 45 degrees of facing the robot; of those, the one
-// farthest from the robot (doors are recessed or flush with the wall), taking first the segments
-// that span the designated point (a door left ajar towards the robot is nearer than its wall).
-// The chosen segment is then
+// farthest from the robot (doors are recessed or flush with the wall). The chosen segment is then
 // refined by a total least-squares fit of the scan points near it.
 #include <optional>
 #include <string>

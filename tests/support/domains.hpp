@@ -46,6 +46,7 @@ inline constexpr int kFtSensorDriver = 11;        // data/ft_sensor_driver.pbtxt
 inline constexpr int kTactileHardware = 12;       // data/tactile_hardware.pbtxt
 inline constexpr int kTactileBadParameters = 13;  // data/tactile_bad_parameters.pbtxt
 inline constexpr int kFtSensorHardware = 14;      // data/ft_sensor_hardware.pbtxt
+inline constexpr int kFtSensorReuse = 15;         // ft_sensor_driver.pbtxt on a domain used again and again
 // camera (camera_pipeline_test.cpp: one domain per case, camera_bus.pbtxt's overridden but for the first)
 inline constexpr int kCameraPipelineFrame = 20;     // data/camera_bus.pbtxt
 inline constexpr int kCameraHardware = 21;          // data/camera_hardware.pbtxt
@@ -79,6 +80,7 @@ inline constexpr int kMonitorNode = 87;        // data/monitor_node.pbtxt
 inline constexpr int kLockstepQuiet = 88;   // lockstep_determinism_test, first run
 inline constexpr int kLockstepLoaded = 89;  // lockstep_determinism_test, run under stress-ng
 inline constexpr int kSimDeployment = 90;   // deployments/sim.pbtxt as a CTest case (tests/integration/CMakeLists.txt)
+inline constexpr int kBenchSimDeployment = 91;  // bench_sim's deployments/sim.pbtxt figure
 inline constexpr int kE2eFirst = 100;       // e2e_door_test: one domain per case, 100-139
 inline constexpr int kE2eCount = 40;
 // ajar eval (components/eval): its trials claim their domains with the same lock files
@@ -89,7 +91,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 37> kEntries{{
+inline constexpr std::array<Entry, 39> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -102,6 +104,7 @@ inline constexpr std::array<Entry, 37> kEntries{{
     {"tactile hardware", kTactileHardware, 1, "tactile_driver_test", "tactile_hardware.pbtxt"},
     {"tactile bad parameters", kTactileBadParameters, 1, "tactile_driver_test", "tactile_bad_parameters.pbtxt"},
     {"ft_sensor hardware", kFtSensorHardware, 1, "ft_sensor_driver_test", "ft_sensor_hardware.pbtxt"},
+    {"ft_sensor domain reuse", kFtSensorReuse, 1, "ft_sensor_driver_test"},
     {"camera pipeline frame", kCameraPipelineFrame, 1, "camera_pipeline_test", "camera_bus.pbtxt"},
     {"camera hardware", kCameraHardware, 1, "camera_hardware_test", "camera_hardware.pbtxt"},
     {"camera pipeline odometry", kCameraPipelineOdometry, 1, "camera_pipeline_test"},
@@ -124,6 +127,7 @@ inline constexpr std::array<Entry, 37> kEntries{{
     {"lockstep_determinism quiet", kLockstepQuiet, 1, "lockstep_determinism_test"},
     {"lockstep_determinism loaded", kLockstepLoaded, 1, "lockstep_determinism_test"},
     {"sim deployment", kSimDeployment, 1, "sim_deployment_runs_to_a_verdict"},
+    {"bench sim deployment", kBenchSimDeployment, 1, "bench_sim"},
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
     {"eval determinism (2 job slots)", kEvalDeterminismFirst, kEvalDeterminismCount, "eval_determinism_test"},
     {"ajar eval default trial slots", kEvalDefaultFirst, kEvalDefaultCount, "ajar eval (not a test: its default --domain)"},

@@ -57,6 +57,7 @@ std::optional<DoorLine> find_door_line(const std::vector<Eigen::Vector2d>& scan_
   cv::HoughLinesP(img, segments, 1.0, M_PI / 360.0, static_cast<int>(0.3 * min_len_px), min_len_px, 4.0);
   const Eigen::Vector2d heading(std::cos(robot_heading), std::sin(robot_heading));
   const double cos_max = std::cos(prm.max_facing_angle);
+  // Seed 001: of the segments that pass, the farthest (doors are recessed or flush with the wall).
   double best_dist = -1;
   Eigen::Vector2d best_a = Eigen::Vector2d::Zero(), best_b = Eigen::Vector2d::Zero();
   int rejected_far = 0, rejected_angle = 0;

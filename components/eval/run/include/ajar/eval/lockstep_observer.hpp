@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ajar/DoorObservationPubSubTypes.h"
+#include "ajar/DoorMotionPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
 #include "ajar/SimTruthPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
@@ -109,6 +110,19 @@ struct RunRecord {
   // task/status samples that changed phase, variant, attempt or outcome (the first of each).
   std::vector<ajar::msg::TaskStatus> status_changes;
   std::vector<ajar::msg::DoorObservation> observations;  // every door/observation
+  struct Reason {
+    double t;                   // sim time of the task/status that first carried it [s]
+    std::string sub_operation;  // the planner's step then (the one the transition entered)
+    std::string left;           // the step of the status before (the one it left)
+    std::string text;           // task/status reason
+  };
+  std::vector<Reason> reasons;  // each change of task/status reason
+  struct Motion {
+    double t;                   // sim time of the door/motion sample [s]
+    uint32_t moved_points;      // against the reference scan
+    uint32_t compared_points;
+  };
+  std::vector<Motion> motion;   // door/motion samples with a valid reference (seed 001 VI-C)
 
   const ajar::msg::SemanticEvent* final_event() const {
     for (const auto& e : event_samples) if (e.final()) return &e;
@@ -119,6 +133,16 @@ struct RunRecord {
     const ajar::msg::SimTruth* best = nullptr;
     for (const auto& [ts, s] : truth) if (ts <= t + 1e-12) best = &s;
     return best;
+  }
+  std::string reason_list() const {
+    std::string out;
+    for (const auto& r : reasons) out += (out.empty() ? "" : "; ") + r.left + " -> " + r.sub_operation + ": " + r.text;
+    return out;
+  }
+  /// The first reason equal to `text` (nullptr when never given).
+  const Reason* first_reason(const std::string& text) const {
+    for (const auto& r : reasons) if (r.text == text) return &r;
+    return nullptr;
   }
 };
 
@@ -166,6 +190,10 @@ class Observer {
           const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
           box_.update([&] { record_.max_force = std::max(record_.max_force, n); });
         });
+    motion_ = ctx_->make_reader<msg::DoorMotionPubSubType>("door/motion", "sensor", [this](const msg::DoorMotion& m) {
+      if (!m.reference_valid()) return;
+      box_.update([&] { record_.motion.push_back({seconds(m.header().stamp()), m.moved_points(), m.compared_points()}); });
+    });
     status_ = ctx_->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [this](const msg::TaskStatus& s) {
       double now = 0;
       box_.update([&] {
@@ -179,6 +207,10 @@ class Observer {
             last->outcome() != s.outcome()) {
           record_.status_changes.push_back(s);
         }
+        if (!s.reason().empty() && (record_.reasons.empty() || record_.reasons.back().text != s.reason())) {
+          record_.reasons.push_back({seconds(s.header().stamp()), s.sub_operation(), last_sub_operation_, s.reason()});
+        }
+        last_sub_operation_ = s.sub_operation();
         now = record_.sim_now;
       });
       if (on_status_) on_status_(s, now);
@@ -202,7 +234,7 @@ class Observer {
   /// Leaves the run and returns what it saw.
   RunRecord finish() {
     ctx_->set_state(ajar::runtime::LifecycleState::kInactive);
-    goals_.reset(); observations_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset();
+    goals_.reset(); observations_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset(); motion_.reset();
     return box_.read([&] { return record_; });
   }
 
@@ -210,9 +242,10 @@ class Observer {
   std::unique_ptr<ajar::runtime::NodeContext> ctx_;
   SampleBox box_;
   RunRecord record_;
+  std::string last_sub_operation_;  // of the latest task/status (under box_)
   std::function<void(const ajar::msg::TaskGoal&)> on_goal_;
   std::function<void(const ajar::msg::TaskStatus&, double)> on_status_;
-  std::shared_ptr<ajar::runtime::ReaderBase> goals_, observations_, events_, truth_, wrench_, status_;
+  std::shared_ptr<ajar::runtime::ReaderBase> goals_, observations_, events_, truth_, wrench_, status_, motion_;
 };
 
 }  // namespace ajar::eval

@@ -222,6 +222,32 @@ std::string bindings(const Options& o) {
   return b;
 }
 
+// The latest sim time on `clock` of `domain`, read by this process on QoS profile `profile`;
+// `sim_now` under `m`, `cv` notified on each sample.
+struct ClockWatch {
+  ClockWatch(const Options& o, int domain, const std::string& profile) : p(options(o, domain)) {
+    reader = p.make_reader<rosgraph_msgs::msg::ClockPubSubType>("clock", profile,
+                                                                [this](const rosgraph_msgs::msg::Clock& c) {
+      std::lock_guard<std::mutex> lock(m);
+      sim_now = std::max(sim_now, ajar::runtime::to_seconds(ajar::runtime::from_msg(c.clock())));
+      cv.notify_all();
+    });
+  }
+  ~ClockWatch() { reader.reset(); }  // no callback after the state it fills is gone
+  static ajar::runtime::ParticipantOptions options(const Options& o, int domain) {
+    ajar::runtime::ParticipantOptions po;
+    po.domain_id = static_cast<uint32_t>(domain);
+    po.qos_file = o.qos;
+    po.name = "bench_sim";
+    return po;
+  }
+  std::mutex m;
+  std::condition_variable cv;
+  double sim_now = 0;
+  ajar::runtime::Participant p;
+  std::shared_ptr<ajar::runtime::ReaderBase> reader;
+};
+
 // RTF of lockstep: sim seconds advanced per wall second, measured on the `clock` topic.
 // `figure`: which of the kBenchSimCount domains from kBenchSimFirst (tests/support/domains.hpp).
 Run lockstep(const Options& o, int figure, double kinect_rate_hz, bool with_arm, int downsample = 0) {
@@ -239,20 +265,10 @@ Run lockstep(const Options& o, int figure, double kinect_rate_hz, bool with_arm,
       << "components { name: \"arm\" kind: \"arm\"" << bindings(o) << " arm { robot: \"" << source_dir()
       << "/deployments/robots/iiwa14.pbtxt\" } }\n";
   }
-  ajar::runtime::ParticipantOptions po;
-  po.domain_id = static_cast<uint32_t>(domain);
-  po.qos_file = o.qos;
-  po.name = "bench_sim";
-  ajar::runtime::Participant p(po);
-  std::mutex m;
-  std::condition_variable cv;
-  double sim_now = 0;
-  auto reader = p.make_reader<rosgraph_msgs::msg::ClockPubSubType>(
-      "clock", o.clock_profile.empty() ? "clock" : o.clock_profile, [&](const rosgraph_msgs::msg::Clock& c) {
-        std::lock_guard<std::mutex> lock(m);
-        sim_now = std::max(sim_now, ajar::runtime::to_seconds(ajar::runtime::from_msg(c.clock())));
-        cv.notify_all();
-      });
+  ClockWatch watch(o, domain, o.clock_profile.empty() ? "clock" : o.clock_profile);
+  std::mutex& m = watch.m;
+  std::condition_variable& cv = watch.cv;
+  double& sim_now = watch.sim_now;
   const std::string profile = o.control_profile.empty() ? "control" : o.control_profile;
   const pid_t answerer =
       with_arm ? spawn({self_dir() + "/ajar_arm", "--deployment", dep, "--component", "arm", "--log-level", "warn"})
@@ -295,19 +311,10 @@ std::vector<pid_t> children_of(pid_t parent) {
 // 0.3 s of sim time until `--deployment-seconds` more or the launch's end (the planner's verdict).
 Run deployment_lockstep(const Options& o, const std::string& deployment) {
   const int domain = ajar::test::domain::kBenchSimDeployment;
-  ajar::runtime::ParticipantOptions po;
-  po.domain_id = static_cast<uint32_t>(domain);
-  po.qos_file = o.qos;
-  po.name = "bench_sim";
-  ajar::runtime::Participant p(po);
-  std::mutex m;
-  std::condition_variable cv;
-  double sim_now = 0;
-  auto reader = p.make_reader<rosgraph_msgs::msg::ClockPubSubType>("clock", "clock", [&](const rosgraph_msgs::msg::Clock& c) {
-    std::lock_guard<std::mutex> lock(m);
-    sim_now = std::max(sim_now, ajar::runtime::to_seconds(ajar::runtime::from_msg(c.clock())));
-    cv.notify_all();
-  });
+  ClockWatch watch(o, domain, "clock");
+  std::mutex& m = watch.m;
+  std::condition_variable& cv = watch.cv;
+  double& sim_now = watch.sim_now;
   std::vector<std::string> args = {self_dir() + "/ajar", "launch", deployment, "--domain", std::to_string(domain)};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

@@ -353,10 +353,6 @@ Run deployment_lockstep(const Options& o, const std::string& deployment) {
     for (const auto& [name, v] : m) sum += v;
     return sum;
   };
-  auto cpu_of_launch = [&] {
-    sample(cpu1);
-    return total(cpu1);
-  };
   auto ended = [&] { return waitpid(launch, nullptr, WNOHANG) == launch; };
   bool exited = false;
   {
@@ -365,10 +361,8 @@ Run deployment_lockstep(const Options& o, const std::string& deployment) {
       const double s0 = sim_now;
       const auto t0 = Clock::now();
       sample(cpu0);
-      const double c0 = total(cpu0);
-      double c1 = c0;
       while (!exited && sim_now < s0 + o.deployment_seconds) {
-        c1 = std::max(c1, cpu_of_launch());  // children's CPU while they live
+        sample(cpu1);  // children's CPU while they live
         cv.wait_for(lock, std::chrono::milliseconds(200));
         lock.unlock();
         exited = ended();
@@ -376,7 +370,7 @@ Run deployment_lockstep(const Options& o, const std::string& deployment) {
       }
       const double advanced = sim_now - s0;
       run.rtf = advanced / std::chrono::duration<double>(Clock::now() - t0).count();
-      run.sim_cpu = (c1 - c0) / advanced;  // every component together
+      run.sim_cpu = (total(cpu1) - total(cpu0)) / advanced;  // every component together
       std::printf("  %.1f s of sim time%s; CPU s per sim s by component:", advanced,
                   exited ? " (the launch ended: the planner's verdict)" : "");
       for (const auto& [name, v] : cpu1) std::printf(" %s %.2f", name.c_str(), (v - cpu0[name]) / advanced);

@@ -230,14 +230,14 @@ Participant::Participant(const ParticipantOptions& options)
   // The participant's QoS: the named profile, else the QoS file's kDefaultParticipantProfile when it
   // has one (ajar's own file turns the shared-memory transport off, see there), else Fast DDS's.
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
-  const std::string profile =
-      !options.participant_profile.empty() ? options.participant_profile
-      : factory->get_participant_qos_from_profile(kDefaultParticipantProfile, qos) == ReturnCode_t::RETCODE_OK
-          ? std::string(kDefaultParticipantProfile)
-          : std::string();
-  if (!profile.empty() && factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("no participant profile '" + profile + "' in '" + options.qos_file +
-                             "' (define it as <participant profile_name=...> there, or name another)");
+  std::string profile = options.participant_profile;
+  if (!profile.empty()) {
+    if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("no participant profile '" + profile + "' in '" + options.qos_file +
+                               "' (define it as <participant profile_name=...> there, or name another)");
+    }
+  } else if (factory->get_participant_qos_from_profile(kDefaultParticipantProfile, qos) == ReturnCode_t::RETCODE_OK) {
+    profile = kDefaultParticipantProfile;
   }
   qos.name(options.name);
   participant_ = factory->create_participant(options.domain_id, qos);

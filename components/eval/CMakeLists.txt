@@ -20,9 +20,10 @@ target_link_libraries(ajar_eval_run PUBLIC ajar_eval_core ajar_eval_observer PRI
 add_library(ajar_eval_cli STATIC cli/eval_cli.cpp)
 target_link_libraries(ajar_eval_cli PUBLIC CLI11::CLI11 PRIVATE ajar_eval_run)
 
-#   ajar_eval_report    `ajar report TRACE.mcap`: a trace read with the compiled types, one HTML page
+#   ajar_eval_report    `ajar report TRACE.mcap`: a trace read with the compiled types (task/status by
+#                       the trace's own schema, which older traces wrote differently), one HTML page
 add_library(ajar_eval_report STATIC report/trace_series.cpp report/trace_page.cpp)
 target_include_directories(ajar_eval_report PUBLIC report/include)
-target_link_libraries(ajar_eval_report PUBLIC ajar_eval_core PRIVATE ajar_mcap ajar_msgs)
+target_link_libraries(ajar_eval_report PUBLIC ajar_eval_core PRIVATE ajar_mcap ajar_trace_idl ajar_msgs)
 target_link_libraries(ajar_eval_run PRIVATE ajar_eval_report)
 target_link_libraries(ajar_eval_cli PRIVATE ajar_eval_report)

@@ -10,7 +10,8 @@
 #include "ajar/SimTruthPubSubTypes.h"
 #include "ajar/TactileFramePubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
-#include "ajar/TaskStatusPubSubTypes.h"
+#include "ajar/trace/cdr.hpp"
+#include "ajar/trace/idl.hpp"
 #include "ajar/trace/mcap_reader.hpp"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
 
@@ -28,6 +29,51 @@ bool decode(const ajar::trace::MessageView& m, Msg& out) {
 
 double stamp(const builtin_interfaces::msg::Time& t) { return t.sec() + 1e-9 * t.nanosec(); }
 
+// task/status by the trace's own schema: its type has grown since older traces were recorded
+// (the typed planner-monitor contract), and the compiled type does not read those bytes.
+struct StatusFields : ajar::trace::cdr::Visitor {
+  int depth = 0;
+  std::string name, phase_name, variant, task_id;
+  std::map<std::string, double> stamp;  // header.stamp.sec / nanosec
+  std::string struct_path;
+  void begin_struct(const std::string&) override { ++depth; }
+  void end_struct() override { --depth; }
+  void field(const std::string& n) override {
+    name = n;
+    if (depth == 1) struct_path = n;
+  }
+  void value_string(const std::string& v) override {
+    if (depth != 1) return;
+    if (name == "phase_name") phase_name = v;
+    if (name == "variant") variant = v;
+    if (name == "task_id") task_id = v;
+  }
+  void value_int(int64_t v) override { number(static_cast<double>(v)); }
+  void value_uint(uint64_t v) override { number(static_cast<double>(v)); }
+  void number(double v) {
+    if (depth == 3 && struct_path == "header") stamp[name] = v;
+  }
+};
+
+class SchemaCache {
+ public:
+  const ajar::trace::idl::Schema* of(const ajar::trace::MessageView& m) {
+    if (!m.schema || m.schema->encoding != "omgidl") return nullptr;
+    auto it = parsed_.find(m.schema->id);
+    if (it == parsed_.end()) {
+      try {
+        it = parsed_.emplace(m.schema->id, std::make_unique<ajar::trace::idl::Schema>(ajar::trace::idl::parse(m.schema->data))).first;
+      } catch (const std::exception&) {
+        it = parsed_.emplace(m.schema->id, nullptr).first;
+      }
+    }
+    return it->second.get();
+  }
+
+ private:
+  std::map<uint16_t, std::unique_ptr<ajar::trace::idl::Schema>> parsed_;
+};
+
 }  // namespace
 
 TraceSeries read_trace(const std::string& path) {
@@ -37,6 +83,7 @@ TraceSeries read_trace(const std::string& path) {
   ajar::trace::MessageView m;
   std::vector<TraceSeries::Tactile> frames;  // every 10th, to pick from
   std::string last_phase;
+  SchemaCache schemas;
   double last_wrench = -1;
   size_t frame_count = 0;
   while (cursor.next(m)) {
@@ -65,12 +112,21 @@ TraceSeries read_trace(const std::string& path) {
         s.gripper.push_back({stamp(x.header().stamp()), {a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, x.gripper_width()});
       }
     } else if (topic == "/task/status") {
-      ajar::msg::TaskStatus x;
-      if (decode<ajar::msg::TaskStatusPubSubType>(m, x)) {
-        const std::string label = x.phase_name() + (x.variant().empty() ? "" : " " + x.variant());
-        if (label != last_phase) s.phases.push_back({stamp(x.header().stamp()), label});
+      StatusFields x;
+      bool ok = false;
+      if (const auto* schema = schemas.of(m)) {
+        try {
+          ajar::trace::cdr::decode(*schema, m.schema->name, m.data, m.size, x);
+          ok = true;
+        } catch (const std::exception&) {
+        }
+      }
+      if (ok) {
+        const std::string label = x.phase_name + (x.variant.empty() ? "" : " " + x.variant);
+        const double t = x.stamp["sec"] + 1e-9 * x.stamp["nanosec"];
+        if (label != last_phase) s.phases.push_back({t, label});
         last_phase = label;
-        if (s.task_id.empty()) s.task_id = x.task_id();
+        if (s.task_id.empty()) s.task_id = x.task_id;
       }
     } else if (topic == "/task/event") {
       ajar::msg::SemanticEvent x;

@@ -32,6 +32,7 @@ LaunchRun run_default_deployment(int domain, const std::string& label) {
   const std::string path = testing::TempDir() + "ajar_lockstep_" + label + ".pbtxt";
   ajar::test::write_runnable_deployment(ajar::test::source_dir() + "/deployments/sim.pbtxt", path, domain);
   ajar::test::Observer observer(path, domain);
+  observer.record_trails();
   observer.start();
   LaunchRun run;
   const auto t0 = std::chrono::steady_clock::now();
@@ -69,6 +70,8 @@ TEST(LockstepDeterminism, DefaultDeploymentTwiceOnceUnderLoadGivesTheSameRun) {
   ASSERT_TRUE(stress.started()) << "stress-ng not found (deployments/install-deps.sh installs it)";
   const LaunchRun loaded = run_default_deployment(ajar::test::domain::kLockstepLoaded, "loaded");
   stress.stop();
+  const std::string parted = quiet.record.first_differences(loaded.record);
+  EXPECT_EQ(parted, "") << "the runs parted here (topic: first differing sample, stamps quiet / loaded):\n" << parted;
   ASSERT_EQ(loaded.exit_code, quiet.exit_code);
   EXPECT_EQ(quiet.record.phases, loaded.record.phases)
       << "quiet: " << describe(quiet.record.phases) << "\nloaded: " << describe(loaded.record.phases);

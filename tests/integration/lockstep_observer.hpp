@@ -11,11 +11,23 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ajar/DoorMotionPubSubTypes.h"
+#include "ajar/DoorObservationPubSubTypes.h"
+#include "ajar/EquilibriumPointPubSubTypes.h"
+#include "ajar/GripperPosePubSubTypes.h"
+#include "ajar/TactileFeaturesPubSubTypes.h"
+#include "device/ArmStatePubSubTypes.h"
+#include "device/ArmTorqueCommandPubSubTypes.h"
+#include "device/GripperCommandPubSubTypes.h"
+#include "device/GripperStatePubSubTypes.h"
+#include "device/RawWrenchPubSubTypes.h"
+#include "sensor_msgs/LaserScanPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
 #include "ajar/SimTruthPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
@@ -81,6 +93,14 @@ struct RunRecord {
     uint32_t compared_points;
   };
   std::vector<Motion> motion;   // door/motion samples with a valid reference (seed 001 VI-C)
+  // Per topic, every sample as (its stamp [s], a hash of its CDR bytes), when the observer was
+  // started with trails: the first pair that differs between two runs says where they parted.
+  struct Fingerprint {
+    double t;
+    uint64_t hash;
+    bool operator==(const Fingerprint& o) const { return t == o.t && hash == o.hash; }
+  };
+  std::map<std::string, std::vector<Fingerprint>> trails;
   double max_force = 0;         // |F| on ft/wrench_world [N]
   double status_max_force = 0;  // the planner's own figure
   std::string outcome;
@@ -95,6 +115,24 @@ struct RunRecord {
     const ajar::msg::SimTruth* best = nullptr;
     for (const auto& [ts, s] : truth) if (ts <= t + 1e-12) best = &s;
     return best;
+  }
+  /// Where this run's trails first differ from `other`'s, topic by topic ("" when none differs).
+  std::string first_differences(const RunRecord& other) const {
+    std::string out;
+    for (const auto& [topic, mine] : trails) {
+      const auto it = other.trails.find(topic);
+      if (it == other.trails.end()) continue;
+      const auto& theirs = it->second;
+      const size_t n = std::min(mine.size(), theirs.size());
+      size_t i = 0;
+      while (i < n && mine[i] == theirs[i]) ++i;
+      if (i == n && mine.size() == theirs.size()) continue;
+      out += "  " + topic + ": sample " + std::to_string(i) + " of " + std::to_string(mine.size()) + "/" +
+             std::to_string(theirs.size());
+      if (i < n) out += " (stamps " + std::to_string(mine[i].t) + " s / " + std::to_string(theirs[i].t) + " s)";
+      out += "\n";
+    }
+    return out;
   }
   std::string reason_list() const {
     std::string out;
@@ -118,6 +156,28 @@ class Observer {
       : ctx_(std::make_unique<ajar::runtime::NodeContext>(deployment, kObserverName, domain)) {}
 
   ajar::runtime::NodeContext& context() { return *ctx_; }
+
+  /// Also records RunRecord::trails of the topics that carry the closed loop (call before start).
+  /// Each is one more reader the world waits for: for tests that compare runs.
+  void record_trails() {
+    trail<device::msg::ArmStatePubSubType>("hw/arm/state", "control_fast", [](const auto& m) { return seconds(m.stamp()); });
+    trail<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control_fast",
+                                                   [](const auto& m) { return seconds(m.stamp()); });
+    trail<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz", [](const auto& m) { return seconds(m.stamp()); });
+    trail<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor", [](const auto& m) { return seconds(m.stamp()); });
+    trail<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command", [](const auto&) { return 0.0; });
+    trail<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz",
+                                                       [](const auto& m) { return seconds(m.header().stamp()); });
+    trail<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state", [](const auto& m) { return seconds(m.header().stamp()); });
+    trail<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command",
+                                                 [](const auto& m) { return seconds(m.header().stamp()); });
+    trail<ajar::msg::TactileFeaturesPubSubType>("tactile/features", "sensor",
+                                                [](const auto& m) { return seconds(m.header().stamp()); });
+    trail<sensor_msgs::msg::LaserScanPubSubType>("camera/scan", "sensor", [](const auto& m) { return seconds(m.header().stamp()); });
+    trail<ajar::msg::DoorObservationPubSubType>("door/observation", "state",
+                                                [](const auto& m) { return seconds(m.header().stamp()); });
+    trail<ajar::msg::TaskStatusPubSubType>("task/status", "state", [](const auto& m) { return seconds(m.header().stamp()); });
+  }
 
   /// Subscribes and becomes active (the world waits for this before its first step).
   void start(std::function<void(const ajar::msg::TaskGoal&)> on_goal = {},
@@ -179,10 +239,30 @@ class Observer {
   RunRecord finish() {
     ctx_->set_state(ajar::runtime::LifecycleState::kInactive);
     goals_.reset(); events_.reset(); truth_.reset(); wrench_.reset(); status_.reset(); motion_.reset();
+    trail_readers_.clear();
     return box_.read([&] { return record_; });
   }
 
  private:
+  // A reader on `topic` that appends (stamp_of(sample), FNV-1a of its CDR bytes) to the trail.
+  template <typename PubSubT, typename StampOf>
+  void trail(const std::string& topic, const std::string& profile, StampOf stamp_of) {
+    using Msg = typename PubSubT::type;
+    auto type = std::make_shared<PubSubT>();
+    trail_readers_.push_back(ctx_->make_reader<PubSubT>(topic, profile, [this, topic, type, stamp_of](const Msg& sample) {
+      Msg m = sample;
+      // Perception's processing time is a wall-clock measurement, reported and never acted on.
+      if constexpr (std::is_same_v<Msg, ajar::msg::DoorObservation>) m.processing_time(0.0);
+      eprosima::fastrtps::rtps::SerializedPayload_t payload(type->getSerializedSizeProvider(&m)());
+      uint64_t h = 1469598103934665603ull;
+      if (type->serialize(&m, &payload)) {
+        for (uint32_t i = 0; i < payload.length; ++i) h = (h ^ payload.data[i]) * 1099511628211ull;
+      }
+      const double t = stamp_of(m);
+      box_.update([&] { record_.trails[topic].push_back({t, h}); });
+    }));
+  }
+
   std::unique_ptr<ajar::runtime::NodeContext> ctx_;
   Box box_;
   RunRecord record_;
@@ -190,6 +270,7 @@ class Observer {
   std::function<void(const ajar::msg::TaskGoal&)> on_goal_;
   std::function<void(const ajar::msg::TaskStatus&, double)> on_status_;
   std::shared_ptr<ajar::runtime::ReaderBase> goals_, events_, truth_, wrench_, status_, motion_;
+  std::vector<std::shared_ptr<ajar::runtime::ReaderBase>> trail_readers_;
 };
 
 }  // namespace ajar::test

@@ -52,8 +52,8 @@ class SimLockstepTest : public ::testing::Test {
         "clock", "clock", [this](const rosgraph_msgs::msg::Clock& c) {
           std::lock_guard<std::mutex> lock(mutex_);
           const int64_t ns = ajar::runtime::from_msg(c.clock()).time_since_epoch().count();
-          // The world publishes the clock once per step, increasing (a step it waits on may go
-          // again: the same time). This reader once saw step k + 1 before k now and then: data
+          // The world publishes the clock at the steps where a component is due, increasing (a
+          // clock it re-sends while it waits: the same time). This reader once saw step k + 1 before k now and then: data
           // sharing lent it the writer's slot of step k - 1 after the writer had reused it for
           // k + 1. The runtime's Reader now drops reused slots (is_sample_valid), so no sample
           // may arrive out of order.
@@ -170,10 +170,12 @@ TEST_F(SimLockstepTest, PublishesEveryDeviceTopicAndAdvancesOnlyWhenAnswered) {
   // 400 answered steps = 0.4 s of sim time.
   ASSERT_TRUE(wait(60s, [&] { return last_step_ == 400; })) << "reached step " << last_step_;
   EXPECT_FALSE(skipped_) << "steps come in order, one at a time";
-  // The clock of step k goes out just before the state of step k (another topic: it may be
-  // delivered a moment later).
-  EXPECT_TRUE(wait(10s, [&] { return last_clock_ns_ == 400 * 1000000LL; }))
-      << "the clock is the step count times 1 ms: " << last_clock_ns_;
+  // Nothing in this run is due on sim time (no periodic component, clock_every_steps 0): the
+  // world sent the clock at its start only. While it waits at step 400 it re-sends that clock
+  // (resend_after_ms) and never the time of the step it waits at: a slow machine would otherwise
+  // show its components a time a fast one does not (issue 10).
+  EXPECT_TRUE(wait(10s, [&] { return counts_["clock"] >= 2; })) << "no clock re-sent while the world waits";
+  EXPECT_EQ(last_clock_ns_, 0) << "a re-sent clock moved the time";
   // Rates in sim time (best-effort topics may lose a few samples).
   ASSERT_TRUE(wait(10s, [&] {
     return counts_["hw/ft/raw"] >= 360 && counts_["hw/tactile/raw"] >= 36 && counts_["hw/gripper/state"] >= 36 &&

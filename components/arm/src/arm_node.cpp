@@ -95,8 +95,7 @@ ArmNode::ArmNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   gripper_state_reader_ = ctx.make_reader<device::msg::GripperStatePubSubType>(
       "hw/gripper/state", "sensor", [this](const device::msg::GripperState& g) {
         std::lock_guard<std::mutex> lock(inbox_mutex_);
-        gripper_width_ = g.width();
-        gripper_force_ = g.force();
+        gripper_states_.put(from_msg(g.stamp()), GripperReading{g.width(), g.force()});
       });
   if (has_base_) {
     base_reader_ = ctx.make_reader<device::msg::BaseVelocityPubSubType>(
@@ -209,11 +208,10 @@ void ArmNode::publish_outputs(const device::msg::ArmState& s, const ArmStepOutpu
   const double publish_period = 1.0 / config_.publish_rate_hz;
   if (now + 1e-9 >= next_publish_ || now < next_publish_ - 1.0) {
     next_publish_ = now + publish_period;
-    double width, force;
+    GripperReading gripper;
     {
       std::lock_guard<std::mutex> inbox(inbox_mutex_);
-      width = gripper_width_;
-      force = gripper_force_;
+      if (const auto* g = gripper_states_.before(time_from_seconds(now))) gripper = *g;
     }
     std_msgs::msg::Header header;
     header.stamp(s.stamp());
@@ -230,8 +228,8 @@ void ArmNode::publish_outputs(const device::msg::ArmState& s, const ArmStepOutpu
     gp.header(header);
     gp.X_WG(to_pose(out.X_WG));
     gp.X_WG_eq(to_pose(out.X_WG_eq));
-    gp.gripper_width(width);
-    gp.gripper_force(force);
+    gp.gripper_width(gripper.width);
+    gp.gripper_force(gripper.force);
     gripper_pose_writer_->publish(gp);
   }
   if (now + 1e-9 >= next_slow_ || now < next_slow_ - 1.0) {

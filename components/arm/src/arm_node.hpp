@@ -31,6 +31,7 @@
 
 #include "ajar/arm/arm_config.hpp"
 #include "ajar/runtime/node.hpp"
+#include "ajar/runtime/sample_hold.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
 #include "device/ArmStatePubSubTypes.h"
@@ -74,7 +75,11 @@ class ArmNode : public ajar::runtime::Node {
   std::string pending_lost_;
   std::optional<BaseVelocityValues> pending_base_;
   std::optional<device::msg::GripperCommand> last_gripper_cmd_;
-  double gripper_width_ = 0, gripper_force_ = 0;
+  struct GripperReading {
+    double width = 0, force = 0;
+  };
+  // hw/gripper/state by stamp: a state at t reports the gripper as of before t (sample_hold.hpp).
+  runtime::SampleHold<GripperReading> gripper_states_;
 
   // Control-step state (state callback only, under control_mutex_).
   std::mutex control_mutex_;

@@ -80,13 +80,15 @@ void CameraNode::on_arm_state(const device::msg::ArmState& s) {
   const auto& b = s.base_pose();
   const Eigen::Isometry3d X_WB = s.has_base() ? planar_base_pose(b[0], b[1], b[2]) : Eigen::Isometry3d::Identity();
   std::lock_guard<std::mutex> lock(base_mutex_);
-  X_WB_ = X_WB;
+  X_WB_.put(runtime::from_msg(s.stamp()), X_WB);
 }
 
-Eigen::Isometry3d CameraNode::current_X_WC() const {
+Eigen::Isometry3d CameraNode::X_WC_at(const builtin_interfaces::msg::Time& stamp) const {
   if (settings_.fixed_X_WC) return *settings_.fixed_X_WC;
   std::lock_guard<std::mutex> lock(base_mutex_);
-  return X_WB_ * X_BC_;
+  const Eigen::Isometry3d* X_WB = X_WB_.at_or_before(runtime::from_msg(stamp));
+  if (!X_WB) X_WB = X_WB_.latest();  // a frame older than the poses held (or none yet)
+  return X_WB ? *X_WB * X_BC_ : X_BC_;
 }
 
 bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eigen::Isometry3d& X_WC) {
@@ -137,7 +139,7 @@ bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eige
   return true;
 }
 
-void CameraNode::on_frame(const device::msg::KinectFrame& frame) { publish_frame(frame, current_X_WC()); }
+void CameraNode::on_frame(const device::msg::KinectFrame& frame) { publish_frame(frame, X_WC_at(frame.stamp())); }
 
 void CameraNode::process_scan(ScanJob& job) {
   const DepthImageView image{job.depth_mm.data(), nullptr, settings_.intrinsics.width, settings_.intrinsics.height};

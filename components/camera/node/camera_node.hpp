@@ -35,6 +35,7 @@
 #include "ajar/camera/planar_scan.hpp"
 #include "ajar/camera/rate_divider.hpp"
 #include "ajar/runtime/node.hpp"
+#include "ajar/runtime/sample_hold.hpp"
 #include "camera_settings.hpp"
 #include "device/ArmStatePubSubTypes.h"
 #include "kinect_source.hpp"
@@ -54,7 +55,7 @@ class CameraNode final : public runtime::Node {
  private:
   void on_frame(const device::msg::KinectFrame& frame);
   void on_arm_state(const device::msg::ArmState& state);
-  Eigen::Isometry3d current_X_WC() const;
+  Eigen::Isometry3d X_WC_at(const builtin_interfaces::msg::Time& stamp) const;
   // Each job holds the lockstep world (NodeContext::LockstepHold) until its output is out, so the
   // scan and the cloud reach their readers at the same sim time on every run.
   struct ScanJob {
@@ -77,7 +78,10 @@ class CameraNode final : public runtime::Node {
   CameraSettings settings_;
   Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();
   mutable std::mutex base_mutex_;
-  Eigen::Isometry3d X_WB_ = Eigen::Isometry3d::Identity();  // guarded by base_mutex_
+  // hw/arm/state base poses by stamp (1 kHz; 64 of them reach back past one 30 Hz frame period):
+  // a frame exposed at t is placed with the base pose of t, which every lockstep run has taken
+  // by the time the world publishes that frame, a period later (ajar/runtime/sample_hold.hpp).
+  runtime::SampleHold<Eigen::Isometry3d, 64> X_WB_;  // guarded by base_mutex_
 
   Raw11ToMillimetres raw_to_mm_;
   PlanarScanExtractor scan_extractor_;

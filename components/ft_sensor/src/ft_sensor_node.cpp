@@ -97,7 +97,7 @@ void FtSensorNode::on_pose(const ajar::msg::GripperPose& pose) {
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  processor_.set_gripper_orientation(seconds(pose.header().stamp()), q_WG);
+  orientations_.put(runtime::from_msg(pose.header().stamp()), Orientation{seconds(pose.header().stamp()), q_WG});
 }
 
 void FtSensorNode::on_tare(const ajar::msg::Trigger& trigger) {
@@ -120,6 +120,7 @@ void FtSensorNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, const 
   // A device without timestamps (stamp 0) gets the node's Clock, so stamps stay monotonic.
   const builtin_interfaces::msg::Time stamp =
       (raw_stamp.sec() == 0 && raw_stamp.nanosec() == 0) ? runtime::to_msg(ctx_.clock().now()) : raw_stamp;
+  if (const auto* o = orientations_.before(runtime::from_msg(stamp))) processor_.set_gripper_orientation(o->stamp, o->q_WG);
   const std::uint32_t rejected_before = out_.rejected_samples;
   if (!processor_.process(seconds(stamp), raw_S, out_)) {
     if (rejected_before % 1000 == 0) {  // first, then every 1000th: a broken bus must not flood the log

@@ -31,6 +31,7 @@
 #include "ajar/ft_sensor/device.hpp"
 #include "ajar/ft_sensor/processor.hpp"
 #include "ajar/runtime/node.hpp"
+#include "ajar/runtime/sample_hold.hpp"
 #include "device/RawWrenchPubSubTypes.h"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
 
@@ -47,6 +48,13 @@ class FtSensorNode final : public runtime::Node {
 
   FtProcessor processor_;
   std::mutex mutex_;  // the processor is fed by three listener threads
+  // arm/gripper_pose orientations by stamp: a raw wrench at t is turned into W with the pose
+  // stamped before t, the same in every lockstep run (ajar/runtime/sample_hold.hpp).
+  struct Orientation {
+    double stamp = 0;  // [s] of the pose
+    Eigen::Quaterniond q_WG = Eigen::Quaterniond::Identity();
+  };
+  runtime::SampleHold<Orientation> orientations_;
   FtOutput out_;
   geometry_msgs::msg::WrenchStamped wrench_msg_;
   geometry_msgs::msg::WrenchStamped world_msg_;

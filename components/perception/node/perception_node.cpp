@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "ajar/perception/scan.hpp"
 #include "ajar/perception/template_library.hpp"
@@ -51,13 +52,13 @@ void PerceptionNode::on_frame(const ajar::msg::CameraFrame& f) {
   *latest_frame_ = f;  // one copy (~1.2 MB); detection must not hold the loan
   new_frame_ = true;
   have_frame_ = true;
+  latest_X_WS_.reset();
   if (const auto X = from_msg(f.X_WS()); X && X->translation().norm() > 0) {
-    X_WS_ = *X;
-    have_X_WS_ = true;
+    latest_X_WS_ = *X;
   } else if (const auto C = from_msg(f.X_WC())) {  // a frame without X_WS: the scan pose from X_WC
     const ScanPose sp = camera_scan_pose(FrameView{nullptr, nullptr, 0, 0, {}, *C});
-    X_WS_ = Eigen::Translation3d(sp.x, sp.y, 0.0) * Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ());
-    have_X_WS_ = true;
+    latest_X_WS_ = Eigen::Isometry3d(Eigen::Translation3d(sp.x, sp.y, 0.0) *
+                                     Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ()));
   }
 }
 
@@ -75,10 +76,8 @@ void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   m.compared_points(c.compared);
   m.threshold(static_cast<float>(motion_.threshold()));
   motion_writer_->publish(m);
-  if (!have_X_WS_) return;  // no frame yet: the scan cannot be placed in W
-  const double yaw = std::atan2(X_WS_.linear()(1, 0), X_WS_.linear()(0, 0));
-  scan_W_ = scan_points_W(s.ranges(), s.angle_min(), s.angle_increment(), s.range_min(), s.range_max(),
-                          {X_WS_.translation().x(), X_WS_.translation().y(), yaw});
+  scans_.put(runtime::from_msg(s.header().stamp()),
+             HeldScan{s.ranges(), s.angle_min(), s.angle_increment(), s.range_min(), s.range_max()});
 }
 
 void PerceptionNode::on_goal(const ajar::msg::TaskGoal& g) {
@@ -97,10 +96,21 @@ void PerceptionNode::detect_step(runtime::Time now) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!have_goal_ || !have_frame_ || (!new_goal_ && !new_frame_)) return;
-    if (new_frame_) std::swap(latest_frame_, work_frame_);
+    if (new_frame_) {
+      std::swap(latest_frame_, work_frame_);
+      std::swap(latest_X_WS_, work_X_WS_);
+    }
     new_frame_ = false;
     new_goal_ = false;
-    scan = scan_W_;
+    // The scan made from this frame (or the newest before it): every scan stamped up to the
+    // frame's exposure has been taken by now, in any run.
+    const HeldScan* held = scans_.at_or_before(runtime::from_msg(work_frame_->stamp()));
+    if (held && work_X_WS_) {
+      const Eigen::Isometry3d& X_WS = *work_X_WS_;
+      const double yaw = std::atan2(X_WS.linear()(1, 0), X_WS.linear()(0, 0));
+      scan = scan_points_W(held->ranges, held->angle_min, held->angle_increment, held->range_min, held->range_max,
+                           {X_WS.translation().x(), X_WS.translation().y(), yaw});
+    }
     task_id = task_id_;
     in.p_W_designated = p_W_designated_;
   }

@@ -6,7 +6,8 @@
 //   in  camera/frame            ajar::msg::CameraFrame ["camera_frame"]: depth [mm], RGB, intrinsics,
 //                               X_WC (optical frame in W), X_WS (scan frame). The latest is kept.
 //   in  camera/scan             sensor_msgs::msg::LaserScan ["sensor"], frame S = X_WS of the frame
-//                               (horizontal, at the scan height under the camera). Feeds the geometric
+//                               (horizontal, at the scan height under the camera), paired by stamp
+//                               with the frame it was made from. Feeds the geometric
 //                               strategy's door line and the door motion detector; without it the
 //                               geometric strategy makes its own scan from the depth image.
 //   in  task/goal               ajar::msg::TaskGoal ["state"]: designated_point_W [m] near the handle.
@@ -22,6 +23,7 @@
 // callback only copies the frame.
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,7 @@
 #include "ajar/perception/detector.hpp"
 #include "ajar/perception/door_motion.hpp"
 #include "ajar/runtime/node.hpp"
+#include "ajar/runtime/sample_hold.hpp"
 #include "sensor_msgs/LaserScanPubSubTypes.h"
 
 namespace ajar::perception {
@@ -58,9 +61,16 @@ class PerceptionNode : public runtime::Node {
   std::unique_ptr<ajar::msg::CameraFrame> latest_frame_, work_frame_;
   bool new_frame_ = false;
   bool have_frame_ = false;
-  Eigen::Isometry3d X_WS_ = Eigen::Isometry3d::Identity();  // of the latest frame
-  bool have_X_WS_ = false;
-  std::vector<Eigen::Vector2d> scan_W_;
+  // The scan frame S of latest_frame_ / work_frame_ (swapped with them), when the frame says.
+  std::optional<Eigen::Isometry3d> latest_X_WS_, work_X_WS_;
+  // Scans by stamp, placed in W at detection with the X_WS of the frame they were made from: a
+  // frame and its scan arrive in no defined order (data sharing and UDP), so pairing them in a
+  // callback would change the run with the machine's load (ajar/runtime/sample_hold.hpp).
+  struct HeldScan {
+    std::vector<float> ranges;
+    double angle_min = 0, angle_increment = 0, range_min = 0, range_max = 0;
+  };
+  runtime::SampleHold<HeldScan> scans_;
   bool take_reference_ = false;
   bool have_goal_ = false;
   bool new_goal_ = false;

@@ -47,7 +47,8 @@ TactileNode::TactileNode(runtime::NodeContext& ctx) : runtime::Node(ctx), proces
   features_writer_ = ctx.make_writer<ajar::msg::TactileFeaturesPubSubType>("tactile/features", "sensor");
   gripper_reader_ = ctx.make_reader<device::msg::GripperStatePubSubType>(
       "hw/gripper/state", "sensor", [this](const device::msg::GripperState& s) {
-        finger_distance_m_.store(std::isfinite(s.width()) && s.width() > 0.0 ? s.width() : 0.0);
+        std::lock_guard<std::mutex> lock(mutex_);
+        finger_distances_m_.put(runtime::from_msg(s.stamp()), std::isfinite(s.width()) && s.width() > 0.0 ? s.width() : 0.0);
       });
 
   switch (ctx.component().source()) {
@@ -93,12 +94,11 @@ void TactileNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, std::ui
                          const std::array<std::uint16_t, kCells>& counts) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (deadline_reported_.exchange(false)) ctx_.log().info("{} samples again", raw_reader_ ? raw_reader_->topic() : "device");
-  const double h = finger_distance_m_.load();
-  processor_.process(counts, h, frame_, features_);
-
   // A device without timestamps (stamp 0) gets the node's Clock, so stamps stay monotonic.
   const builtin_interfaces::msg::Time stamp =
       (raw_stamp.sec() == 0 && raw_stamp.nanosec() == 0) ? runtime::to_msg(ctx_.clock().now()) : raw_stamp;
+  const double* h = finger_distances_m_.before(runtime::from_msg(stamp));
+  processor_.process(counts, h ? *h : 0.0, frame_, features_);
 
   frame_msg_.header().stamp(stamp);
   frame_msg_.sequence_number(sequence_number);

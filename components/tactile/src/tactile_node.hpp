@@ -19,6 +19,7 @@
 #include <mutex>
 
 #include "ajar/runtime/node.hpp"
+#include "ajar/runtime/sample_hold.hpp"
 #include "ajar/TactileFeaturesPubSubTypes.h"
 #include "ajar/TactileFramePubSubTypes.h"
 #include "ajar/tactile/device.hpp"
@@ -42,7 +43,9 @@ class TactileNode final : public runtime::Node {
   Features features_;
   ajar::msg::TactileFrame frame_msg_;
   ajar::msg::TactileFeatures features_msg_;
-  std::atomic<double> finger_distance_m_{0.0};
+  // hw/gripper/state widths by stamp [m]: a frame at t uses the width stamped before t, the same
+  // in every lockstep run (ajar/runtime/sample_hold.hpp). Under mutex_.
+  runtime::SampleHold<double> finger_distances_m_;
   std::atomic<bool> deadline_reported_{false};
   bool first_frame_logged_ = false;
 

@@ -286,6 +286,14 @@ void SimNode::publish_clock_locked(bool always) {
   set_stamp(clock_msg_.clock(), stamp);
   clock_->publish(clock_msg_);
   clock_sent_step_ = k;
+  clock_sent_ = stamp;
+}
+
+// The last clock again, for a best-effort reader that may have missed it (never a newer time).
+void SimNode::resend_clock_locked() {
+  if (clock_sent_step_ == UINT64_MAX) return;
+  set_stamp(clock_msg_.clock(), clock_sent_);
+  clock_->publish(clock_msg_);
 }
 
 // One half step (see the header), when the barrier lets it.
@@ -374,8 +382,12 @@ void SimNode::run_lockstep() {
         // A best-effort reader may have missed the clock or the state: send them again (the same
         // time twice is no step back; the arm answers a state once per step).
         last_resend = now;
-        publish_clock_locked(true);
-        if (half_ == Half::kSamples && !answered_step_) publish_state(clock_msg_.clock(), world_->step_count());
+        resend_clock_locked();
+        if (half_ == Half::kSamples && !answered_step_) {
+          builtin_interfaces::msg::Time t;
+          set_stamp(t, sim_stamp());
+          publish_state(t, world_->step_count());
+        }
         if (now - last_log > std::chrono::seconds(5)) {
           last_log = now;
           const auto why = barrier_->waiting_for(sim_stamp().time_since_epoch().count(),

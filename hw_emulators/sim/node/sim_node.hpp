@@ -77,6 +77,7 @@ class SimNode : public ajar::runtime::Node {
   // Lockstep, under mutex_: one half step if the barrier lets it (returns whether it moved).
   bool advance_locked();
   void publish_clock_locked(bool always);
+  void resend_clock_locked();
   std::vector<std::string> lockstep_components() const;
   void publish_state(const builtin_interfaces::msg::Time& t, uint64_t k);
   void publish_samples(ajar::runtime::Time stamp);
@@ -117,6 +118,9 @@ class SimNode : public ajar::runtime::Node {
   uint64_t events_ = 0;            // reports, answers and local progress seen (wakes the stepper)
   uint64_t answered_ = 0;          // lockstep steps taken
   uint64_t clock_sent_step_ = UINT64_MAX;  // the last step whose clock went out
+  // The last clock sent: what a resend repeats. Resending the current step's time instead would
+  // move the components' clocks to a time they see only when the machine is slow (issue 10).
+  ajar::runtime::Time clock_sent_{};
   double lockstep_timeout_ = 60;   // [s] wall
   double max_rtf_ = 0;             // SimParameters.lockstep_max_real_time_factor
   std::chrono::steady_clock::time_point lockstep_start_;

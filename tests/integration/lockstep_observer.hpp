@@ -22,11 +22,8 @@
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
 #include "ajar/TactileFeaturesPubSubTypes.h"
-#include "device/ArmStatePubSubTypes.h"
-#include "device/ArmTorqueCommandPubSubTypes.h"
 #include "device/GripperCommandPubSubTypes.h"
 #include "device/GripperStatePubSubTypes.h"
-#include "device/RawWrenchPubSubTypes.h"
 #include "sensor_msgs/LaserScanPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
 #include "ajar/SimTruthPubSubTypes.h"
@@ -158,12 +155,9 @@ class Observer {
   ajar::runtime::NodeContext& context() { return *ctx_; }
 
   /// Also records RunRecord::trails of the topics that carry the closed loop (call before start).
-  /// Each is one more reader the world waits for: for tests that compare runs.
+  /// Each is one more reader the world waits for: for tests that compare runs. The 1 kHz device
+  /// topics are left out (they cost the most); ft/wrench_world shows a change in them at once.
   void record_trails() {
-    trail<device::msg::ArmStatePubSubType>("hw/arm/state", "control_fast", [](const auto& m) { return seconds(m.stamp()); });
-    trail<device::msg::ArmTorqueCommandPubSubType>("hw/arm/torque_cmd", "control_fast",
-                                                   [](const auto& m) { return seconds(m.stamp()); });
-    trail<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz", [](const auto& m) { return seconds(m.stamp()); });
     trail<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor", [](const auto& m) { return seconds(m.stamp()); });
     trail<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command", [](const auto&) { return 0.0; });
     trail<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz",

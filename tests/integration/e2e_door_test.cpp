@@ -13,8 +13,9 @@
 // sim time on every run. It asserts the outcome from task/event, the true opening from sim/truth
 // where it asserts SUCCESS (door at least 35 degrees, drawer at least 25 cm), and the largest
 // contact force on ft/wrench_world against the 45 N limit.
-// Domains 100-139 (tests/support/domains.hpp); the CTest resource lock "ajar_e2e" keeps every e2e
-// run alone on the machine (a run is the same on a loaded one, but slower).
+// Domains 100-139 (tests/support/domains.hpp). tests/run.sh runs two cases at once (CTest
+// PROCESSORS 1 each, -j2): a run is the same on a loaded machine (lockstep_determinism_test shows
+// it), and one lockstep run keeps about one core busy, the rest of the time it waits on itself.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -71,7 +72,7 @@ struct WorldCase {
   // Set where the robot is known to say SUCCESS short of success_open (what it believes and what
   // happened disagree): the figure is printed as KNOWN instead of failing; the rest is asserted.
   std::string success_open_issue;
-  int timeout_s = 300;
+  int timeout_s = 700;  // [s] wall: a generous bound (two cases share the machine)
   // Set for a case whose assertions fail for a reason outside the planner and monitor: the run
   // still happens and prints its figures, then the test is skipped with this reason.
   std::string known_issue;

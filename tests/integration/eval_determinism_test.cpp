@@ -74,20 +74,15 @@ TEST(EvalDeterminism, SameSeedSameJsonButForWallTimes) {
     EXPECT_NEAR(p.peak_force(), q.peak_force(), 2.0) << p.world();
     EXPECT_NEAR(p.max_opening(), q.max_opening(), 1e-3) << p.world();
   }
-  // The whole JSON but for wall times (issue 12). Measured 2026-12-16: not yet bitwise, see below.
+  // The whole JSON but for wall times (issue 12): every force, opening and error to the bit.
   const std::string a = ajar::eval::to_json(ajar::eval::without_wall_times(parallel));
   const std::string b = ajar::eval::to_json(ajar::eval::without_wall_times(serial));
   if (a != b) {
     size_t at = 0;
     while (at < a.size() && at < b.size() && a[at] == b[at]) ++at;
     const size_t from = a.rfind('\n', at) == std::string::npos ? 0 : a.rfind('\n', at) + 1;
-    std::printf("KNOWN eval JSON differs first at: %s | %s\n", a.substr(from, at - from + 40).c_str(),
-                b.substr(from, at - from + 40).c_str());
-    GTEST_SKIP() << "the runs agree in outcomes, verdicts, phases and perception, but not bitwise in forces and "
-                    "openings (1e-6 m, up to 2 N): the lockstep is not bitwise reproducible yet. Measured 2026-12-16 "
-                    "on the drawer: arm/gripper_pose.gripper_width at 0.01 s already differs (1e-8 m: another "
-                    "hw/gripper/state sample), ft/wrench_world at 0.13 s (1e-4 N), sim/truth from the first contact "
-                    "at 7.39 s. Once the lockstep is bitwise, this skip goes.";
+    ADD_FAILURE() << "the eval JSON of the two runs differs first at:\n  " << a.substr(from, at - from + 40)
+                  << "\n  " << b.substr(from, at - from + 40);
   }
 }
 

@@ -13,10 +13,12 @@ cmake --build build -j"$jobs"
 if [ "$#" -gt 0 ]; then
   exec ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 "$@"
 fi
-# Everything but the emulated-world door openings, in parallel; then those, two at a time: every
-# component is in the world's lockstep, so an opening is the same on a loaded machine (the
-# determinism test, RUN_SERIAL, shows it under stress-ng), and one run keeps about one core busy.
+# Everything but the emulated-world door openings, in parallel; then those, each alone on the
+# machine (CTest resource lock ajar_e2e): every component is in the world's lockstep, so an
+# opening is the same on a loaded machine, but each keeps both cores busy for minutes (two at
+# once took twice as long each, measured 2026-12-17). The e2e cases of known issues
+# (KnownIssues/..., figures printed, nothing asserted) run with `ctest -R KnownIssues`.
 status=0
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 -LE e2e || status=$?
-ctest --test-dir build --output-on-failure -j2 --timeout 1500 -L e2e || status=$?
+ctest --test-dir build --output-on-failure --timeout 1500 -L e2e -E KnownIssues || status=$?
 exit "$status"

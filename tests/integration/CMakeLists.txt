@@ -107,7 +107,7 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   add_dependencies(e2e_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor
     ajar_camera ajar_perception e2e_knowledge_base)
   gtest_discover_tests(e2e_door_test NO_PRETTY_VALUES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES PROCESSORS 1 TIMEOUT 900 LABELS e2e DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS e2e DISCOVERY_TIMEOUT 30)
 endif()
 
 # --- lockstep (issue 10): kLockstep*, kSimDeployment (tests/support/domains.hpp) -----------
@@ -123,7 +123,7 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(sim_deployment_runs_to_a_verdict PROPERTIES
     PASS_REGULAR_EXPRESSION "OUTCOME task 'sim-1': planner (DONE|FAILED)"
-    PROCESSORS 1 TIMEOUT 900 LABELS "e2e;lockstep")
+    RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS "e2e;lockstep")
   add_executable(lockstep_determinism_test lockstep_determinism_test.cpp)
   target_link_libraries(lockstep_determinism_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer GTest::gtest GTest::gtest_main
     Threads::Threads)
@@ -133,12 +133,12 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   add_dependencies(lockstep_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   gtest_discover_tests(lockstep_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RUN_SERIAL TRUE TIMEOUT 1500 LABELS "e2e;lockstep" DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e;lockstep" DISCOVERY_TIMEOUT 30)
 endif()
 
 # --- ajar eval (issue 12): kEvalDeterminism* (tests/support/domains.hpp) ------------------------
-# Two eval runs of two worlds through the real deployment (minutes), the first with two trials at
-# once: both of tests/run.sh's e2e slots (PROCESSORS 2).
+# Two eval runs of two worlds through the real deployment (minutes): with the e2e group, alone on
+# the machine (resource lock ajar_e2e).
 if(TARGET ajar_eval_core AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
    AND TARGET ajar_tactile AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
   add_executable(eval_determinism_test eval_determinism_test.cpp)
@@ -149,5 +149,5 @@ if(TARGET ajar_eval_core AND TARGET ajar_planner AND TARGET ajar_monitor AND TAR
   add_dependencies(eval_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   gtest_discover_tests(eval_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES PROCESSORS 2 TIMEOUT 1000 LABELS "e2e;eval" DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e;eval" DISCOVERY_TIMEOUT 30)
 endif()

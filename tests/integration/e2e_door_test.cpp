@@ -13,9 +13,10 @@
 // sim time on every run. It asserts the outcome from task/event, the true opening from sim/truth
 // where it asserts SUCCESS (door at least 35 degrees, drawer at least 25 cm), and the largest
 // contact force on ft/wrench_world against the 45 N limit.
-// Domains 100-139 (tests/support/domains.hpp). tests/run.sh runs two cases at once (CTest
-// PROCESSORS 1 each, -j2): a run is the same on a loaded machine (lockstep_determinism_test shows
-// it), and one lockstep run keeps about one core busy, the rest of the time it waits on itself.
+// Domains 100-139 (tests/support/domains.hpp); the CTest resource lock "ajar_e2e" keeps every e2e
+// run alone on the machine (a run is the same on a loaded one, but slower). Cases of known issues
+// are instantiated as KnownIssues/...: they run and print their figures, then skip; tests/run.sh
+// leaves them out (minutes of CI for no assertion), `ctest -R KnownIssues` runs them.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -72,7 +73,7 @@ struct WorldCase {
   // Set where the robot is known to say SUCCESS short of success_open (what it believes and what
   // happened disagree): the figure is printed as KNOWN instead of failing; the rest is asserted.
   std::string success_open_issue;
-  int timeout_s = 700;  // [s] wall: a generous bound (two cases share the machine)
+  int timeout_s = 700;  // [s] wall: a generous bound (a loaded machine only makes a run slower)
   // Set for a case whose assertions fail for a reason outside the planner and monitor: the run
   // still happens and prints its figures, then the test is skipped with this reason.
   std::string known_issue;
@@ -296,7 +297,7 @@ const std::map<std::string, std::string>& camera_known_issues() {
   return issues;
 }
 
-std::vector<WorldCase> cases() {
+std::vector<WorldCase> all_cases() {
   std::vector<WorldCase> v;
   int domain = ajar::test::domain::kE2eFirst;
   for (const WorldCase& w : worlds()) {
@@ -327,7 +328,19 @@ std::vector<WorldCase> cases() {
   return v;
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, E2eTest, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<WorldCase>& i) { return i.param.name; });
+// The cases that assert (known = false) or the known issues (known = true); domains are handed
+// out over all of them, so either set keeps its domains.
+std::vector<WorldCase> cases(bool known) {
+  std::vector<WorldCase> v;
+  for (const WorldCase& c : all_cases()) {
+    if (c.known_issue.empty() != known) v.push_back(c);
+  }
+  return v;
+}
+
+std::string case_name(const ::testing::TestParamInfo<WorldCase>& i) { return i.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(Worlds, E2eTest, ::testing::ValuesIn(cases(false)), case_name);
+INSTANTIATE_TEST_SUITE_P(KnownIssues, E2eTest, ::testing::ValuesIn(cases(true)), case_name);
 
 }  // namespace

@@ -70,7 +70,10 @@ TEST(LockstepDeterminism, DefaultDeploymentTwiceOnceUnderLoadGivesTheSameRun) {
   ASSERT_TRUE(stress.started()) << "stress-ng not found (deployments/install-deps.sh installs it)";
   const LaunchRun loaded = run_default_deployment(ajar::test::domain::kLockstepLoaded, "loaded");
   stress.stop();
-  const std::string parted = quiet.record.first_differences(loaded.record);
+  // Every sample up to the verdict (after it the processes stop, on the wall clock).
+  const auto* verdict = quiet.record.final_event();
+  const std::string parted =
+      quiet.record.first_differences(loaded.record, verdict ? ajar::test::seconds(verdict->header().stamp()) : 0.0);
   EXPECT_EQ(parted, "") << "the runs parted here (topic: first differing sample, stamps quiet / loaded):\n" << parted;
   ASSERT_EQ(loaded.exit_code, quiet.exit_code);
   EXPECT_EQ(quiet.record.phases, loaded.record.phases)

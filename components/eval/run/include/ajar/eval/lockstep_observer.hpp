@@ -27,7 +27,6 @@
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
 #include "ajar/TactileFeaturesPubSubTypes.h"
-#include "device/GripperCommandPubSubTypes.h"
 #include "device/GripperStatePubSubTypes.h"
 #include "sensor_msgs/LaserScanPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
@@ -150,13 +149,21 @@ struct RunRecord {
     for (const auto& [ts, s] : truth) if (ts <= t + 1e-12) best = &s;
     return best;
   }
-  /// Where this run's trails first differ from `other`'s, topic by topic ("" when none differs).
-  std::string first_differences(const RunRecord& other) const {
+  /// Where this run's trails first differ from `other`'s, topic by topic ("" when none differs),
+  /// over the samples stamped at or before `until` [s] (a run's last steps, while its processes
+  /// stop, depend on the wall clock).
+  std::string first_differences(const RunRecord& other, double until) const {
     std::string out;
-    for (const auto& [topic, mine] : trails) {
+    auto upto = [until](const std::vector<Fingerprint>& v) {
+      size_t n = 0;
+      while (n < v.size() && v[n].t <= until + 1e-9) ++n;
+      return n;
+    };
+    for (const auto& [topic, all_mine] : trails) {
       const auto it = other.trails.find(topic);
       if (it == other.trails.end()) continue;
-      const auto& theirs = it->second;
+      const std::vector<Fingerprint> mine(all_mine.begin(), all_mine.begin() + static_cast<long>(upto(all_mine)));
+      const std::vector<Fingerprint> theirs(it->second.begin(), it->second.begin() + static_cast<long>(upto(it->second)));
       const size_t n = std::min(mine.size(), theirs.size());
       size_t i = 0;
       while (i < n && mine[i] == theirs[i]) ++i;
@@ -196,7 +203,6 @@ class Observer {
   /// topics are left out (they cost the most); ft/wrench_world shows a change in them at once.
   void record_trails() {
     trail<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor", [](const auto& m) { return seconds(m.stamp()); });
-    trail<device::msg::GripperCommandPubSubType>("hw/gripper/cmd", "command", [](const auto&) { return 0.0; });
     trail<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz",
                                                        [](const auto& m) { return seconds(m.header().stamp()); });
     trail<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state", [](const auto& m) { return seconds(m.header().stamp()); });

@@ -32,29 +32,25 @@ class SampleHold {
   }
 
   /// The newest sample stamped strictly before `t`, or nullptr if none is held.
-  const T* before(Time t) const {
-    for (std::size_t i = 0; i < size_; ++i) {
-      const Slot& s = slots_[(head_ + N - i) % N];
-      if (s.stamp < t) return &s.value;
-    }
-    return nullptr;
-  }
+  const T* before(Time t) const { return newest(t, false); }
 
   /// The newest sample stamped at or before `t`: only for a `t` whose step has ended (say, the
   /// stamp of a frame exposed a period ago), when every such sample has been taken.
-  const T* at_or_before(Time t) const {
-    for (std::size_t i = 0; i < size_; ++i) {
-      const Slot& s = slots_[(head_ + N - i) % N];
-      if (s.stamp <= t) return &s.value;
-    }
-    return nullptr;
-  }
+  const T* at_or_before(Time t) const { return newest(t, true); }
 
   const T* latest() const { return size_ == 0 ? nullptr : &slots_[head_].value; }
   bool empty() const { return size_ == 0; }
   void clear() { size_ = 0; }
 
  private:
+  const T* newest(Time t, bool inclusive) const {
+    for (std::size_t i = 0; i < size_; ++i) {
+      const Slot& s = slots_[(head_ + N - i) % N];
+      if (s.stamp < t || (inclusive && s.stamp == t)) return &s.value;
+    }
+    return nullptr;
+  }
+
   struct Slot {
     Time stamp{};
     T value{};

@@ -299,19 +299,32 @@ class Observer {
   }
 
  private:
+  // FNV-1a of a sample's CDR bytes.
+  template <typename PubSubT>
+  static uint64_t cdr_hash(PubSubT& type, const typename PubSubT::type& m) {
+    auto* data = const_cast<typename PubSubT::type*>(&m);  // Fast DDS 2.9's serialize takes void*
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
+    uint64_t h = 1469598103934665603ull;
+    if (type.serialize(data, &payload)) {
+      for (uint32_t i = 0; i < payload.length; ++i) h = (h ^ payload.data[i]) * 1099511628211ull;
+    }
+    return h;
+  }
+
   // A reader on `topic` that appends (stamp_of(sample), FNV-1a of its CDR bytes) to the trail.
   template <typename PubSubT, typename StampOf>
   void trail(const std::string& topic, const std::string& profile, StampOf stamp_of) {
     using Msg = typename PubSubT::type;
     auto type = std::make_shared<PubSubT>();
-    trail_readers_.push_back(ctx_->make_reader<PubSubT>(topic, profile, [this, topic, type, stamp_of](const Msg& sample) {
-      Msg m = sample;
-      // Perception's processing time is a wall-clock measurement, reported and never acted on.
-      if constexpr (std::is_same_v<Msg, ajar::msg::DoorObservation>) m.processing_time(0.0);
-      eprosima::fastrtps::rtps::SerializedPayload_t payload(type->getSerializedSizeProvider(&m)());
-      uint64_t h = 1469598103934665603ull;
-      if (type->serialize(&m, &payload)) {
-        for (uint32_t i = 0; i < payload.length; ++i) h = (h ^ payload.data[i]) * 1099511628211ull;
+    trail_readers_.push_back(ctx_->make_reader<PubSubT>(topic, profile, [this, topic, type, stamp_of](const Msg& m) {
+      uint64_t h;
+      if constexpr (std::is_same_v<Msg, ajar::msg::DoorObservation>) {
+        // Perception's processing time is a wall-clock measurement, reported and never acted on.
+        Msg without_time = m;
+        without_time.processing_time(0.0);
+        h = cdr_hash(*type, without_time);
+      } else {
+        h = cdr_hash(*type, m);
       }
       const double t = stamp_of(m);
       box_.update([&] { record_.trails[topic].push_back({t, h}); });

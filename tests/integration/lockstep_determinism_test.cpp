@@ -70,10 +70,12 @@ TEST(LockstepDeterminism, DefaultDeploymentTwiceOnceUnderLoadGivesTheSameRun) {
   ASSERT_TRUE(stress.started()) << "stress-ng not found (deployments/install-deps.sh installs it)";
   const LaunchRun loaded = run_default_deployment(ajar::test::domain::kLockstepLoaded, "loaded");
   stress.stop();
-  // Every sample up to the verdict (after it the processes stop, on the wall clock).
+  // Every sample stamped up to half a second before the verdict: after it the processes stop on
+  // the wall clock, and a sample stamped before the verdict may go out after it (a scan carries
+  // the stamp of its Kinect frame, published a frame period later).
   const auto* verdict = quiet.record.final_event();
-  const std::string parted =
-      quiet.record.first_differences(loaded.record, verdict ? ajar::test::seconds(verdict->header().stamp()) : 0.0);
+  const double compared_until = verdict ? ajar::test::seconds(verdict->header().stamp()) - 0.5 : 0.0;
+  const std::string parted = quiet.record.first_differences(loaded.record, compared_until);
   EXPECT_EQ(parted, "") << "the runs parted here (topic: first differing sample, stamps quiet / loaded):\n" << parted;
   ASSERT_EQ(loaded.exit_code, quiet.exit_code);
   EXPECT_EQ(quiet.record.phases, loaded.record.phases)

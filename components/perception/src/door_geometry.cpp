@@ -110,6 +110,11 @@ bool describe_handle(const HandleEvidence& ev, const DoorPlane& plane, const std
     if (aspect < 1.7) t = "knob";
     else if (!long_is_y) t = "pull";
     else if (n_mount > 0 && n_lo > n_mount / 4 && n_hi > n_mount / 4) t = "bar";
+    // A lever's rosette (5-6 cm across, twice its grip) stands beside its pivot end and is seen
+    // from anywhere in front; a bar's posts are thinner than the bar and hide behind it. Nothing
+    // mounted in sight: a bar (campaign of issue 13: every drawer bar called a lever had no mount
+    // in sight, every lever had its rosette).
+    else if (n_mount == 0) t = "bar";
     else t = "lever";
   }
   obs.handle_type = t;
@@ -191,6 +196,13 @@ void describe_door(const DoorPlane& plane, const Eigen::Isometry3d& X_WD, double
     if (std::abs(e - y_h) > 0.3) y_hinge = e;  // far from the handle: the hinge edge
     else y_hinge = has_r ? e + kTypicalWidth : e - kTypicalWidth;  // latch edge seen
   }
+  if (!std::isfinite(y_hinge) && obs.handle_type == "lever" && obs.reason.find("pivot not seen") == std::string::npos) {
+    // No door edge in sight (a door flush with its wall shows none in depth): a lever's free
+    // end points away from the latch edge, towards the hinge (so the hand clears the frame), so
+    // the hinge is on the side x_H points to, a typical width away.
+    const double dir = (X_WD.inverse().linear() * obs.X_WH.linear().col(0)).y();
+    if (std::abs(dir) > 0.5) y_hinge = y_h + (dir > 0 ? kTypicalWidth : -kTypicalWidth);
+  }
   if (!std::isfinite(y_hinge)) {
     obs.hinge_side = HingeSide::kUnknown;
     obs.hinge_axis_point_W = Eigen::Vector3d::Zero();
@@ -233,6 +245,35 @@ std::pair<double, double> door_extent(const std::vector<double>& y_on_plane, dou
   if (y_r < y_seen_min + 0.02) y_r = nan;
   if (y_l > y_seen_max - 0.02) y_l = nan;
   return {y_r, y_l};
+}
+
+std::string fixture_of(const FrameView& f, const DoorPlane& plane, const Eigen::Vector3d& handle_W) {
+  // [m] from 1.5 cm above the tallest drawer's cabinet (a 35 cm front: its top panel ends 20.5 cm
+  // above the handle); a camera that looks low sees only the band's lower rows.
+  constexpr double kBandLow = 0.22, kBandHigh = 0.40, kHalfWidth = 0.12, kStep = 0.02;
+  constexpr double kOnPlane = 0.03;  // [m] a sample's measured point this near the plane is on it
+  const Eigen::Isometry3d X_WD = door_frame(plane, handle_W);
+  int on = 0, past = 0;
+  for (double dz = kBandLow; dz <= kBandHigh + 1e-9; dz += kStep) {
+    for (double dy = -kHalfWidth; dy <= kHalfWidth + 1e-9; dy += kStep) {
+      const Eigen::Vector3d q = X_WD * Eigen::Vector3d(0, dy, 0) + Eigen::Vector3d(0, 0, dz);
+      const auto uvz = f.project(q);
+      if (!uvz) continue;
+      const int u = static_cast<int>(std::lround(uvz->x())), v = static_cast<int>(std::lround(uvz->y()));
+      if (u < 0 || v < 0 || u >= f.width || v >= f.height) continue;  // out of view
+      const std::uint16_t mm = f.depth_mm[static_cast<std::size_t>(v) * f.width + u];
+      if (mm == 0) { ++past; continue; }  // no return: nothing within the Kinect's range there
+      const double h = plane.height_of(f.point_W(u, v, mm * 1e-3));  // > 0: in front of the plane
+      if (std::abs(h) <= kOnPlane) ++on;
+      else if (h < 0) ++past;  // seen beyond the plane: it ends below
+      // else hidden by something in front (the arm): tells nothing
+    }
+  }
+  const int seen = on + past;
+  if (seen < 8) return "unknown";  // not even most of one row of samples
+  if (on >= 0.7 * seen) return "door";
+  if (past >= 0.7 * seen) return "drawer";
+  return "unknown";
 }
 
 }  // namespace ajar::perception

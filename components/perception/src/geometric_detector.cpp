@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <optional>
 
 #include "ajar/perception/door_line.hpp"
 #include "ajar/perception/grid_clusters.hpp"
@@ -24,20 +25,40 @@ class GeometricDetector final : public DoorDetector {
     const std::string problem = input_problem(in);
     if (!problem.empty()) return Observation::not_found(name(), problem);
     const FrameView& f = in.frame;
-    // IV-A: orientation and distance of the door from the planar scan.
-    std::vector<Eigen::Vector2d> own_scan;
-    const std::vector<Eigen::Vector2d>* scan = in.scan_W;
-    if (!scan || scan->empty()) {
-      own_scan = scan_from_depth(f, p_.scan_height, 0.02, 640);
-      scan = &own_scan;
-    }
+    // IV-A: orientation and distance of the door from the planar scan. The scan must cut the
+    // surface that holds the handle: a drawer front is 14-35 cm tall and at any height, and a
+    // fixed scan height can miss it (or lie below the view of a close start). So the scan given
+    // (camera/scan, at the deployment's height) is tried first, and then one made here from
+    // the depth image at the designated point's height (or at scan_height when that is set).
     const ScanPose robot = camera_scan_pose(f);
     DoorLineParams lp;
     lp.min_length = p_.min_segment_length;
     lp.max_distance = p_.max_segment_distance;
     lp.max_facing_angle = p_.max_facing_angle;
     std::string why;
-    const auto line = find_door_line(*scan, in.p_W_designated.head<2>(), {robot.x, robot.y}, robot.yaw, lp, why);
+    const std::vector<Eigen::Vector2d>* scan = in.scan_W;
+    std::optional<DoorLine> line;
+    if (scan && !scan->empty()) {
+      line = find_door_line(*scan, in.p_W_designated.head<2>(), {robot.x, robot.y}, robot.yaw, lp, why);
+      if (!line) why = "scan given: " + why;
+    }
+    std::vector<Eigen::Vector2d> own_scan;
+    const double height = p_.scan_height > 0 ? p_.scan_height : in.p_W_designated.z();
+    // The nearest return per beam first (what a laser sees; the door's edges come from it).
+    // At the handle's height the handle hides 15-30 cm of the door's line from it (a 35 cm
+    // drawer front with a 20 cm bar leaves no 30 cm piece): then the farthest return of each
+    // beam, the surface behind the handle seen in the rows above and below it.
+    for (const ScanReturn keep : {ScanReturn::kNearest, ScanReturn::kFarthest}) {
+      if (line) break;
+      own_scan = scan_from_depth(f, height, 0.02, 640, nullptr, keep);
+      scan = &own_scan;
+      std::string why_own;
+      line = find_door_line(*scan, in.p_W_designated.head<2>(), {robot.x, robot.y}, robot.yaw, lp, why_own);
+      if (!line) {
+        why += std::string(why.empty() ? "" : "; ") + "scan at " + cm(height) + " cm, " +
+               (keep == ScanReturn::kNearest ? "nearest" : "farthest") + " return: " + why_own;
+      }
+    }
     if (!line) return Observation::not_found(name(), "no door: " + why);
     const Eigen::Vector3d n(line->normal.x(), line->normal.y(), 0.0);
     DoorPlane plane = make_plane(n, Eigen::Vector3d(line->point.x(), line->point.y(), 0.0), f.X_WC.translation());
@@ -89,12 +110,15 @@ class GeometricDetector final : public DoorDetector {
     plane = make_plane(n, X_WD * Eigen::Vector3d(x_door, 0, 0), f.X_WC.translation());
 
     // IV-C: points more than 3.5 cm in front of the door, occupancy grid, 26-connected clusters.
+    // Points farther out than any handle stands (handle_max_front) are something else: at a
+    // close start the robot's own gripper is in view below the handle, 9-25 cm out of the door,
+    // and joined the handle's cluster (or was taken for it) when they were kept.
     std::vector<Eigen::Vector3d> front;
     std::vector<double> footprint;
     HandleEvidence ev;
     for (std::size_t i = 0; i < voi.size(); ++i) {
       const double h = x_door - voi[i].x();
-      if (h > p_.handle_min_offset) {
+      if (h > p_.handle_min_offset && h <= p_.handle_max_front) {
         front.push_back(voi[i]);
         footprint.push_back(0.5 * depth[i] / f.K.fx);
       } else if (h > 0.008) {
@@ -112,16 +136,18 @@ class GeometricDetector final : public DoorDetector {
         pmin = pmin.cwiseMin(front[static_cast<std::size_t>(i)]);
         pmax = pmax.cwiseMax(front[static_cast<std::size_t>(i)]);
       }
-      // Seed 001's filter (at least 4 cm along the door, at most 10 cm tall) read along the
-      // cluster's own long axis, so that a vertical pull handle (18-30 cm tall, 2-3 cm wide)
-      // passes as a lever does (the volume of interest bounds the length; the thickness keeps the
-      // arm's links out).
+      // Seed 001's filter (at least 4 cm long, at most 10 cm tall) per handle shape and read
+      // along the cluster's own long axis (a vertical pull handle is a handle): a round knob at
+      // most handle_max_height across, an elongated grip (lever, bar, vertical pull) at most
+      // grip_max_thickness thick. One 10 cm limit for both let a 30 x 8 cm slab (a letter box,
+      // a sign) pass as a lever.
       const double len = pmax.y() - pmin.y(), height = pmax.z() - pmin.z();
-      const double longest = std::max(len, height), thickness = std::min(len, height);
-      if (longest < p_.handle_min_length || thickness > p_.handle_max_height || cl.points.size() < 15) {
-        if (sizes.size() < 120)
+      const std::string misfit = handle_size_problem(len, height, p_);
+      if (!misfit.empty() || cl.points.size() < 15) {
+        if (sizes.size() < 160)
           sizes += " " + std::to_string(static_cast<int>(len * 100 + 0.5)) + "x" +
-                   std::to_string(static_cast<int>(height * 100 + 0.5)) + " cm;";
+                   std::to_string(static_cast<int>(height * 100 + 0.5)) + " cm " +
+                   (misfit.empty() ? "(under 15 points)" : misfit) + ";";
         continue;
       }
       Eigen::Vector3d m = Eigen::Vector3d::Zero();
@@ -132,8 +158,7 @@ class GeometricDetector final : public DoorDetector {
     }
     if (!chosen)
       return Observation::not_found(name(), "no handle: " + std::to_string(clusters.size()) +
-                                                " clusters in front of the door, none at least " + cm(p_.handle_min_length) + " cm long and at most " +
-                                                cm(p_.handle_max_height) + " cm thick, across or upright (across x upright:" +
+                                                " clusters in front of the door, none of a handle's size (across x upright:" +
                                                 sizes + ")");
     for (int i : chosen->points) ev.handle_W.push_back((X_WD * front[static_cast<std::size_t>(i)]).cast<float>());
     Observation obs;
@@ -153,6 +178,7 @@ class GeometricDetector final : public DoorDetector {
     for (const auto& s : line->inliers) ys.push_back((X_DW * Eigen::Vector3d(s.x(), s.y(), X_WD.translation().z())).y());
     const auto [y_r, y_l] = door_extent(ys, y_min, y_max);
     describe_door(plane, X_WD, y_r, y_l, obs);
+    obs.fixture = fixture_of(f, plane, obs.X_WH.translation());
     obs.confidence = 0.5;  // type from shape alone
     obs.reason = "type " + obs.handle_type + " from shape; " + std::to_string(ev.handle_W.size()) + " handle points" +
                  (obs.reason.empty() ? "" : "; " + obs.reason);

@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "ajar/runtime/config.hpp"
+#include "ajar/runtime/network.hpp"
 
 namespace ajar::cli {
 namespace {
@@ -125,6 +128,25 @@ void stop_all(std::vector<Child>& children, double grace_s) {
   }
 }
 
+// An executable on PATH, or "" (the discovery server comes from Debian's fastdds-tools).
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  for (size_t start = 0; start <= dirs.size();) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string candidate = dirs.substr(start, end - start) + "/" + name;
+    if (end > start && access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
+std::string host_names(const ajar::config::Deployment& d) {
+  std::string s;
+  for (const auto& h : d.hosts()) s += (s.empty() ? "" : ", ") + h.name();
+  return s;
+}
+
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
@@ -147,13 +169,38 @@ int launch(const LaunchOptions& options) {
     bool known = false;
     for (const auto& h : deployment.hosts()) known |= h.name() == options.host;
     if (!known) {
-      std::cerr << options.deployment << ": host '" << options.host << "' is not in the deployment's hosts\n";
+      std::cerr << options.deployment << ": host '" << options.host << "' is not in the deployment's hosts ("
+                << (deployment.hosts_size() ? host_names(deployment) : "it lists none") << ")\n";
       return 2;
     }
+  } else if (ajar::runtime::is_multi_host(deployment)) {
+    std::cerr << options.deployment << ": the deployment spreads over " << deployment.hosts_size() << " hosts ("
+              << host_names(deployment) << "): run `ajar launch " << options.deployment
+              << " --host NAME` on each, naming the host it runs on\n";
+    return 2;
   }
 
   std::vector<Child> children;
+  // The Fast DDS Discovery Server, on the host the deployment names (or on the only host), first:
+  // clients started before it keep asking until it answers, but then discovery starts at once.
+  const auto server = ajar::runtime::discovery_server_to_start(deployment, options.deployment);
+  if (!server.ip.empty() && (options.host.empty() || options.host == deployment.discovery().server_host())) {
+    const std::string exe = find_on_path("fast-discovery-server");
+    if (exe.empty()) {
+      std::cerr << options.deployment << ": discovery { mode: SERVER server_host: \"" << deployment.discovery().server_host()
+                << "\" } needs fast-discovery-server on PATH (Debian's fastdds-tools; deployments/install-deps.sh installs it)\n";
+      return 2;
+    }
+    Child ds;
+    ds.config.set_name("discovery_server");
+    ds.config.set_kind("fast-discovery-server");
+    ds.config.mutable_restart()->set_mode(ajar::config::RestartPolicy::ON_FAILURE);
+    ds.config.mutable_restart()->set_backoff_seconds(0.5);
+    ds.argv = {exe, "-i", std::to_string(server.id), "-l", server.ip, "-p", std::to_string(server.port)};
+    children.push_back(std::move(ds));
+  }
   for (const auto& comp : deployment.components()) {
+    // A component without a host runs on the only host (check_network refuses it on several).
     if (!options.host.empty() && !comp.host().empty() && comp.host() != options.host) continue;
     if (comp.external()) {
       std::cout << "[launch] " << comp.name() << " is external (started by a test or a tool, not here)\n";

@@ -7,7 +7,9 @@ add_library(ajar_runtime STATIC
   src/participant.cpp
   src/node.cpp
   src/graph.cpp
-  src/lockstep_reporter.cpp)
+  src/lockstep_reporter.cpp
+  src/network.cpp
+  src/participant_network.cpp)
 target_include_directories(ajar_runtime PUBLIC include)
 target_link_libraries(ajar_runtime PUBLIC ajar_msgs ajar_config fastrtps fastcdr spdlog::spdlog
   CLI11::CLI11 Threads::Threads)

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "ajar/runtime/network.hpp"
+
 namespace ajar::runtime {
 namespace {
 
@@ -85,6 +87,7 @@ void check_deployment(const ajar::config::Deployment& d, const std::string& path
   for (const auto& u : d.until_exit_of()) {
     if (!names.count(u)) throw ConfigError(path + ": until_exit_of names unknown component '" + u + "'");
   }
+  check_network(d, path);
 }
 
 const ajar::config::Component& find_component(const ajar::config::Deployment& deployment,

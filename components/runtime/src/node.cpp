@@ -50,6 +50,11 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
   options.domain_id = domain_override >= 0 ? static_cast<uint32_t>(domain_override) : deployment_.domain_id();
   options.qos_file = deployment_.qos_file().empty() ? "" : resolve_path(deployment_.qos_file());
   options.name = component_name;
+  // Which host this component is on decides its transports, data sharing and discovery.
+  options.network = network_plan(deployment_, component_.host(), deployment_path);
+  if (is_multi_host(deployment_) || options.network.discovery != NetworkPlan::Discovery::kSimple) {
+    log_->info("on host '{}': {}", component_.host(), options.network.describe());
+  }
   participant_ = std::make_unique<Participant>(options);
   if (deployment_.clock() == ajar::config::CLOCK_SIM) {
     auto sim = std::make_unique<SimClock>();

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "ajar/runtime/log.hpp"
+#include "participant_network.hpp"
 
 namespace ajar::msgs { void register_all_type_objects(); }
 
@@ -220,7 +221,7 @@ void ReaderBase::on_liveliness_changed(dds::DataReader*, const dds::LivelinessCh
 }
 
 Participant::Participant(const ParticipantOptions& options)
-    : log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
+    : network_(options.network), log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
   ajar::msgs::register_all_type_objects();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (!options.qos_file.empty() && factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
@@ -240,10 +241,12 @@ Participant::Participant(const ParticipantOptions& options)
     profile = kDefaultParticipantProfile;
   }
   qos.name(options.name);
+  apply_network(options.network, qos);
   participant_ = factory->create_participant(options.domain_id, qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
-                             (profile.empty() ? "" : " with profile '" + profile + "'"));
+                             (profile.empty() ? "" : " with profile '" + profile + "'") + " (" +
+                             options.network.describe() + ")");
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -307,6 +310,22 @@ Participant::~Participant() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+void Participant::confine_data_sharing(dds::DataWriterQos& qos) const { confine(qos.data_sharing()); }
+void Participant::confine_data_sharing(dds::DataReaderQos& qos) const { confine(qos.data_sharing()); }
+
+void Participant::confine(dds::DataSharingQosPolicy& ds) const {
+  if (network_.data_sharing_domain < 0) return;
+  if (ds.kind() == dds::OFF) return;
+  // Memory is shared only between endpoints with a data-sharing domain in common: this host's.
+  const std::vector<uint16_t> ids{static_cast<uint16_t>(network_.data_sharing_domain)};
+  const std::string dir = ds.shm_directory();
+  if (ds.kind() == dds::ON) {
+    ds.on(dir, ids);
+  } else {
+    ds.automatic(dir, ids);
+  }
+}
+
 std::string Participant::register_type(dds::TopicDataType* type) {
   dds::TypeSupport support(type);
   const std::string name = support.get_type_name();
@@ -338,8 +357,17 @@ void Participant::attach_writer(WriterBase& w, const std::string& topic_name, co
   w.owner_ = publisher_;
   w.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
-  w.writer_ = profile.empty() ? publisher_->create_datawriter(t, dds::DATAWRITER_QOS_DEFAULT, &w)
-                              : publisher_->create_datawriter_with_profile(t, profile, &w);
+  if (network_.data_sharing_domain >= 0) {
+    // Fast DDS's default QoS shares memory too (AUTO): every endpoint is confined to its host.
+    dds::DataWriterQos q = publisher_->get_default_datawriter_qos();
+    if (profile.empty() || publisher_->get_datawriter_qos_from_profile(profile, q) == ReturnCode_t::RETCODE_OK) {
+      confine_data_sharing(q);
+      w.writer_ = publisher_->create_datawriter(t, q, &w);
+    }
+  } else {
+    w.writer_ = profile.empty() ? publisher_->create_datawriter(t, dds::DATAWRITER_QOS_DEFAULT, &w)
+                                : publisher_->create_datawriter_with_profile(t, profile, &w);
+  }
   if (w.writer_ == nullptr) {
     throw std::runtime_error("cannot create a writer on '" + topic_name + "' with QoS profile '" + profile +
                              "' (is the profile defined as <data_writer> in " + qos_file_ + "?)");
@@ -356,8 +384,16 @@ void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, co
   r.owner_ = subscriber_;
   r.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
-  r.reader_ = profile.empty() ? subscriber_->create_datareader(t, dds::DATAREADER_QOS_DEFAULT, &r)
-                              : subscriber_->create_datareader_with_profile(t, profile, &r);
+  if (network_.data_sharing_domain >= 0) {
+    dds::DataReaderQos q = subscriber_->get_default_datareader_qos();
+    if (profile.empty() || subscriber_->get_datareader_qos_from_profile(profile, q) == ReturnCode_t::RETCODE_OK) {
+      confine_data_sharing(q);
+      r.reader_ = subscriber_->create_datareader(t, q, &r);
+    }
+  } else {
+    r.reader_ = profile.empty() ? subscriber_->create_datareader(t, dds::DATAREADER_QOS_DEFAULT, &r)
+                                : subscriber_->create_datareader_with_profile(t, profile, &r);
+  }
   if (r.reader_ == nullptr) {
     throw std::runtime_error("cannot create a reader on '" + topic_name + "' with QoS profile '" + profile +
                              "' (is the profile defined as <data_reader> in " + qos_file_ + "?)");

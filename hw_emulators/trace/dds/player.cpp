@@ -199,6 +199,7 @@ Player::Player(runtime::Participant& participant, const McapReader& trace, PlayO
     out->topic = ch.topic;
     out->reliable = q.reliable;
     out->publisher = pub;
+    participant_.confine_data_sharing(wq);  // a multi-host deployment: memory shared on this host only
     out->writer = pub->create_datawriter(topic, wq, out.get(), dds::StatusMask::publication_matched());
     if (out->writer == nullptr) throw TraceError("cannot create a writer on '" + wire + "' of type " + type);
     outputs_[id] = std::move(out);
@@ -213,6 +214,7 @@ Player::Player(runtime::Participant& participant, const McapReader& trace, PlayO
     clock_ = std::make_unique<Output>();
     clock_->topic = "/clock";
     clock_->publisher = pub;
+    participant_.confine_data_sharing(wq);
     clock_->writer = pub->create_datawriter(participant_.topic("rt/clock", kClockType), wq, clock_.get(),
                                             dds::StatusMask::publication_matched());
     if (clock_->writer == nullptr) throw TraceError("cannot create the clock writer on 'rt/clock'");

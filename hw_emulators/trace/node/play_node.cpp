@@ -64,6 +64,7 @@ PlayNode::PlayNode(runtime::NodeContext& ctx) : Node(ctx) {
   po.domain_id = ctx.participant().domain_id();
   po.qos_file = ctx.participant().qos_file();
   po.name = c.name() + (driver_replay ? "_replay" : "");
+  po.network = ctx.participant().network();  // on the host of the component it replays for
   participant_ = std::make_unique<runtime::Participant>(po);
   player_ = std::make_unique<Player>(*participant_, *trace_, o);
   if (player_->topics().empty()) {

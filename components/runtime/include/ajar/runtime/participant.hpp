@@ -34,6 +34,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <deque>
 
+#include "ajar/runtime/network.hpp"
 #include "ajar/runtime/progress.hpp"
 
 namespace spdlog { class logger; }
@@ -54,6 +55,9 @@ struct ParticipantOptions {
   // else Fast DDS's default participant QoS.
   std::string participant_profile;
   std::string name = "ajar";
+  // Transports, data-sharing domain and discovery from the deployment's hosts (network.hpp);
+  // applied over the profile. The default changes nothing.
+  NetworkPlan network;
 };
 
 /// Wire name of a topic: "rt/" + name (ROS 2 convention). Names already prefixed are kept.
@@ -356,6 +360,11 @@ class Participant {
   bool sim_stamped() const { return static_cast<bool>(sim_now_); }
   int64_t sim_now() const { return sim_now_(); }
   int64_t next_step() const { return next_step_ ? next_step_() : kNoWake; }
+  /// For an endpoint created outside make_writer / make_reader (the trace player): on a
+  /// multi-host deployment, memory is shared only with endpoints of this host (network.hpp).
+  void confine_data_sharing(dds::DataWriterQos& qos) const;
+  void confine_data_sharing(dds::DataReaderQos& qos) const;
+  const NetworkPlan& network() const { return network_; }
   /// Every endpoint's progress but the exempt ones.
   EndpointsProgress progress() const;
   void forget(const WriterBase* w);
@@ -363,6 +372,7 @@ class Participant {
 
  private:
   std::string register_type(dds::TopicDataType* type);
+  void confine(dds::DataSharingQosPolicy& policy) const;
   void attach_writer(WriterBase& w, const std::string& topic, const std::string& type, const std::string& profile);
   void attach_reader(ReaderBase& r, const std::string& topic, const std::string& type, const std::string& profile);
 
@@ -377,6 +387,7 @@ class Participant {
   std::mutex hook_mutex_;
   std::function<void(bool)> progress_hook_;
   std::function<int64_t()> sim_now_, next_step_;  // set before any endpoint exists
+  NetworkPlan network_;
   std::shared_ptr<spdlog::logger> log_;
   uint32_t domain_id_ = 0;
   std::string qos_file_;

@@ -15,6 +15,11 @@
   event         reliable, transient local, keep last 100: semantic events, task goals
   camera_frame  best effort, keep last 2, data sharing on, preallocated memory: 1.5-2 MB plain
                 frames travel between processes without a copy
+  camera_frame_network  camera_frame for a frame that crosses hosts (deployments/multi_host.pbtxt):
+                reliable, heartbeat every 50 ms. A 1.5 MB frame is some 25 UDP datagrams; a
+                burst larger than the receiver's socket buffer loses one, and a best-effort
+                frame lost in lockstep stalls the world (it waits until every frame is taken).
+                Data sharing stays on among the components of one host.
   clock         reliable, keep last 1, volatile: sim time
   trigger       reliable, keep last 10, volatile: requests such as ft/tare
   control_fast  the lockstep pair hw/arm/state + hw/arm/torque_cmd (sim and arm defaults): the
@@ -131,6 +136,20 @@
     </data_writer>
     <data_reader profile_name="camera_frame">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="camera_frame_network">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="camera_frame_network">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Makes "hosts" on one machine for the distributed tests (issue 15): one network namespace per
+# host, each with a veth link (eth0 inside) to a bridge that lives in a namespace of its own, so
+# nothing in the machine's own network changes. Needs root (CAP_NET_ADMIN) and iproute2.
+#
+#   netns_hosts.sh up PREFIX SUBNET [--no-multicast] HOST...   host i gets SUBNET.i/24 (from 1)
+#   netns_hosts.sh down PREFIX                                  deletes every namespace PREFIX*
+#   netns_hosts.sh check                                        can namespaces be made here? why not
+#
+# Namespaces are named PREFIX<host> and PREFIXbridge; run a command on a host with
+# `ip netns exec PREFIX<host> CMD`. --no-multicast: the bridge forwards no multicast frame
+# (snooping off, mcast_flood off on every port) and the hosts have no multicast route, so only
+# unicast discovery (a Discovery Server) can work.
+# Namespaces share /dev/shm: the participants must not use shared memory across them (a
+# multi-host deployment's participants do not, see components/runtime/include/ajar/runtime/network.hpp).
+set -euo pipefail
+
+die() { echo "netns_hosts.sh: $*" >&2; exit 1; }
+
+check() {
+  command -v ip >/dev/null 2>&1 || die "no 'ip' command: install iproute2 (deployments/install-deps.sh does)"
+  [ "$(id -u)" -eq 0 ] || die "not root (uid $(id -u)): network namespaces need CAP_NET_ADMIN; run the test as root"
+  local probe="ajar_probe_$$"
+  ip netns add "$probe" 2>/tmp/ajar_netns_probe.$$ || {
+    local why; why=$(cat /tmp/ajar_netns_probe.$$); rm -f /tmp/ajar_netns_probe.$$
+    die "cannot make a network namespace ('ip netns add' said: $why); a container needs --privileged or CAP_SYS_ADMIN"
+  }
+  rm -f /tmp/ajar_netns_probe.$$
+  ip netns exec "$probe" ip link add ajar_v0 type veth peer name ajar_v1 2>/dev/null || {
+    ip netns del "$probe"; die "cannot make a veth pair inside a namespace (no veth kernel module?)"
+  }
+  ip netns del "$probe"
+}
+
+down() {
+  local prefix=$1
+  [ -n "$prefix" ] || die "down needs a PREFIX"
+  local ns
+  for ns in $(ip netns list 2>/dev/null | awk '{print $1}'); do
+    case "$ns" in "$prefix"*) ip netns del "$ns" || echo "netns_hosts.sh: could not delete $ns" >&2 ;; esac
+  done
+}
+
+up() {
+  local prefix=$1 subnet=$2; shift 2
+  local multicast=1
+  if [ "${1:-}" = "--no-multicast" ]; then multicast=0; shift; fi
+  [ "$#" -ge 1 ] || die "up needs at least one HOST"
+  check
+  down "$prefix"
+  local br="${prefix}bridge"
+  ip netns add "$br"
+  ip -n "$br" link set lo up
+  ip -n "$br" link add br0 type bridge
+  if [ "$multicast" -eq 0 ]; then ip -n "$br" link set br0 type bridge mcast_snooping 0; fi
+  ip -n "$br" link set br0 up
+  local i=0 host
+  for host in "$@"; do
+    i=$((i + 1))
+    local ns="${prefix}${host}"
+    ip netns add "$ns"
+    ip -n "$ns" link set lo up
+    # Created inside the host's namespace, the far end moved to the bridge's.
+    ip -n "$ns" link add eth0 type veth peer name "port$i"
+    ip -n "$ns" link set "port$i" netns "$br"
+    ip -n "$br" link set "port$i" master br0
+    if [ "$multicast" -eq 0 ]; then ip netns exec "$br" bridge link set dev "port$i" mcast_flood off; fi
+    ip -n "$br" link set "port$i" up
+    ip -n "$ns" addr add "$subnet.$i/24" dev eth0
+    ip -n "$ns" link set eth0 up
+    if [ "$multicast" -eq 1 ]; then ip -n "$ns" route add 224.0.0.0/4 dev eth0; fi
+  done
+}
+
+case "${1:-}" in
+  up) shift; [ "$#" -ge 3 ] || die "usage: up PREFIX SUBNET [--no-multicast] HOST..."; up "$@" ;;
+  down) shift; [ "$#" -eq 1 ] || die "usage: down PREFIX"; down "$1" ;;
+  check) check; echo "network namespaces can be made here" ;;
+  *) die "usage: netns_hosts.sh up PREFIX SUBNET [--no-multicast] HOST... | down PREFIX | check" ;;
+esac

@@ -14,6 +14,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
   stress-ng
+  # the distributed tests make hosts as network namespaces (ip netns, veth, bridge)
+  iproute2
   # libFuzzer targets (tests/fuzz): clang's -fsanitize=fuzzer needs its runtime libraries, which
   # libclang-common-14-dev only recommends; llvm gives llvm-symbolizer (readable reports).
   clang libclang-rt-14-dev llvm

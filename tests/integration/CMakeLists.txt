@@ -158,3 +158,21 @@ if(TARGET ajar_eval_core AND TARGET ajar_planner AND TARGET ajar_monitor AND TAR
   gtest_discover_tests(eval_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e;eval" DISCOVERY_TIMEOUT 30)
 endif()
+
+# --- many machines (issue 15): kDistributed* (tests/support/domains.hpp) -----------------------
+# deployments/multi_host.pbtxt on three hosts made as network namespaces (netns_hosts.sh; needs
+# root), over simple discovery and over a Discovery Server without multicast. Each keeps both
+# cores busy for 2-3 minutes: with the e2e group, alone on the machine (resource lock ajar_e2e).
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
+   AND TARGET ajar_tactile AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
+  add_executable(distributed_door_test distributed_door_test.cpp)
+  target_link_libraries(distributed_door_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer GTest::gtest
+    GTest::gtest_main Threads::Threads)
+  set_target_properties(distributed_door_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(distributed_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(distributed_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
+    ajar_ft_sensor ajar_camera ajar_perception)
+  gtest_discover_tests(distributed_door_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e\\;distributed" DISCOVERY_TIMEOUT 30)
+endif()

@@ -29,8 +29,8 @@ struct Entry {
 };
 
 // Named entries, grouped by the parts' old blocks (foundation 1-9, tactile/ft 10-19, camera 20-29,
-// traces 30-39, sim 40-49, arm 50-59, perception 60-69, planner 70-79, runtime/monitor/lockstep
-// 85-99, e2e 100-139). A new test takes a free id, adds a constant and a kEntries row, and claims
+// traces 30-39, sim 40-49, arm 50-59, perception 60-69, planner 70-79, distributed 80-84,
+// runtime/monitor/lockstep 85-99, e2e 100-139). A new test takes a free id, adds a constant and a kEntries row, and claims
 // it (Claim below) while it runs.
 // foundation (tests/integration/foundation_launch_test.cpp, cyclone_interop_test.cpp)
 inline constexpr int kFoundationTalk = 1;         // data/foundation_talk.pbtxt
@@ -76,6 +76,9 @@ inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
 // planner
 inline constexpr int kPlannerNode = 70;        // data/planner_node.pbtxt
 inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
+// distributed (issue 15): hosts made as network namespaces (distributed_door_test.cpp)
+inline constexpr int kDistributedSimple = 80;  // deployments/multi_host.pbtxt, simple discovery
+inline constexpr int kDistributedServer = 81;  // the same over a Discovery Server, no multicast
 // runtime, monitor
 inline constexpr int kRuntimeLockstep = 85;    // runtime_lockstep_test
 inline constexpr int kRuntimeReader = 86;      // runtime_reader_test
@@ -97,7 +100,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 43> kEntries{{
+inline constexpr std::array<Entry, 45> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -130,6 +133,8 @@ inline constexpr std::array<Entry, 43> kEntries{{
     {"perception node", kPerceptionNode, 1, "perception_node_test", "perception_node.pbtxt"},
     {"planner node", kPlannerNode, 1, "planner_node_test", "planner_node.pbtxt"},
     {"planner exit", kPlannerExit, 1, "planner_node_test", "planner_exit.pbtxt"},
+    {"distributed simple discovery", kDistributedSimple, 1, "distributed_door_test"},
+    {"distributed discovery server", kDistributedServer, 1, "distributed_door_test"},
     {"runtime lockstep", kRuntimeLockstep, 1, "runtime_lockstep_test"},
     {"runtime reader", kRuntimeReader, 1, "runtime_reader_test"},
     {"monitor node", kMonitorNode, 1, "monitor_node_test", "monitor_node.pbtxt"},

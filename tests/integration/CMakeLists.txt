@@ -140,7 +140,7 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   add_dependencies(lockstep_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   gtest_discover_tests(lockstep_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e;lockstep" DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e\\;lockstep" DISCOVERY_TIMEOUT 30)
 endif()
 
 # --- ajar eval (issue 12): kEvalDeterminism* (tests/support/domains.hpp) ------------------------
@@ -156,7 +156,14 @@ if(TARGET ajar_eval_core AND TARGET ajar_planner AND TARGET ajar_monitor AND TAR
   add_dependencies(eval_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   gtest_discover_tests(eval_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e;eval" DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e\\;eval" DISCOVERY_TIMEOUT 30)
+endif()
+
+# --- SOURCE_REPLAY through `ajar launch` (issue 15): kReplayLaunch, data/replay_launch.pbtxt --------
+if(TARGET ajar_tactile AND TARGET ajar_ft_sensor AND TARGET ajar_play)
+  ajar_add_gtest(replay_launch_test SOURCES replay_launch_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration trace)
+  add_dependencies(replay_launch_test ajar ajar_tactile ajar_ft_sensor ajar_play)
 endif()
 
 # --- many machines (issue 15): kDistributed* (tests/support/domains.hpp) -----------------------

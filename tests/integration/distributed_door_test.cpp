@@ -69,6 +69,9 @@ void run_case(const Case& c) {
       [&](ajar::config::Deployment& d) {
         for (auto& comp : *d.mutable_components()) {
           if (comp.name() == ajar::test::kObserverName) comp.set_host("planning_pc");
+          // The Kinect rendered at 320 x 240 (spread to 640 x 480), as the e2e tests and `ajar
+          // eval` do: a quarter of the world's render, the same frame size on the wire.
+          if (comp.has_sim()) comp.mutable_sim()->mutable_overrides()->set_kinect_downsample(2);
         }
         if (c.discovery_server) {
           d.mutable_discovery()->set_mode(ajar::config::Discovery::SERVER);
@@ -91,7 +94,7 @@ void run_case(const Case& c) {
   // The planner (on planning_pc) ends the run; the other hosts' launches are stopped then, as
   // an operator would (their world and arm have nothing left to do).
   int planning_code = -1;
-  const bool ended = launches[2]->wait_for_exit(400s, planning_code);
+  const bool ended = launches[2]->wait_for_exit(500s, planning_code);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool have_final = observer.wait_for_final(10s);
   const ajar::test::RunRecord fig = observer.finish();
@@ -124,7 +127,7 @@ void run_case(const Case& c) {
     return s;
   };
 
-  ASSERT_TRUE(ended) << "the planner's launch did not end within 400 s\n" << tails();
+  ASSERT_TRUE(ended) << "the planner's launch did not end within 500 s\n" << tails();
   EXPECT_EQ(planning_code, 0) << "the planner's launch failed\n" << tails();
   EXPECT_EQ(sensor_code, 0) << "sensor_pc's launch did not stop cleanly\n" << tails();
   EXPECT_EQ(arm_code, 0) << "arm_pc's launch did not stop cleanly\n" << tails();

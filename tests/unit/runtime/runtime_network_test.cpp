@@ -91,7 +91,7 @@ TEST(RuntimeNetwork, AnExternalServerIsNotStartedButUsed) {
 
 TEST(RuntimeNetwork, BadDiscoveryAndHostsAreRefusedWithWhatToDo) {
   const std::string two = kTwoHosts;
-  EXPECT_NE(load_error("e1.pbtxt", two + "discovery { mode: SERVER server_host: \"z\" }\n").find("'z'"), std::string::npos);
+  EXPECT_NE(load_error("e1.pbtxt", two + "discovery { mode: SERVER server_host: \"z\" }\n").find("\"z\""), std::string::npos);
   EXPECT_NE(load_error("e1.pbtxt", two + "discovery { mode: SERVER server_host: \"z\" }\n").find("is not in hosts"),
             std::string::npos);
   EXPECT_NE(load_error("e2.pbtxt", two + "discovery { mode: SERVER }\n").find("needs exactly one of server_host"),

@@ -6,6 +6,12 @@
 // --duration, when a required component fails for good, or when a component listed in
 // until_exit_of exits.
 //
+// Hosts (issue 15): with --host only the components of that host start (a component without a
+// host runs on the only host; on a deployment of two or more hosts every component must name one,
+// and --host is required). When the deployment's discovery is a Discovery Server on this host
+// (discovery { mode: SERVER server_host: ... }), the launch starts Debian's fast-discovery-server
+// first, as the child "discovery_server", listening on that host's address.
+//
 // Exit code: 0 clean stop (signal, duration, all components done), the code of the
 // until_exit_of component that ended the run, 1 when a required component failed, 2 for a bad
 // deployment file (its errors name FILE:LINE:COLUMN).
@@ -17,7 +23,7 @@ namespace ajar::cli {
 
 struct LaunchOptions {
   std::string deployment;
-  std::string host;         // empty = every component
+  std::string host;         // empty = every component (refused on a multi-host deployment)
   double duration_s = 0;    // 0 = the deployment's duration_seconds, else until stopped
   int domain = -1;          // >= 0 overrides the deployment's domain (tests)
   double grace_s = 5.0;     // SIGTERM to SIGKILL

@@ -39,8 +39,15 @@
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
+        <!-- 4 MiB socket buffers (the kernel caps them at net.core.rmem_max / wmem_max): a 1.5 MB
+             camera frame is some 25 datagrams of 64 KiB, and with the default 208 KiB a reader
+             that is a moment late drops most of them (perception on another host dropped
+             6822 datagrams in 75 s, deployments/multi_host.pbtxt in network namespaces,
+             2026-12-17); every drop is a repair round of the reliable frame. -->
         <transport_id>udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="ajar_participant">

@@ -102,7 +102,11 @@ void run_case(const Case& c) {
   const int arm_code = launches[1]->stop();
   if (!ended) launches[2]->stop();
   std::vector<NetnsHosts::LinkBytes> bytes;
-  for (const auto& host : kHosts) bytes.push_back(net.link_bytes(host));
+  std::vector<uint64_t> multicast;
+  for (const auto& host : kHosts) {
+    bytes.push_back(net.link_bytes(host));
+    multicast.push_back(net.multicast_received(host));
+  }
 
   const auto* final_event = fig.final_event();
   const double final_t = final_event ? ajar::test::seconds(final_event->header().stamp()) : -1;
@@ -111,10 +115,13 @@ void run_case(const Case& c) {
   double max_open = 0;
   for (const auto& [t, s] : fig.truth) max_open = std::max(max_open, s.door_angle());
   std::printf("DISTRIBUTED %s exit=%d final=%s at %.3f s door_then=%.3f rad (%.1f deg) max_open=%.3f rad "
-              "max_force=%.1f N wall=%.1f s eth0 MB rx/tx: sensor_pc %.1f/%.1f arm_pc %.1f/%.1f planning_pc %.1f/%.1f\n",
+              "max_force=%.1f N wall=%.1f s eth0 MB rx/tx: sensor_pc %.1f/%.1f arm_pc %.1f/%.1f planning_pc %.1f/%.1f "
+              "multicast packets in: %llu %llu %llu\n",
               c.name.c_str(), planning_code, final_event ? final_event->kind_name().c_str() : "none", final_t, angle,
               angle * 180 / M_PI, max_open, fig.max_force, wall, bytes[0].rx / 1e6, bytes[0].tx / 1e6,
-              bytes[1].rx / 1e6, bytes[1].tx / 1e6, bytes[2].rx / 1e6, bytes[2].tx / 1e6);
+              bytes[1].rx / 1e6, bytes[1].tx / 1e6, bytes[2].rx / 1e6, bytes[2].tx / 1e6,
+              static_cast<unsigned long long>(multicast[0]), static_cast<unsigned long long>(multicast[1]),
+              static_cast<unsigned long long>(multicast[2]));
   testing::Test::RecordProperty("wall_s", std::to_string(wall));
   std::vector<std::string> texts;
   for (size_t i = 0; i < kHosts.size(); ++i) texts.push_back(read_file(logs[i]));
@@ -151,6 +158,14 @@ void run_case(const Case& c) {
   }
   if (c.discovery_server) {
     EXPECT_NE(texts[2].find("[launch] started discovery_server"), std::string::npos) << "planning_pc started no server";
+  }
+  // Discovery used multicast where it may, and did without it where the bridge forwards none.
+  for (size_t i = 0; i < kHosts.size(); ++i) {
+    if (c.discovery_server) {
+      EXPECT_LE(multicast[i], 50u) << kHosts[i] << " received multicast: the network was meant to have none";
+    } else {
+      EXPECT_GE(multicast[i], 100u) << kHosts[i] << " received almost no multicast: was simple discovery used?";
+    }
   }
 }
 

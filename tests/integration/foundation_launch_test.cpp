@@ -59,6 +59,36 @@ TEST(FoundationLaunch, UnknownKindIsReported) {
   EXPECT_NE(r.output.find("no_such_kind"), std::string::npos) << r.output;
 }
 
+// A multi-host deployment (issue 15) is refused, before anything starts, where a host is unclear:
+// a component without a host, a launch without --host, an unknown --host. No DDS domain is
+// joined: every case stops at the file.
+TEST(FoundationLaunch, MultiHostDeploymentNeedsHostsNamed) {
+  const std::string dir = ajar::test::build_dir();
+  auto write = [&](const std::string& name, const std::string& text) {
+    const std::string file = dir + "/" + name;
+    FILE* f = std::fopen(file.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return file;
+  };
+  const std::string hosts = "hosts { name: \"a\" address: \"10.9.0.1\" }\nhosts { name: \"b\" address: \"10.9.0.2\" }\n";
+  const std::string hostless = write("foundation_hostless.pbtxt", hosts +
+      "components { name: \"t\" kind: \"talker\" host: \"a\" }\ncomponents { name: \"l\" kind: \"listener\" }\n");
+  auto r = run_command(bin("ajar") + " launch " + hostless + " --host a", 30);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("component #2 'l' has no host"), std::string::npos) << r.output;
+
+  const std::string two = write("foundation_two_hosts.pbtxt", hosts +
+      "components { name: \"t\" kind: \"talker\" host: \"a\" }\ncomponents { name: \"l\" kind: \"listener\" host: \"b\" }\n");
+  r = run_command(bin("ajar") + " launch " + two, 30);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("spreads over 2 hosts (a, b)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--host NAME"), std::string::npos) << r.output;
+  r = run_command(bin("ajar") + " launch " + two + " --host c", 30);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("host 'c' is not in the deployment's hosts (a, b)"), std::string::npos) << r.output;
+}
+
 TEST(FoundationLaunch, HelpListsTheVerbs) {
   const auto r = run_command(bin("ajar") + " --help", 10);
   EXPECT_EQ(r.exit_code, 0) << r.output;

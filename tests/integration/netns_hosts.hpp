@@ -82,6 +82,24 @@ class NetnsHosts {
     return b;
   }
 
+  /// IPv4 multicast packets `host` has received (IpExt InMcastPkts of /proc/net/netstat): Fast
+  /// DDS's simple discovery sends thousands in a run; without multicast only the host's own few
+  /// IGMP reports are counted.
+  uint64_t multicast_received(const std::string& host) const {
+    const CommandResult r = run_command("ip netns exec " + ns(host) + " cat /proc/net/netstat", 10);
+    std::istringstream in(r.output);
+    std::string names, values;
+    while (std::getline(in, names)) {
+      if (names.rfind("IpExt:", 0) != 0 || !std::getline(in, values)) continue;
+      std::istringstream n(names), v(values);
+      std::string name, value;
+      while (n >> name && v >> value) {
+        if (name == "InMcastPkts") return std::stoull(value);
+      }
+    }
+    return UINT64_MAX;  // not found: fails any "few" assertion, says so in the printed figure
+  }
+
  private:
   static std::string script() { return source_dir() + "/tests/integration/netns_hosts.sh"; }
   std::string prefix_;

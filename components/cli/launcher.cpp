@@ -1,4 +1,5 @@
 #include "launcher.hpp"
+#include "remote_end.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -60,6 +61,11 @@ void emit_lines(Child& c, bool flush) {
 bool spawn(Child& c) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) return false;
+  // Built before fork: the launch may have DDS threads (remote_end.hpp), and a child of a
+  // threaded process must not allocate between fork and exec.
+  std::vector<char*> args;
+  for (auto& a : c.argv) args.push_back(a.data());
+  args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return false;
   if (pid == 0) {
@@ -67,9 +73,6 @@ bool spawn(Child& c) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
-    std::vector<char*> args;
-    for (auto& a : c.argv) args.push_back(a.data());
-    args.push_back(nullptr);
     execv(args[0], args.data());
     std::fprintf(stderr, "cannot execute %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
@@ -266,6 +269,7 @@ int launch(const LaunchOptions& options) {
     std::cout << "[launch] started " << c.config.name() << " (" << c.config.kind() << ", pid " << c.pid << ")\n";
   }
 
+  RemoteEnd remote_end(deployment, options);  // after the first spawns: see spawn()
   const double duration = options.duration_s > 0 ? options.duration_s : deployment.duration_seconds();
   const auto end_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration));
   auto is_terminal = [&](const std::string& name) {
@@ -282,6 +286,10 @@ int launch(const LaunchOptions& options) {
 
     if (g_stop) { std::cout << "[launch] stopping (signal)\n"; break; }
     if (duration > 0 && Clock::now() >= end_at) { std::cout << "[launch] stopping (duration " << duration << " s)\n"; break; }
+    if (const std::string who = remote_end.ended(); !who.empty()) {
+      std::cout << "[launch] " << who << " has ended (until_exit_of): stopping\n";
+      break;
+    }
 
     bool failed = false, ended = false;
     for (auto& c : children) {

@@ -91,15 +91,18 @@ void run_case(const Case& c) {
         logs.back())));
     ASSERT_TRUE(launches.back()->started()) << "cannot start the launch on " << host;
   }
-  // The planner (on planning_pc) ends the run; the other hosts' launches are stopped then, as
-  // an operator would (their world and arm have nothing left to do).
+  // The planner (on planning_pc) ends the run: its launch exits with the planner's code, and the
+  // other hosts' launches see its participant leave (until_exit_of, remote_end.hpp) and stop.
   int planning_code = -1;
   const bool ended = launches[2]->wait_for_exit(500s, planning_code);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool have_final = observer.wait_for_final(10s);
   const ajar::test::RunRecord fig = observer.finish();
-  const int sensor_code = launches[0]->stop();
-  const int arm_code = launches[1]->stop();
+  int sensor_code = -1, arm_code = -1;
+  const bool sensor_ended = ended && launches[0]->wait_for_exit(60s, sensor_code);
+  const bool arm_ended = ended && launches[1]->wait_for_exit(60s, arm_code);
+  if (!sensor_ended) launches[0]->stop();
+  if (!arm_ended) launches[1]->stop();
   if (!ended) launches[2]->stop();
   std::vector<NetnsHosts::LinkBytes> bytes;
   std::vector<uint64_t> multicast;
@@ -136,8 +139,14 @@ void run_case(const Case& c) {
 
   ASSERT_TRUE(ended) << "the planner's launch did not end within 500 s\n" << tails();
   EXPECT_EQ(planning_code, 0) << "the planner's launch failed\n" << tails();
+  EXPECT_TRUE(sensor_ended && arm_ended) << "the other hosts' launches did not end within 60 s of the planner's\n"
+                                         << tails();
   EXPECT_EQ(sensor_code, 0) << "sensor_pc's launch did not stop cleanly\n" << tails();
   EXPECT_EQ(arm_code, 0) << "arm_pc's launch did not stop cleanly\n" << tails();
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_NE(texts[i].find("[launch] planner on host planning_pc has ended (until_exit_of): stopping"), std::string::npos)
+        << kHosts[i] << " did not end on the planner's end";
+  }
   ASSERT_TRUE(have_final && final_event != nullptr) << "no final event on task/event\n" << tails();
   EXPECT_EQ(final_event->kind(), K::SUCCESS) << final_event->kind_name() << ": " << final_event->evidence();
   EXPECT_GE(angle, kSuccessOpen) << "SUCCESS said at " << final_t << " s with the door open " << angle << " rad (sim/truth)";

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "participant_network.hpp"
+
 namespace ajar::runtime {
 namespace {
 
@@ -48,10 +50,11 @@ void fill_qos(const Qos& q, EndpointInfo& e) {
 
 }  // namespace
 
-GraphMonitor::GraphMonitor(uint32_t domain_id, const std::string& name) {
+GraphMonitor::GraphMonitor(uint32_t domain_id, const std::string& name, const NetworkPlan& network) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(name);
+  apply_network(network, qos);
   dds::StatusMask mask = dds::StatusMask::none();
   participant_ = factory->create_participant(domain_id, qos, this, mask);
   if (participant_ == nullptr) throw std::runtime_error("cannot join DDS domain " + std::to_string(domain_id));
@@ -63,8 +66,25 @@ GraphMonitor::~GraphMonitor() {
 }
 
 void GraphMonitor::on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) {
+  const std::string name = info.info.m_participantName.to_string();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    participant_names_[to_text(info.info.m_guid.guidPrefix)] = name;
+    switch (info.status) {
+      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
+      case rtps::ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT: presence_[name] = Presence::kPresent; break;
+      case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT: presence_[name] = Presence::kLeft; break;
+      case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT: presence_[name] = Presence::kLost; break;
+      default: break;
+    }
+  }
+  cv_.notify_all();
+}
+
+GraphMonitor::Presence GraphMonitor::presence(const std::string& name) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  participant_names_[to_text(info.info.m_guid.guidPrefix)] = info.info.m_participantName.to_string();
+  const auto it = presence_.find(name);
+  return it == presence_.end() ? Presence::kUnseen : it->second;
 }
 
 void GraphMonitor::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {

@@ -15,6 +15,8 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
+#include "ajar/runtime/network.hpp"
+
 namespace ajar::runtime {
 
 struct EndpointInfo {
@@ -35,8 +37,10 @@ struct EndpointInfo {
 
 class GraphMonitor final : private eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  /// Joins `domain_id` with a participant of its own named `name` (it is visible on the bus).
-  explicit GraphMonitor(uint32_t domain_id, const std::string& name = "ajar_graph");
+  /// Joins `domain_id` with a participant of its own named `name` (it is visible on the bus),
+  /// reaching the others as `network` says (a multi-host deployment's plan for this host; over a
+  /// Discovery Server take NetworkPlan::Discovery::kSuperClient to see every participant).
+  explicit GraphMonitor(uint32_t domain_id, const std::string& name = "ajar_graph", const NetworkPlan& network = {});
   ~GraphMonitor() override;
   GraphMonitor(const GraphMonitor&) = delete;
   GraphMonitor& operator=(const GraphMonitor&) = delete;
@@ -48,6 +52,12 @@ class GraphMonitor final : private eprosima::fastdds::dds::DomainParticipantList
   /// Waits until a writer on `wire_topic` is discovered. Returns false on timeout.
   bool wait_for_writer(const std::string& wire_topic, std::chrono::milliseconds timeout) const;
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
+
+  /// What became of the participant named `name` (ajar components' participants carry their
+  /// component's name): kUnseen, kPresent, kLeft (deleted its participant: a clean end), kLost
+  /// (its lease expired: it died or the network between is cut).
+  enum class Presence { kUnseen, kPresent, kLeft, kLost };
+  Presence presence(const std::string& name) const;
 
  private:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
@@ -62,6 +72,7 @@ class GraphMonitor final : private eprosima::fastdds::dds::DomainParticipantList
   mutable std::condition_variable cv_;
   std::map<std::string, EndpointInfo> endpoints_;          // by guid
   std::map<std::string, std::string> participant_names_;   // by guid prefix
+  std::map<std::string, Presence> presence_;               // by participant name, the latest news
 };
 
 }  // namespace ajar::runtime

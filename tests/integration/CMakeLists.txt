@@ -140,7 +140,7 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   add_dependencies(lockstep_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   gtest_discover_tests(lockstep_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e\\;lockstep" DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1500 LABELS "e2e;lockstep" DISCOVERY_TIMEOUT 30)
 endif()
 
 # --- ajar eval (issue 12): kEvalDeterminism* (tests/support/domains.hpp) ------------------------
@@ -156,7 +156,7 @@ if(TARGET ajar_eval_core AND TARGET ajar_planner AND TARGET ajar_monitor AND TAR
   add_dependencies(eval_determinism_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   gtest_discover_tests(eval_determinism_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e\\;eval" DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1000 LABELS "e2e;eval" DISCOVERY_TIMEOUT 30)
 endif()
 
 # --- SOURCE_REPLAY through `ajar launch` (issue 15): kReplayLaunch, data/replay_launch.pbtxt --------
@@ -180,6 +180,11 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
   add_dependencies(distributed_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
-  gtest_discover_tests(distributed_door_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e\\;distributed" DISCOVERY_TIMEOUT 30)
+  # One add_test per case, not gtest_discover_tests: that writes a list of LABELS unquoted into
+  # its generated file (CMake 3.25), and every label after the first is lost.
+  foreach(case SimpleDiscovery DiscoveryServerWithoutMulticast)
+    add_test(NAME Distributed.${case} COMMAND distributed_door_test --gtest_filter=Distributed.${case}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Distributed.${case} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;distributed")
+  endforeach()
 endif()

@@ -14,6 +14,12 @@ namespace ajar::cli {
 struct BusOptions {
   int domain = 0;
   double wait_s = 2.0;   // discovery time
+  // topics: join as a participant of this deployment's host (its transports and discovery: over
+  // a Discovery Server as a super client, which sees every participant); domain from the file
+  // unless --domain is given.
+  std::string deployment;
+  std::string host;
+  bool domain_given = false;
 };
 
 int list_topics(const BusOptions& bus);

@@ -37,7 +37,12 @@ struct Child {
   bool finished = false;     // exited and will not be restarted
   Clock::time_point restart_at{};
   bool restart_pending = false;
+  bool stop_last = false;    // the discovery server: stopped after the others (stop_all)
 };
+
+// How long the discovery server outlives the other components at the end [ms]: enough for it to
+// pass their departures on (a few datagrams), short enough not to delay the end.
+constexpr int kServerLingerMs = 1000;
 
 std::string self_dir() {
   std::error_code ec;
@@ -96,16 +101,33 @@ void drain(Child& c) {
   emit_lines(c, c.out_fd < 0);
 }
 
+void stop_group(std::vector<Child>& children, double grace_s, bool last);
+
+// The discovery server goes last, a moment after the others: it must still relay their
+// departures to the other hosts, whose launches end on them (remote_end.hpp).
 void stop_all(std::vector<Child>& children, double grace_s) {
+  stop_group(children, grace_s, false);
+  bool any_last = false;
+  for (const auto& c : children) any_last |= c.stop_last && c.pid > 0;
+  if (!any_last) return;
+  const auto until = Clock::now() + std::chrono::milliseconds(kServerLingerMs);
+  while (Clock::now() < until) {
+    for (auto& c : children) drain(c);
+    poll(nullptr, 0, 20);
+  }
+  stop_group(children, grace_s, true);
+}
+
+void stop_group(std::vector<Child>& children, double grace_s, bool last) {
   for (auto& c : children) {
-    if (c.pid > 0) kill(c.pid, SIGTERM);
+    if (c.pid > 0 && c.stop_last == last) kill(c.pid, SIGTERM);
   }
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(grace_s));
   for (;;) {
     bool any = false;
     for (auto& c : children) {
       drain(c);
-      if (c.pid <= 0) continue;
+      if (c.pid <= 0 || c.stop_last != last) continue;
       int status = 0;
       if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
         drain(c);
@@ -117,7 +139,7 @@ void stop_all(std::vector<Child>& children, double grace_s) {
     if (!any) return;
     if (Clock::now() > deadline) {
       for (auto& c : children) {
-        if (c.pid > 0) {
+        if (c.pid > 0 && c.stop_last == last) {
           std::cout << "[launch] " << c.config.name() << " did not stop within " << grace_s << " s: SIGKILL\n";
           kill(c.pid, SIGKILL);
           waitpid(c.pid, nullptr, 0);
@@ -199,6 +221,7 @@ int launch(const LaunchOptions& options) {
     ds.config.set_kind("fast-discovery-server");
     ds.config.mutable_restart()->set_mode(ajar::config::RestartPolicy::ON_FAILURE);
     ds.config.mutable_restart()->set_backoff_seconds(0.5);
+    ds.stop_last = true;
     ds.argv = {exe, "-i", std::to_string(server.id), "-l", server.ip, "-p", std::to_string(server.port)};
     children.push_back(std::move(ds));
   }

@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
   ajar::cli::BusOptions bus;
   if (const char* d = std::getenv("AJAR_DOMAIN")) bus.domain = std::atoi(d);
   auto* t = app.add_subcommand("topics", "list topics on the bus: type, writers, readers, QoS");
-  t->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
+  auto* topics_domain = t->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
   t->add_option("--wait", bus.wait_s, "seconds to listen for discovery");
+  t->add_option("--deployment", bus.deployment, "join as a host of this deployment (its transports and discovery)");
+  t->add_option("--host", bus.host, "with --deployment: the host this runs on");
 
   ajar::cli::EchoOptions echo;
   auto* e = app.add_subcommand("echo", "print the samples of a topic (any type ajar was built with)");
@@ -41,7 +43,10 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (l->parsed()) return ajar::cli::launch(launch);
-  if (t->parsed()) return ajar::cli::list_topics(bus);
+  if (t->parsed()) {
+    bus.domain_given = topics_domain->count() > 0 || std::getenv("AJAR_DOMAIN") != nullptr;
+    return ajar::cli::list_topics(bus);
+  }
   if (e->parsed()) return ajar::cli::echo(bus, echo);
   return ajar::cli::run_part_verb(app);
 }

@@ -4,13 +4,32 @@
 #include <set>
 #include <thread>
 
+#include "ajar/runtime/config.hpp"
 #include "ajar/runtime/graph.hpp"
+#include "ajar/runtime/network.hpp"
 #include "inspect.hpp"
 
 namespace ajar::cli {
 
-int list_topics(const BusOptions& bus) {
-  runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_topics");
+int list_topics(const BusOptions& options) {
+  BusOptions bus = options;
+  runtime::NetworkPlan plan;
+  if (!bus.deployment.empty()) {
+    try {
+      const auto d = runtime::load_deployment(bus.deployment);
+      if (runtime::is_multi_host(d) && bus.host.empty()) {
+        std::cerr << bus.deployment << ": a multi-host deployment: name the host this runs on (--host NAME)\n";
+        return 2;
+      }
+      plan = runtime::network_plan(d, bus.host, bus.deployment);
+      if (!bus.domain_given) bus.domain = static_cast<int>(d.domain_id());
+    } catch (const runtime::ConfigError& e) {
+      std::cerr << e.what() << (std::string(e.what()).back() == '\n' ? "" : "\n");
+      return 2;
+    }
+    if (plan.discovery == runtime::NetworkPlan::Discovery::kClient) plan.discovery = runtime::NetworkPlan::Discovery::kSuperClient;
+  }
+  runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_topics", plan);
   // Discovery has no "done" event: listen for a fixed time, as `ros2 topic list` does.
   std::this_thread::sleep_for(std::chrono::duration<double>(bus.wait_s));
   struct Row {

@@ -178,7 +178,7 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   set_target_properties(distributed_door_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(distributed_door_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
     AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
-  add_dependencies(distributed_door_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
+  add_dependencies(distributed_door_test ajar ajar_talker ajar_listener ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile
     ajar_ft_sensor ajar_camera ajar_perception)
   # One add_test per case, not gtest_discover_tests: that writes a list of LABELS unquoted into
   # its generated file (CMake 3.25), and every label after the first is lost.
@@ -187,4 +187,10 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(Distributed.${case} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;distributed")
   endforeach()
+  # Seconds, not minutes: with the other integration tests.
+  add_test(NAME Distributed.TwoHostsOverADiscoveryServerEndTogether
+    COMMAND distributed_door_test --gtest_filter=Distributed.TwoHostsOverADiscoveryServerEndTogether
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Distributed.TwoHostsOverADiscoveryServerEndTogether PROPERTIES TIMEOUT 120
+    LABELS "integration;distributed")
 endif()

@@ -80,6 +80,7 @@ inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
 inline constexpr int kDistributedSimple = 80;  // deployments/multi_host.pbtxt, simple discovery
 inline constexpr int kDistributedServer = 81;  // the same over a Discovery Server, no multicast
 inline constexpr int kReplayLaunch = 82;       // data/replay_launch.pbtxt (replay_launch_test.cpp)
+inline constexpr int kDistributedTwoHosts = 83;  // distributed_door_test: talker and listener on two hosts
 // runtime, monitor
 inline constexpr int kRuntimeLockstep = 85;    // runtime_lockstep_test
 inline constexpr int kRuntimeReader = 86;      // runtime_reader_test
@@ -101,7 +102,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 46> kEntries{{
+inline constexpr std::array<Entry, 47> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -137,6 +138,7 @@ inline constexpr std::array<Entry, 46> kEntries{{
     {"distributed simple discovery", kDistributedSimple, 1, "distributed_door_test"},
     {"distributed discovery server", kDistributedServer, 1, "distributed_door_test"},
     {"replay through ajar launch", kReplayLaunch, 1, "replay_launch_test", "replay_launch.pbtxt"},
+    {"distributed two hosts end together", kDistributedTwoHosts, 1, "distributed_door_test"},
     {"runtime lockstep", kRuntimeLockstep, 1, "runtime_lockstep_test"},
     {"runtime reader", kRuntimeReader, 1, "runtime_reader_test"},
     {"monitor node", kMonitorNode, 1, "monitor_node_test", "monitor_node.pbtxt"},

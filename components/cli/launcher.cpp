@@ -1,4 +1,5 @@
 #include "launcher.hpp"
+#include "remote_end.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -6,7 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "ajar/runtime/config.hpp"
+#include "ajar/runtime/network.hpp"
 
 namespace ajar::cli {
 namespace {
@@ -33,7 +37,12 @@ struct Child {
   bool finished = false;     // exited and will not be restarted
   Clock::time_point restart_at{};
   bool restart_pending = false;
+  bool stop_last = false;    // the discovery server: stopped after the others (stop_all)
 };
+
+// How long the discovery server outlives the other components at the end [ms]: enough for it to
+// pass their departures on (a few datagrams), short enough not to delay the end.
+constexpr int kServerLingerMs = 1000;
 
 std::string self_dir() {
   std::error_code ec;
@@ -57,6 +66,11 @@ void emit_lines(Child& c, bool flush) {
 bool spawn(Child& c) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) return false;
+  // Built before fork: the launch may have DDS threads (remote_end.hpp), and a child of a
+  // threaded process must not allocate between fork and exec.
+  std::vector<char*> args;
+  for (auto& a : c.argv) args.push_back(a.data());
+  args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return false;
   if (pid == 0) {
@@ -64,9 +78,6 @@ bool spawn(Child& c) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
-    std::vector<char*> args;
-    for (auto& a : c.argv) args.push_back(a.data());
-    args.push_back(nullptr);
     execv(args[0], args.data());
     std::fprintf(stderr, "cannot execute %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
@@ -90,16 +101,33 @@ void drain(Child& c) {
   emit_lines(c, c.out_fd < 0);
 }
 
+void stop_group(std::vector<Child>& children, double grace_s, bool last);
+
+// The discovery server goes last, a moment after the others: it must still relay their
+// departures to the other hosts, whose launches end on them (remote_end.hpp).
 void stop_all(std::vector<Child>& children, double grace_s) {
+  stop_group(children, grace_s, false);
+  bool any_last = false;
+  for (const auto& c : children) any_last |= c.stop_last && c.pid > 0;
+  if (!any_last) return;
+  const auto until = Clock::now() + std::chrono::milliseconds(kServerLingerMs);
+  while (Clock::now() < until) {
+    for (auto& c : children) drain(c);
+    poll(nullptr, 0, 20);
+  }
+  stop_group(children, grace_s, true);
+}
+
+void stop_group(std::vector<Child>& children, double grace_s, bool last) {
   for (auto& c : children) {
-    if (c.pid > 0) kill(c.pid, SIGTERM);
+    if (c.pid > 0 && c.stop_last == last) kill(c.pid, SIGTERM);
   }
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(grace_s));
   for (;;) {
     bool any = false;
     for (auto& c : children) {
       drain(c);
-      if (c.pid <= 0) continue;
+      if (c.pid <= 0 || c.stop_last != last) continue;
       int status = 0;
       if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
         drain(c);
@@ -111,7 +139,7 @@ void stop_all(std::vector<Child>& children, double grace_s) {
     if (!any) return;
     if (Clock::now() > deadline) {
       for (auto& c : children) {
-        if (c.pid > 0) {
+        if (c.pid > 0 && c.stop_last == last) {
           std::cout << "[launch] " << c.config.name() << " did not stop within " << grace_s << " s: SIGKILL\n";
           kill(c.pid, SIGKILL);
           waitpid(c.pid, nullptr, 0);
@@ -123,6 +151,25 @@ void stop_all(std::vector<Child>& children, double grace_s) {
     }
     poll(nullptr, 0, 20);
   }
+}
+
+// An executable on PATH, or "" (the discovery server comes from Debian's fastdds-tools).
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  for (size_t start = 0; start <= dirs.size();) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string candidate = dirs.substr(start, end - start) + "/" + name;
+    if (end > start && access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
+std::string host_names(const ajar::config::Deployment& d) {
+  std::string s;
+  for (const auto& h : d.hosts()) s += (s.empty() ? "" : ", ") + h.name();
+  return s;
 }
 
 std::string describe(int status) {
@@ -147,13 +194,39 @@ int launch(const LaunchOptions& options) {
     bool known = false;
     for (const auto& h : deployment.hosts()) known |= h.name() == options.host;
     if (!known) {
-      std::cerr << options.deployment << ": host '" << options.host << "' is not in the deployment's hosts\n";
+      std::cerr << options.deployment << ": host '" << options.host << "' is not in the deployment's hosts ("
+                << (deployment.hosts_size() ? host_names(deployment) : "it lists none") << ")\n";
       return 2;
     }
+  } else if (ajar::runtime::is_multi_host(deployment)) {
+    std::cerr << options.deployment << ": the deployment spreads over " << deployment.hosts_size() << " hosts ("
+              << host_names(deployment) << "): run `ajar launch " << options.deployment
+              << " --host NAME` on each, naming the host it runs on\n";
+    return 2;
   }
 
   std::vector<Child> children;
+  // The Fast DDS Discovery Server, on the host the deployment names (or on the only host), first:
+  // clients started before it keep asking until it answers, but then discovery starts at once.
+  const auto server = ajar::runtime::discovery_server_to_start(deployment, options.deployment);
+  if (!server.ip.empty() && (options.host.empty() || options.host == deployment.discovery().server_host())) {
+    const std::string exe = find_on_path("fast-discovery-server");
+    if (exe.empty()) {
+      std::cerr << options.deployment << ": discovery { mode: SERVER server_host: \"" << deployment.discovery().server_host()
+                << "\" } needs fast-discovery-server on PATH (Debian's fastdds-tools; deployments/install-deps.sh installs it)\n";
+      return 2;
+    }
+    Child ds;
+    ds.config.set_name("discovery_server");
+    ds.config.set_kind("fast-discovery-server");
+    ds.config.mutable_restart()->set_mode(ajar::config::RestartPolicy::ON_FAILURE);
+    ds.config.mutable_restart()->set_backoff_seconds(0.5);
+    ds.stop_last = true;
+    ds.argv = {exe, "-i", std::to_string(server.id), "-l", server.ip, "-p", std::to_string(server.port)};
+    children.push_back(std::move(ds));
+  }
   for (const auto& comp : deployment.components()) {
+    // A component without a host runs on the only host (check_network refuses it on several).
     if (!options.host.empty() && !comp.host().empty() && comp.host() != options.host) continue;
     if (comp.external()) {
       std::cout << "[launch] " << comp.name() << " is external (started by a test or a tool, not here)\n";
@@ -219,6 +292,7 @@ int launch(const LaunchOptions& options) {
     std::cout << "[launch] started " << c.config.name() << " (" << c.config.kind() << ", pid " << c.pid << ")\n";
   }
 
+  RemoteEnd remote_end(deployment, options);  // after the first spawns: see spawn()
   const double duration = options.duration_s > 0 ? options.duration_s : deployment.duration_seconds();
   const auto end_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration));
   auto is_terminal = [&](const std::string& name) {
@@ -235,6 +309,10 @@ int launch(const LaunchOptions& options) {
 
     if (g_stop) { std::cout << "[launch] stopping (signal)\n"; break; }
     if (duration > 0 && Clock::now() >= end_at) { std::cout << "[launch] stopping (duration " << duration << " s)\n"; break; }
+    if (const std::string who = remote_end.ended(); !who.empty()) {
+      std::cout << "[launch] " << who << " has ended (until_exit_of): stopping\n";
+      break;
+    }
 
     bool failed = false, ended = false;
     for (auto& c : children) {

@@ -13,8 +13,21 @@ namespace {
 using namespace ajar::planner;
 namespace fs = std::filesystem;
 
+// This process's scratch folder, removed when the process ends (CTest runs every case as its
+// own process: 171 of them had been left in /tmp).
+const fs::path& scratch_dir() {
+  static const struct Scratch {
+    fs::path dir = fs::path(testing::TempDir()) / ("ajar_kb_" + std::to_string(::getpid()));
+    ~Scratch() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } scratch;
+  return scratch.dir;
+}
+
 std::string temp_path(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("ajar_kb_" + std::to_string(::getpid()));
+  const fs::path& dir = scratch_dir();
   fs::create_directories(dir);
   const fs::path p = dir / name;
   fs::remove(p);

@@ -22,6 +22,14 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
   if (!cfg.knowledge_base().empty()) library = TemplateLibrary::load(ctx.resolve_path(cfg.knowledge_base()));
   detector_ = make_detector(params, library);
   motion_ = DoorMotionDetector(cfg.motion_threshold() > 0 ? cfg.motion_threshold() : 0.005);
+  if (cfg.motion_body_radius() < 0 || cfg.motion_body_length() < 0) {
+    throw runtime::ConfigError(ctx.name() + ": perception.motion_body_radius / motion_body_length: " +
+                               std::to_string(cfg.motion_body_radius()) + " / " +
+                               std::to_string(cfg.motion_body_length()) +
+                               " m is negative (the robot's body left out of door/motion; defaults 0.10 / 0.45)");
+  }
+  body_radius_ = cfg.motion_body_radius() > 0 ? cfg.motion_body_radius() : 0.10;
+  body_length_ = cfg.motion_body_length() > 0 ? cfg.motion_body_length() : 0.45;
   if (cfg.sim_latency() < 0) {
     throw runtime::ConfigError(ctx.name() + ": perception.sim_latency: " + std::to_string(cfg.sim_latency()) +
                                " s is negative (the sim time from a frame to its observation; default 0.03)");
@@ -36,6 +44,8 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
       "camera/frame", "camera_frame", [this](const ajar::msg::CameraFrame& f) { on_frame(f); }));
   readers_.push_back(ctx.make_reader<sensor_msgs::msg::LaserScanPubSubType>(
       "camera/scan", "sensor", [this](const sensor_msgs::msg::LaserScan& s) { on_scan(s); }));
+  readers_.push_back(ctx.make_reader<ajar::msg::GripperPosePubSubType>(
+      "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& g) { on_gripper(g); }));
   readers_.push_back(ctx.make_reader<ajar::msg::TaskGoalPubSubType>(
       "task/goal", "state", [this](const ajar::msg::TaskGoal& g) { on_goal(g); }));
   readers_.push_back(ctx.make_reader<ajar::msg::TriggerPubSubType>(
@@ -60,15 +70,40 @@ void PerceptionNode::on_frame(const ajar::msg::CameraFrame& f) {
     latest_X_WS_ = Eigen::Isometry3d(Eigen::Translation3d(sp.x, sp.y, 0.0) *
                                      Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ()));
   }
+  if (latest_X_WS_) frame_X_WS_.put(runtime::from_msg(f.stamp()), *latest_X_WS_);
+}
+
+void PerceptionNode::on_gripper(const ajar::msg::GripperPose& g) {
+  const auto X = from_msg(g.X_WG());
+  if (!X) return;  // not a rigid pose: nothing to leave out (the arm driver never sends one)
+  std::lock_guard<std::mutex> lock(mutex_);
+  gripper_X_WG_.put(runtime::from_msg(g.header().stamp()), *X);
+}
+
+BodyInScan PerceptionNode::body_in_scan(runtime::Time stamp) const {
+  // Both poses stamped strictly before the scan: the same ones in every lockstep run.
+  const Eigen::Isometry3d* X_WS = frame_X_WS_.before(stamp);
+  const Eigen::Isometry3d* X_WG = gripper_X_WG_.before(stamp);
+  BodyInScan body;
+  if (!X_WS || !X_WG) return body;
+  const Eigen::Isometry3d X_SG = X_WS->inverse() * *X_WG;
+  // The TCP and a point body_length_ back along the approach axis z_G (wrist and forearm).
+  const Eigen::Vector3d tcp = X_SG.translation();
+  const Eigen::Vector3d back = tcp - body_length_ * X_SG.linear().col(2);
+  body.segments.push_back({tcp.x(), tcp.y(), back.x(), back.y()});
+  body.radius = body_radius_;
+  return body;
 }
 
 void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const ScanLayout layout{s.angle_min(), s.angle_increment(), s.range_min(), s.range_max()};
+  const BodyInScan body = body_in_scan(runtime::from_msg(s.header().stamp()));
   if (take_reference_) {
-    motion_.set_reference(s.ranges(), s.range_min(), s.range_max());
+    motion_.set_reference(s.ranges(), layout, body);
     take_reference_ = false;
   }
-  const MotionCount c = motion_.compare(s.ranges(), s.range_min(), s.range_max());
+  const MotionCount c = motion_.compare(s.ranges(), layout, body);
   ajar::msg::DoorMotion m;
   m.header(s.header());
   m.reference_valid(c.reference_valid);

@@ -12,13 +12,17 @@
 //                               geometric strategy makes its own scan from the depth image.
 //   in  task/goal               ajar::msg::TaskGoal ["state"]: designated_point_W [m] near the handle.
 //   in  door/motion_reference   ajar::msg::Trigger ["trigger"]: the next scan becomes the reference.
+//   in  arm/gripper_pose        ajar::msg::GripperPose ["state"]: X_WG, the TCP in W. The gripper
+//                               and forearm (motion_body_length 0.45 m back along z_G, widened by
+//                               motion_body_radius 0.10 m) are left out of door/motion.
 //   out door/observation        ajar::msg::DoorObservation ["state": reliable, transient local], in W;
 //                               one per goal and then per new frame (at most `detect_rate` 10 Hz)
 //                               while the goal stands; NOT_FOUND with the reason on bad input.
 //                               On sim time it goes out `sim_latency` (0.03 s) after the frame's
 //                               stamp, never when the CPU happened to finish (lockstep).
 //   out door/motion             ajar::msg::DoorMotion ["sensor"], per scan: beams that moved more than
-//                               motion_threshold [m] (0.005, seed 001) against the reference.
+//                               motion_threshold [m] (0.005, seed 001) against the reference,
+//                               beams on the robot's own body left out (ajar/perception/door_motion.hpp).
 // Detection runs on a periodic loop of the deployment's clock, never on a DDS thread; the frame
 // callback only copies the frame.
 #include <memory>
@@ -30,6 +34,7 @@
 #include "ajar/CameraFramePubSubTypes.h"
 #include "ajar/DoorMotionPubSubTypes.h"
 #include "ajar/DoorObservationPubSubTypes.h"
+#include "ajar/GripperPosePubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/TriggerPubSubTypes.h"
 #include "ajar/perception/detector.hpp"
@@ -48,6 +53,8 @@ class PerceptionNode : public runtime::Node {
   void on_frame(const ajar::msg::CameraFrame& f);
   void on_scan(const sensor_msgs::msg::LaserScan& s);
   void on_goal(const ajar::msg::TaskGoal& g);
+  void on_gripper(const ajar::msg::GripperPose& g);
+  BodyInScan body_in_scan(runtime::Time stamp) const;  // caller holds mutex_
   void detect_step(runtime::Time now);
 
   std::unique_ptr<DoorDetector> detector_;
@@ -71,6 +78,11 @@ class PerceptionNode : public runtime::Node {
     double angle_min = 0, angle_increment = 0, range_min = 0, range_max = 0;
   };
   runtime::SampleHold<HeldScan> scans_;
+  // The scan frame's pose by frame stamp and the gripper's by its stamp, for the robot's body
+  // in a scan (the gripper pose comes at the arm's rate: 16 cover 16 of its periods).
+  runtime::SampleHold<Eigen::Isometry3d> frame_X_WS_;
+  runtime::SampleHold<Eigen::Isometry3d, 16> gripper_X_WG_;
+  double body_radius_ = 0.10, body_length_ = 0.45;
   bool take_reference_ = false;
   bool have_goal_ = false;
   bool new_goal_ = false;

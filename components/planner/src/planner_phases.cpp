@@ -48,6 +48,12 @@ void Planner::do_perceive(const Inputs& in, double now) {
   // Seed 001 V: approach with the base until the handle is in the arm's workspace.
   const double dist = (door_.grasp_point_W - shoulder_W()).norm();
   if (dist > s_.reach) {
+    if (s_.fixed_base) {
+      end_task(Phase::kFailed, Outcome::kOutOfReach,
+               "handle " + std::to_string(dist) + " m from the shoulder, beyond the reach of " +
+                   std::to_string(s_.reach) + " m, and the base is fixed (planner.fixed_base)");
+      return;
+    }
     if (approaches_ >= static_cast<int>(s_.max_approaches)) {
       end_task(Phase::kFailed, Outcome::kOutOfReach, "handle still out of reach after approaching");
       return;

@@ -146,6 +146,7 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
   if (p.max_attempts() > 0) s.max_attempts = p.max_attempts();
   if (p.pull_limit_steps() > 0) s.pull_limit_steps = p.pull_limit_steps();
   if (p.max_approaches() > 0) s.max_approaches = p.max_approaches();
+  s.fixed_base = p.fixed_base();
   if (s.approach_margin >= s.reach) {
     error = "planner parameter approach_margin must be below reach";
     return false;

@@ -114,19 +114,61 @@ TEST(KnowledgeBase, CliBuildAndInfo) {
 TEST(DoorMotion, CountsBeamsMovedMoreThanThreshold) {
   DoorMotionDetector d(0.005);
   const float inf = std::numeric_limits<float>::infinity();
+  const ScanLayout layout{-0.1, 0.05, 0.1, 5.0};
   std::vector<float> ref = {1.0f, 1.0f, 1.0f, inf, 1.0f};
-  EXPECT_FALSE(d.compare(ref, 0.1, 5.0).reference_valid);
-  d.set_reference(ref, 0.1, 5.0);
-  auto c = d.compare(ref, 0.1, 5.0);
+  EXPECT_FALSE(d.compare(ref, layout).reference_valid);
+  d.set_reference(ref, layout);
+  auto c = d.compare(ref, layout);
   EXPECT_TRUE(c.reference_valid);
   EXPECT_EQ(c.moved, 0u);
   EXPECT_EQ(c.compared, 4u);
   std::vector<float> now = {1.004f, 1.006f, 0.9f, 1.0f, std::nanf("")};
-  c = d.compare(now, 0.1, 5.0);
+  c = d.compare(now, layout);
   EXPECT_EQ(c.compared, 3u);  // beam 3 invalid in the reference, beam 4 now
   EXPECT_EQ(c.moved, 2u);     // 6 mm and 10 cm; 4 mm is within the threshold
   EXPECT_EQ(c.receded, 1u);   // the 6 mm farther; the 10 cm nearer (the arm, say) is not
-  EXPECT_FALSE(d.compare({1.0f}, 0.1, 5.0).reference_valid);  // another scan layout
+  EXPECT_FALSE(d.compare({1.0f}, layout).reference_valid);  // another scan layout
+}
+
+// A flat door 1 m ahead, 61 beams over +-30 degrees; the gripper at the door's centre line,
+// 5 cm in front of it, its forearm coming back towards the sensor.
+std::vector<float> flat_door(double door_x, const ScanLayout& l, std::size_t n) {
+  std::vector<float> r(n);
+  for (std::size_t i = 0; i < n; ++i) r[i] = static_cast<float>(door_x / std::cos(l.angle_min + i * l.angle_increment));
+  return r;
+}
+
+TEST(DoorMotion, TheRobotsOwnGripperPushingIsNotTheDoorMoving) {
+  const ScanLayout layout{-M_PI / 6, M_PI / 180, 0.1, 5.0};
+  const std::size_t n = 61;
+  BodyInScan body;
+  body.segments.push_back({0.95, 0.0, 0.50, 0.0});
+  body.radius = 0.10;
+  // In the reference the gripper (a 6 cm wide block at 0.93-0.95 m) hides the door's centre;
+  // now it has pushed 3 cm on towards the (locked) door, which has not moved.
+  std::vector<float> ref = flat_door(1.0, layout, n), now = ref;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = layout.angle_min + i * layout.angle_increment;
+    if (std::abs(std::tan(a)) < 0.03) {
+      ref[i] = static_cast<float>(0.93 / std::cos(a));
+      now[i] = static_cast<float>(0.96 / std::cos(a));
+    }
+  }
+  DoorMotionDetector unmasked(0.005), masked(0.005);
+  unmasked.set_reference(ref, layout);
+  EXPECT_GE(unmasked.compare(now, layout).receded, 3u) << "without the mask the gripper looks like the door";
+  masked.set_reference(ref, layout, body);
+  BodyInScan body_now = body;
+  body_now.segments[0].ax += 0.03;
+  body_now.segments[0].bx += 0.03;
+  const MotionCount still = masked.compare(now, layout, body_now);
+  EXPECT_EQ(still.moved, 0u);
+  EXPECT_GT(still.masked, 0u);
+  EXPECT_EQ(still.compared + still.masked, n);
+  // The door itself swinging away (a push door giving way, 2 cm everywhere) is still seen.
+  const MotionCount opening = masked.compare(flat_door(1.02, layout, n), layout, body_now);
+  EXPECT_GE(opening.receded, 40u);
+  EXPECT_EQ(opening.receded, opening.compared);
 }
 
 TEST(Scan, LaserScanToWorldPoints) {

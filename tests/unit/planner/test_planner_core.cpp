@@ -271,6 +271,30 @@ TEST(PlannerCore, AfterABaseApproachTheWayHomeEndsAtTheStartPoseCarriedByTheBase
   EXPECT_LT(w.max_force, s.force_limit);
 }
 
+// A robot without a moving base (planner.fixed_base): the same pull near the folding limit never
+// commands the base, and a handle beyond the reach ends the task at once, without an approach.
+TEST(PlannerCore, AFixedBaseIsNeverCommandedAndAHandleOutOfReachEndsTheTaskAtOnce) {
+  PlannerSettings s;
+  s.fixed_base = true;
+  {
+    Planner p(s);
+    GraspWorld w;
+    w.reach_min_x = 0.55;
+    RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 120.0);
+    EXPECT_EQ(w.base_x, 0.0);
+    for (const Outputs& o : r.history) ASSERT_FALSE(o.base.has_value()) << "a base command on a fixed base";
+  }
+  Planner p(s);
+  GraspWorld w;
+  w.handle0 = Eigen::Vector3d(1.5, 0.0, 1.0);
+  w.hinge = Eigen::Vector3d(1.5, 0.59, 1.0);
+  RunResult r = run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 30.0);
+  ASSERT_EQ(p.phase(), Phase::kFailed) << p.status().reason;
+  EXPECT_EQ(p.status().outcome, task::Outcome::kOutOfReach);
+  EXPECT_NE(p.status().reason.find("the base is fixed"), std::string::npos) << p.status().reason;
+  for (const Outputs& o : r.history) ASSERT_FALSE(o.base.has_value());
+}
+
 TEST(PlannerCore, TheDoorIsDoneAt35DegreesOfItsOwnEvenWhenTheGrippersYawLags) {
   PlannerSettings s;
   s.tactile_orientation_gain = 1.0;  // half the default: the gripper's yaw lags the door

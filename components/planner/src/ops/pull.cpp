@@ -29,7 +29,7 @@ double yaw_change(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 OpResult PullOp::step(OpContext& c) {
   const OpResult r = pull(c);
-  if (r == OpResult::kRunning && stage_ == Stage::kPulling) {
+  if (r == OpResult::kRunning && stage_ == Stage::kPulling && !c.settings.fixed_base) {
     follow_with_base(c);
   } else if (base_moving_) {
     c.out.base = BaseCmd{};  // the one zero command that stops the base

@@ -146,6 +146,7 @@ struct PlannerSettings {
   double base_door_clearance = 0.45;      // [m]
   double base_follow_gain = 2.0;     // [1/s]
   double base_follow_max = 0.8;      // [m] per operation
+  bool fixed_base = false;           // no base to move: no approach, no following (planner.proto)
   double stiffness_scale = 1.0;
   double perceive_timeout = 10.0;
   double phase_timeout = 60.0;

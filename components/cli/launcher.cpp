@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <chrono>
@@ -19,6 +20,8 @@
 
 #include "ajar/runtime/config.hpp"
 #include "ajar/runtime/network.hpp"
+
+extern char** environ;
 
 namespace ajar::cli {
 namespace {
@@ -71,6 +74,16 @@ bool spawn(Child& c) {
   std::vector<char*> args;
   for (auto& a : c.argv) args.push_back(a.data());
   args.push_back(nullptr);
+  // The environment, with AJAR_RESTARTS when this is a restart (NodeContext::restarts()): a
+  // restarted component knows that what its previous process knew is lost.
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, "AJAR_RESTARTS=", 14) != 0) env_text.emplace_back(*e);
+  }
+  if (c.restarts > 0) env_text.push_back("AJAR_RESTARTS=" + std::to_string(c.restarts));
+  std::vector<char*> env;
+  for (auto& e : env_text) env.push_back(e.data());
+  env.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return false;
   if (pid == 0) {
@@ -78,7 +91,7 @@ bool spawn(Child& c) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
-    execv(args[0], args.data());
+    execve(args[0], args.data(), env.data());
     std::fprintf(stderr, "cannot execute %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
@@ -327,19 +340,25 @@ int launch(const LaunchOptions& options) {
       c.pid = -1;
       const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
       std::cout << "[launch] " << c.config.name() << " " << describe(status) << '\n';
-      if (is_terminal(c.config.name())) {
-        result = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-        ended = true;
-        break;
-      }
       const auto& policy = c.config.restart();
       const bool wants_restart = policy.mode() == ajar::config::RestartPolicy::ALWAYS ||
                                  (policy.mode() == ajar::config::RestartPolicy::ON_FAILURE && !ok);
       const bool may_restart = policy.max_restarts() == 0 || c.restarts < policy.max_restarts();
+      // An until_exit_of component that exits (any code) ends the run with its code; one that
+      // dies from a signal (a crash, kill -9) did not end the run, so its restart policy applies.
+      const bool crashed = WIFSIGNALED(status);
+      if (is_terminal(c.config.name()) && !(crashed && wants_restart && may_restart)) {
+        result = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+        ended = true;
+        break;
+      }
       if (wants_restart && may_restart) {
         ++c.restarts;
         c.restart_pending = true;
         c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(policy.backoff_seconds()));
+        std::cout << "[launch] " << c.config.name() << ": restart " << c.restarts;
+        if (policy.max_restarts() > 0) std::cout << " of " << policy.max_restarts();
+        std::cout << " in " << policy.backoff_seconds() << " s (restart policy)\n";
         continue;
       }
       c.finished = true;

@@ -6,6 +6,14 @@
 // --duration, when a required component fails for good, or when a component listed in
 // until_exit_of exits.
 //
+// Restarts (RestartPolicy: mode, max_restarts, backoff_seconds): a child that ends and whose policy
+// wants it (ON_FAILURE: a non-zero exit or a signal) is started again after backoff_seconds, with
+// AJAR_RESTARTS=N in its environment (NodeContext::restarts()), at most max_restarts times (0 =
+// unlimited); when it may not, a required component's failure stops all. An until_exit_of
+// component that exits ends the run whatever its code; one killed by a signal is restarted first
+// when its policy allows (the run did not end, it was interrupted). README "Faults" says what each
+// restarted component does about the work it lost.
+//
 // Hosts (issue 15): with --host only the components of that host start (a component without a
 // host runs on the only host; on a deployment of two or more hosts every component must name one,
 // and --host is required). When the deployment's discovery is a Discovery Server on this host

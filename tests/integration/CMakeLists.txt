@@ -194,3 +194,24 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   set_tests_properties(Distributed.TwoHostsOverADiscoveryServerEndTogether PROPERTIES TIMEOUT 120
     LABELS "integration;distributed")
 endif()
+
+# --- faults (issue 15): kFaultKill* (tests/support/domains.hpp) ---------------------------------
+# kill -9 of a component mid-task through `ajar launch` (fault_kill_test.cpp): one CTest case per
+# component killed, with the e2e group alone on the machine (resource lock ajar_e2e). The Kinect
+# is off (perception played by the test), so each case takes about a minute, not several.
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
+   AND TARGET ajar_tactile AND TARGET ajar_ft_sensor)
+  add_executable(fault_kill_test fault_kill_test.cpp)
+  target_link_libraries(fault_kill_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer ajar_sim_observed_door
+    GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(fault_kill_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(fault_kill_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(fault_kill_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor)
+  # add_test per case: gtest_discover_tests keeps only the first of several LABELS (see above).
+  foreach(component ft_sensor planner)
+    add_test(NAME Faults.Kill.${component} COMMAND fault_kill_test --gtest_filter=Kill/FaultKillTest.*/${component}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Faults.Kill.${component} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;faults")
+  endforeach()
+endif()

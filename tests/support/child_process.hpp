@@ -28,6 +28,7 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
   ~ChildProcess() { stop(); }
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   /// SIGTERM, then reaps; returns the exit code (-1 when killed by a signal or not started).
   int stop() {
     if (pid_ <= 0) return code_;

@@ -71,6 +71,8 @@ inline constexpr int kBenchSimCount = 8;
 // arm
 inline constexpr int kArmNode = 50;            // data/arm_node.pbtxt
 inline constexpr int kArmSimClosedLoop = 51;   // data/arm_sim_closed_loop.pbtxt
+inline constexpr int kFaultKillFirst = 52;     // fault_kill_test: one per component killed, 52-58
+inline constexpr int kFaultKillCount = 7;
 // perception
 inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
 // planner
@@ -102,7 +104,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 47> kEntries{{
+inline constexpr std::array<Entry, 48> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -132,6 +134,7 @@ inline constexpr std::array<Entry, 47> kEntries{{
     {"bench sim", kBenchSimFirst, kBenchSimCount, "bench_sim"},
     {"arm node", kArmNode, 1, "arm_node_test", "arm_node.pbtxt"},
     {"arm sim closed loop", kArmSimClosedLoop, 1, "arm_sim_closed_loop_test", "arm_sim_closed_loop.pbtxt"},
+    {"fault: kill -9 mid-task", kFaultKillFirst, kFaultKillCount, "fault_kill_test"},
     {"perception node", kPerceptionNode, 1, "perception_node_test", "perception_node.pbtxt"},
     {"planner node", kPlannerNode, 1, "planner_node_test", "planner_node.pbtxt"},
     {"planner exit", kPlannerExit, 1, "planner_node_test", "planner_exit.pbtxt"},

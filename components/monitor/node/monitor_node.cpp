@@ -72,11 +72,16 @@ MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
     if (task_active_ && !wrench_missed_) ctx_.log().warn("DDS deadline missed on ft/wrench_world during the task");
     wrench_missed_ = true;
   });
-  watched_ = {{"task/status (planner)", status_reader_, 0},
-              {"arm/gripper_pose (arm)", gripper_reader_, 0},
-              {"tactile/features (tactile)", tactile_reader_, 0},
-              {"ft/wrench_world (ft_sensor)", wrench_reader_, 0},
-              {"arm/equilibrium_point (planner)", ep_reader_, 0}};
+  // Only to see the camera's writer go or be replaced; the scans are perception's.
+  scan_reader_ = ctx.make_reader<sensor_msgs::msg::LaserScanPubSubType>(
+      "camera/scan", "sensor", [](const sensor_msgs::msg::LaserScan&) {});
+  watched_ = {{"task/status (planner)", status_reader_, 0, {}},
+              {"arm/gripper_pose (arm)", gripper_reader_, 0, {}},
+              {"tactile/features (tactile)", tactile_reader_, 0, {}},
+              {"ft/wrench_world (ft_sensor)", wrench_reader_, 0, {}},
+              {"arm/equilibrium_point (planner)", ep_reader_, 0, {}},
+              {"door/motion (perception)", motion_reader_, 0, {}},
+              {"camera/scan (camera)", scan_reader_, 0, {}}};
   ctx.add_periodic("monitor", std::chrono::milliseconds(10),
                    [this](runtime::Time now, runtime::Duration) { step(now); });
 }
@@ -100,12 +105,28 @@ void MonitorNode::step(runtime::Time now) {
     in.liveliness_lost.swap(liveliness_lost_);
     task_active_ = status_ && active(status_->phase);
   }
-  // A writer that was matched and is gone during a task: its component stopped or died.
+  const bool task_running = in.status && active(in.status->phase);
+  // A writer that was matched and is gone during a task: its component stopped or died. One of a
+  // new GUID on a stream whose writer was known: its component was restarted (see the header).
   for (Watched& w : watched_) {
     const size_t m = w.reader->matched();
-    if (m < w.peak_matched && m == 0 && in.status && active(in.status->phase))
-      in.liveliness_lost.push_back(w.label + " writer gone");
+    if (m < w.peak_matched && m == 0 && task_running) in.liveliness_lost.push_back(w.label + " writer gone");
     w.peak_matched = m == 0 ? 0 : std::max(w.peak_matched, m);
+    std::set<runtime::Guid> now_matched;
+    for (const auto& [guid, taken] : w.reader->progress().matched_writers) now_matched.insert(guid);
+    if (!task_running) {
+      w.writers = now_matched;
+      continue;
+    }
+    bool replaced = false;
+    for (const auto& g : now_matched) replaced |= !w.writers.empty() && w.writers.insert(g).second;
+    if (w.writers.empty()) w.writers = now_matched;
+    if (replaced) in.liveliness_lost.push_back(w.label + " writer replaced (its component was restarted)");
+  }
+  if (task_running && ctx_.restarts() > 0 && !restart_reported_) {
+    restart_reported_ = true;
+    in.liveliness_lost.push_back("task/event (monitor) restarted (restart " + std::to_string(ctx_.restarts()) +
+                                 "): the task was not watched while it was gone");
   }
   for (const Event& e : monitor_->step(in, runtime::to_seconds(now))) publish(e, now);
 }

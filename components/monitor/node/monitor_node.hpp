@@ -13,14 +13,22 @@
 //                          with its evidence (thresholds and the values that crossed them)
 // SENSOR_LOST: a sensor stream silent for sensor_deadline on the node's clock while a task runs;
 // the readers' DDS deadline misses are logged with the stream so the cause is visible.
+//   camera/scan            sensor_msgs::LaserScan       [sensor]      liveliness of the camera only
 // COMPONENT_LOST: the planner's arm/equilibrium_point writer lost its liveliness, or a writer the
-// task depends on (task/status, arm/gripper_pose, sensors) disappeared during a task.
+// task depends on (task/status, arm/gripper_pose, sensors, door/motion, camera/scan) disappeared
+// or was replaced during a task. Replaced: a writer of a new GUID on a stream whose writer was
+// known, i.e. its component was restarted (a SIGKILLed participant stays matched until its
+// lease, 20 s by default, ends, but its restart is seen as soon as the new one is matched; in
+// lockstep the world pauses while it is gone, so the monitor's next step is at the same sim time).
+// A monitor restarted by the launch (NodeContext::restarts() > 0) has not watched the task
+// meanwhile: it reports COMPONENT_LOST naming itself on the first active task it sees.
 #pragma once
 
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,6 +41,7 @@
 #include "ajar/monitor/monitor.hpp"
 #include "ajar/runtime/node.hpp"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
+#include "sensor_msgs/LaserScanPubSubTypes.h"
 
 namespace ajar::monitor {
 
@@ -45,6 +54,7 @@ class MonitorNode final : public runtime::Node {
     std::string label;  // "task/status (planner)"
     std::shared_ptr<runtime::ReaderBase> reader;
     size_t peak_matched = 0;
+    std::set<runtime::Guid> writers;  // writers seen during the current task
   };
   void step(runtime::Time now);
   void publish(const Event& e, runtime::Time now);
@@ -53,7 +63,7 @@ class MonitorNode final : public runtime::Node {
   std::unique_ptr<Monitor> monitor_;
   std::shared_ptr<runtime::Writer<ajar::msg::SemanticEventPubSubType>> event_writer_;
   std::shared_ptr<runtime::ReaderBase> status_reader_, tactile_reader_, wrench_reader_, motion_reader_,
-      gripper_reader_, ep_reader_;
+      gripper_reader_, ep_reader_, scan_reader_;
   std::vector<Watched> watched_;
 
   std::mutex mutex_;
@@ -66,6 +76,7 @@ class MonitorNode final : public runtime::Node {
   double last_tactile_ = -1.0, last_wrench_ = -1.0, last_gripper_ = -1.0;
   std::vector<std::string> liveliness_lost_;
   bool task_active_ = false;
+  bool restart_reported_ = false;  // a restarted monitor's own COMPONENT_LOST went out
   bool tactile_missed_ = false, wrench_missed_ = false;
 };
 

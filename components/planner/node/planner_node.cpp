@@ -156,6 +156,29 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   std::string goal_error;
   bool gripper_fresh = false, wrench_fresh = false;
   std::vector<ajar::msg::SemanticEvent> events;
+  if (settings_.has_start_task && !start_sent_ && ctx_.restarts() > 0) {
+    // Restarted by the launch (README "Faults"): the task of the parameters was running in the
+    // process that died, and what it had done (grasp, handle turned, door half open) is lost
+    // with it. Starting it again from PERCEIVE would move a gripper that may hold the handle;
+    // the task is reported FAILED (COMPONENT_LOST) instead and no equilibrium point is sent, so
+    // the arm stays in the hold it entered when this planner's liveliness was lost.
+    start_sent_ = true;
+    Outputs lost;
+    lost.status.task_id = start_task_id_;
+    lost.status.phase = Phase::kFailed;
+    lost.status.outcome = task::Outcome::kComponentLost;
+    lost.status.reason = "planner restarted (restart " + std::to_string(ctx_.restarts()) +
+                         "): the task was interrupted and is not resumed; the arm holds";
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_id_ = start_task_id_;
+    }
+    ctx_.log().warn("task '{}': {}", start_task_id_, lost.status.reason);
+    publish_outputs(lost, now, false);
+    task_start_ = t;
+    finished_ = true;
+    finished_at_ = t;
+  }
   if (settings_.has_start_task && !start_sent_) {
     Goal g;
     g.task_id = start_task_id_;

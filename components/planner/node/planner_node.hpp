@@ -23,6 +23,9 @@
 //                          so perception sees the designated point (the planner ignores its echo)
 // Files: PlannerParameters.knowledge_base (protobuf binary KnowledgeBase, relative to the
 // deployment): its prior knowledge orders the variants; each attempt's result is written back.
+// Restarted by the launch (NodeContext::restarts() > 0) with a task in its parameters: that task
+// is reported FAILED with outcome COMPONENT_LOST and not run again (its progress died with the
+// previous process); no equilibrium point is sent, the arm keeps holding. A task/goal starts anew.
 // Exit (exit_when_done): 0 when the task is DONE with outcome "success", 3 otherwise, after the
 // monitor's verdict on task/event or exit_grace seconds of the node's clock.
 #pragma once

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 
@@ -46,6 +47,16 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
       deployment_(load_deployment(deployment_path)),
       component_(find_component(deployment_, component_name, deployment_path)),
       log_(ajar::runtime::logger(component_name)) {
+  if (const char* r = std::getenv("AJAR_RESTARTS"); r != nullptr && *r != '\0') {
+    char* end = nullptr;
+    const long n = std::strtol(r, &end, 10);
+    if (*end != '\0' || n < 0 || n > 1000000) {
+      log_->warn("AJAR_RESTARTS=\"{}\" is not a restart count (set by `ajar launch`): taken as 0", r);
+    } else {
+      restarts_ = static_cast<int>(n);
+    }
+  }
+  if (restarts_ > 0) log_->warn("restarted by the launch (restart {}): what the previous process knew is lost", restarts_);
   ParticipantOptions options;
   options.domain_id = domain_override >= 0 ? static_cast<uint32_t>(domain_override) : deployment_.domain_id();
   options.qos_file = deployment_.qos_file().empty() ? "" : resolve_path(deployment_.qos_file());
@@ -67,7 +78,14 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
     // The clock is not gated by the lifecycle: time must advance while the node configures.
     clock_reader_ = participant_->make_reader<rosgraph_msgs::msg::ClockPubSubType>(
         topic("clock"), qos_profile("clock", "clock"),
-        [raw](const rosgraph_msgs::msg::Clock& c) { raw->set(from_msg(c.clock())); });
+        [this, raw](const rosgraph_msgs::msg::Clock& c) {
+          raw->set(from_msg(c.clock()));
+          {
+            std::lock_guard<std::mutex> lock(first_clock_mutex_);
+            first_clock_ = true;
+          }
+          first_clock_cv_.notify_all();
+        });
     // The clock is what the world sends, not work it waits for.
     clock_reader_->set_lockstep_exempt();
     reporter_ = std::make_unique<LockstepReporter>(*participant_, component_name, topic("sim/lockstep"),
@@ -259,6 +277,18 @@ void NodeContext::run_periodic(Periodic& p) {
 
 void NodeContext::start_loops() {
   stopping_ = false;
+  if (clock_->is_sim() && restarts_ > 0) {
+    // A restarted component joins a world that is at sim time t, not 0: its loops start from the
+    // world's clock (re-sent while the world waits for it), or they would run every step since
+    // 0 first, stamping their samples with times long past. A first start needs no wait: the
+    // world is at 0 until every component has reported.
+    std::unique_lock<std::mutex> lock(first_clock_mutex_);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!first_clock_ && !exit_requested_ && std::chrono::steady_clock::now() < until) {
+      first_clock_cv_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+    if (!first_clock_) log_->warn("restarted, but no clock from the world within 30 s: loops start at sim time 0");
+  }
   // Every loop's first time is set before any thread runs, so the first report already says
   // when each is due.
   for (auto& p : periodic_) {

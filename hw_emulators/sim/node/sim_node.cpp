@@ -266,13 +266,37 @@ void SimNode::on_lockstep_report(const ajar::msg::LockstepReport& m) {
     for (const auto& w : r.writers()) out.matched_writers.emplace_back(guid(w.guid()), w.count());
     p.endpoints.readers.push_back(std::move(out));
   }
-  bool first = false;
+  // Which process reports: the GUID prefix of its endpoints (one participant per process).
+  std::array<uint8_t, 12> process{};
+  const ajar::runtime::Guid* any = !p.endpoints.writers.empty()   ? &p.endpoints.writers.front().guid
+                                   : !p.endpoints.readers.empty() ? &p.endpoints.readers.front().guid
+                                                                  : nullptr;
+  if (any != nullptr) std::copy(any->begin(), any->begin() + 12, process.begin());
+  bool first = false, rejoined = false;
+  double gone_s = 0, at_s = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     first = reported_.insert(p.component).second;
+    const auto now = std::chrono::steady_clock::now();
+    if (any != nullptr) {
+      auto it = processes_.find(p.component);
+      if (it != processes_.end() && it->second.prefix != process) {
+        // A new process of a member (restarted by its launch): its report replaces the old one in
+        // the barrier, which waited for the old process since it died (the world paused).
+        rejoined = true;
+        gone_s = std::chrono::duration<double>(now - it->second.last_report).count();
+        at_s = ajar::runtime::to_seconds(sim_stamp());
+      }
+      processes_[p.component] = {process, now};
+    }
     if (!barrier_->update(std::move(p))) return;
   }
   if (first) ctx_.log().info("lockstep: {} reports", m.name());
+  if (rejoined) {
+    ctx_.log().warn("lockstep: {} rejoined as a new process at sim time {:.3f} s, {:.2f} s (wall) after the "
+                    "last report of the old one; the world waited for it",
+                    m.name(), at_s, gone_s);
+  }
   wake_stepper();
 }
 

@@ -29,6 +29,12 @@
 // resend_after_ms (wall) is published again (a best-effort reader may have missed it). When no
 // progress comes for lockstep_timeout seconds (wall), the world logs whom it waits for, by name,
 // and exits with a failure, which fails the launch.
+// A member that dies (kill -9, a crash) pauses the world: its last report stays in the barrier,
+// so the world does not step, and nothing moves in the emulated world, the arm included (as on
+// its brakes), until the launch has restarted it (RestartPolicy) and the new process reports: its
+// report replaces the old one (the barrier keeps one per name) and the world goes on at the same
+// sim time, logging "rejoined". A member that does not come back within lockstep_timeout ends the
+// run as above; the launch ends it sooner when the policy allows no restart (README "Faults").
 // lockstep_max_real_time_factor caps the pace (for a component outside the lockstep that reacts
 // on wall time, such as a test that plays the planner).
 // Real time: steps paced by the wall clock (times real_time_factor) with the latest command.
@@ -37,6 +43,7 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -112,6 +119,11 @@ class SimNode : public ajar::runtime::Node {
   Half half_ = Half::kClock;
   std::unique_ptr<LockstepBarrier> barrier_;
   std::set<std::string> reported_;  // components heard from (logged once each)
+  struct Process {
+    std::array<uint8_t, 12> prefix;                   // GUID prefix of its endpoints
+    std::chrono::steady_clock::time_point last_report;
+  };
+  std::map<std::string, Process> processes_;  // member -> the process that reports for it
   bool answered_step_ = false;     // the torque command of the current step arrived
   std::mutex events_mutex_;        // guards events_ only (see wake_stepper)
   std::condition_variable events_cv_;

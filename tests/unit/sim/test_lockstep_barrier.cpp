@@ -161,3 +161,39 @@ TEST(LockstepBarrier, ReadersOutsideTheLockstepAreNotWaitedFor) {
 }
 
 }  // namespace
+
+// kill -9 of the driver in the middle of a run, then its restart by the launch (README "Faults"):
+// the world waits for the dead process (its last report stays), and a new process of the same
+// name, with new endpoints, replaces it; the world goes on once the new pairs are matched.
+namespace {
+TEST(LockstepBarrier, AKilledComponentPausesTheWorldAndItsRestartRejoins) {
+  Graph g;
+  LockstepBarrier b({"ft_sensor", "planner"});
+  b.update(g.driver);
+  b.update(g.planner);
+  g.world.writers[0].written = 7;  // the world published hw/ft/raw #7; the driver died before taking it
+  g.driver.endpoints.readers[0].matched_writers[0].second = 6;
+  b.update(g.driver);
+  EXPECT_FALSE(b.ready(7 * kMs, g.world, false));
+  // Its participant's lease ran out: the world's writer no longer matches the dead reader. Still
+  // no step: the last report of "ft_sensor" names a reader nobody matches.
+  g.world.writers[0].matched_readers.clear();
+  EXPECT_FALSE(b.ready(7 * kMs, g.world, false));
+  // The restarted driver: new GUIDs (reader 12, writer 13), matched with the world and the planner.
+  ComponentProgress reborn;
+  reborn.component = "ft_sensor";
+  reborn.active = true;
+  reborn.endpoints.readers.push_back({"hw/ft/raw", guid(12), {{guid(1), 0}}});
+  reborn.endpoints.writers.push_back({"ft/wrench", guid(13), 0, {{guid(4), 0}}});
+  EXPECT_FALSE(b.ready(7 * kMs, g.world, false)) << "nothing changed before the new report";
+  b.update(reborn);
+  // Matched after sample 7 was written (count 7 before the match): sample 7 is not owed to it.
+  g.world.writers[0].matched_readers.push_back({guid(12), 7});
+  g.planner.endpoints.readers[0].matched_writers.push_back({guid(13), 0});
+  b.update(g.planner);
+  EXPECT_TRUE(b.ready(7 * kMs, g.world, false)) << b.waiting_for(7 * kMs, g.world, false).front();
+  // The next sample is owed to the new reader.
+  g.world.writers[0].written = 8;
+  EXPECT_FALSE(b.ready(8 * kMs, g.world, false));
+}
+}  // namespace

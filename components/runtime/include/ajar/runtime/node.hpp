@@ -56,6 +56,12 @@ class NodeContext {
   spdlog::logger& log() { return *log_; }
   std::shared_ptr<spdlog::logger> logger() { return log_; }
   Participant& participant() { return *participant_; }
+  /// How many times `ajar launch` has restarted this component (its restart policy, after a
+  /// crash or a kill): the launch passes it in the environment as AJAR_RESTARTS; 0 for a first
+  /// start or a component started by hand. A restarted component has lost what it knew (a
+  /// planner its task, a monitor what it watched, an F/T driver its tare): it must not act as if
+  /// it had not (README "Faults").
+  int restarts() const { return restarts_; }
 
   /// The wire-independent topic name after the deployment's remapping of `default_topic`.
   std::string topic(const std::string& default_topic) const;
@@ -150,9 +156,13 @@ class NodeContext {
   ajar::config::Deployment deployment_;
   ajar::config::Component component_;
   std::shared_ptr<spdlog::logger> log_;
+  int restarts_ = 0;
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<Participant> participant_;
   std::shared_ptr<ReaderBase> clock_reader_;
+  std::mutex first_clock_mutex_;        // a restarted component waits for the world's clock
+  std::condition_variable first_clock_cv_;
+  bool first_clock_ = false;
   std::vector<std::weak_ptr<ReaderBase>> readers_;  // drained when the node becomes active
   mutable std::mutex periodic_mutex_;  // the vector (the reporter's thread reads it)
   std::vector<std::unique_ptr<Periodic>> periodic_;

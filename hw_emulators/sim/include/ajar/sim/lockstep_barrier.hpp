@@ -30,6 +30,9 @@ class LockstepBarrier {
   explicit LockstepBarrier(std::vector<std::string> components);
 
   /// Keeps the latest report of a component; a report from any other is ignored (returns false).
+  /// One report per name: a restarted component (a new process, new endpoints) replaces the
+  /// report of the one that died, so the world, which waited for the dead one's samples and
+  /// steps, rejoins it as soon as the new endpoints are matched (README "Faults").
   bool update(runtime::ComponentProgress report);
 
   /// May the world go on at sim time t_ns? `world` is the world's own endpoints (named "world").

@@ -3,12 +3,15 @@
 // played by this test from the world's geometry (the Kinect off, no camera or perception: the
 // opening alone, for time); every component but the world has
 // `restart { mode: ON_FAILURE max_restarts: 2 backoff_seconds: 1 }`.
-// Each case waits until the planner's task/status says OPEN (the door grasped, the handle turned,
-// the pull going on) and 0.3 s of sim time more, then SIGKILLs the component and asserts:
+// The planner pulls (direction: pull; seed 001's push first would add 20 s of sim time). Each case
+// waits until the planner's task/status says OPEN (the lever grasped and turned, the pull going on)
+// and 0.1 s of sim time more, then SIGKILLs the component and asserts:
 //   - hold: the planner's commanded pose (arm/equilibrium_point) stops changing within 50 ms of
 //     sim time of the kill (it may go on to HOLD at the same point; a dead planner sends nothing);
 //   - hold: the arm's equilibrium (arm/gripper_pose X_WG_eq) settles within 50 ms of sim time of
-//     the kill, and its largest step (10 ms apart) after the kill is at most 5 mm: it never jumps;
+//     the kill (no step above 0.5 mm per 10 ms after that);
+//   - no jump: after the kill, the largest step of the commanded pose (between EPs, 20 ms apart) and
+//     of the measured TCP pose (arm/gripper_pose X_WG, 10 ms apart) is at most 5 mm;
 //   - the launch restarted it (a new process of that component, a child of the launch) and the
 //     world went on (sim time past the kill);
 //   - the monitor's COMPONENT_LOST names it (its source holds "(<component>)");
@@ -83,7 +86,7 @@ std::string write_deployment(const KillCase& c) {
     << " ft_sensor { tare_on_start: true } }\n"
     << "components { name: \"planner\" kind: \"planner\"" << restart << " planner { designated_point_W: ["
     << -door.robot_x - door.standoff << ", " << -door.robot_y << ", " << door.height
-    << "] default_strategy: \"fused\" exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
+    << "] default_strategy: \"fused\" direction: \"pull\" exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
     << "components { name: \"monitor\" kind: \"monitor\"" << restart << " monitor { sensor_deadline: 2.0 } }\n"
     << "components { name: \"" << ajar::test::kObserverName << "\" kind: \"observer\" external: true }\n"
     << "until_exit_of: \"planner\"\n";
@@ -122,7 +125,7 @@ pid_t child_of(pid_t launch, const std::string& component) {
 
 struct EqSample {
   double t;  // sim [s]
-  geometry_msgs::msg::Pose X_WG_eq;
+  geometry_msgs::msg::Pose X_WG_eq, X_WG;  // equilibrium and measured TCP pose
 };
 
 struct EpSample {
@@ -145,7 +148,7 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
   std::vector<EqSample> eq;
   auto eq_reader = observer.context().make_reader<msg::GripperPosePubSubType>(
       "arm/gripper_pose", "state", [&](const msg::GripperPose& p) {
-        eq_box.update([&] { eq.push_back({ajar::test::seconds(p.header().stamp()), p.X_WG_eq()}); });
+        eq_box.update([&] { eq.push_back({ajar::test::seconds(p.header().stamp()), p.X_WG_eq(), p.X_WG()}); });
       });
   // The planner's commands (50 Hz): what it asks of the arm.
   std::vector<EpSample> ep;
@@ -179,18 +182,19 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
   ASSERT_TRUE(launch.started());
   auto latest_eq_t = [&] { return eq_box.read([&] { return eq.empty() ? -1.0 : eq.back().t; }); };
 
-  // Mid-task: OPEN for 0.3 s of sim time.
+  // Mid-task: 0.1 s of sim time into the pull (OPEN: the lever grasped and turned).
   double open_at = -1;
   const bool opening = observer.wait(
       [&](const ajar::test::RunRecord& r) {
-        if (!r.phases.empty() && r.phases.back().value == S::OPEN) {
-          if (open_at < 0) open_at = r.phases.back().t;
-          return r.sim_now >= open_at + 0.3;
-        }
-        return !r.phases.empty() && (r.phases.back().value == S::DONE || r.phases.back().value == S::FAILED);
+        if (r.phases.empty()) return false;
+        const auto& last = r.phases.back();
+        if (last.value == S::DONE || last.value == S::FAILED) return true;
+        if (last.value != S::OPEN) return false;
+        open_at = last.t;
+        return r.sim_now >= open_at + 0.1;
       },
       400s);
-  if (!opening || open_at < 0) {
+  if (!opening || open_at < 0 || observer.wait([](const ajar::test::RunRecord& r) { return r.phases.back().value != S::OPEN; }, 0ms)) {
     launch.stop();
     std::string phases;
     for (const auto& p : observer.finish().phases) phases += " " + std::to_string(p.value) + "@" + std::to_string(p.t);
@@ -235,26 +239,35 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
   ep_reader.reset();
 
   // Hold: the last step above kSettledStep after the kill, and the largest step after it.
-  double settled_at = t_kill, largest_after = 0, largest_before = 0;
+  // The equilibrium may move in a hold (HOLD ramps it to where the arm is, at the joint step
+  // limit), so a jump is judged on the measured pose: the arm itself.
+  double settled_at = t_kill, eq_after = 0, arm_after = 0, arm_before = 0;
   eq_box.read([&] {
     for (size_t i = 1; i < eq.size(); ++i) {
       const double step = ajar::test::distance(eq[i].X_WG_eq, eq[i - 1].X_WG_eq);
+      const double moved = ajar::test::distance(eq[i].X_WG, eq[i - 1].X_WG);
       if (eq[i].t <= t_kill) {
-        largest_before = std::max(largest_before, step);
+        arm_before = std::max(arm_before, moved);
         continue;
       }
-      largest_after = std::max(largest_after, step);
+      eq_after = std::max(eq_after, step);
+      arm_after = std::max(arm_after, moved);
       if (step > kSettledStep) settled_at = eq[i].t;
     }
     return 0;
   });
   // The commanded pose: the last change (above 0.1 mm) after the kill, and the first HOLD.
-  double command_moved = t_kill, first_hold = -1;
+  double command_moved = t_kill, first_hold = -1, command_after = 0, command_before = 0;
   eq_box.read([&] {
     for (size_t i = 1; i < ep.size(); ++i) {
-      if (ep[i].t <= t_kill) continue;
+      const double step = ajar::test::distance(ep[i].X_WG, ep[i - 1].X_WG);
+      if (ep[i].t <= t_kill) {
+        command_before = std::max(command_before, step);
+        continue;
+      }
+      command_after = std::max(command_after, step);
       if (ep[i].hold && first_hold < 0) first_hold = ep[i].t;
-      if (ajar::test::distance(ep[i].X_WG, ep[i - 1].X_WG) > 1e-4) command_moved = ep[i].t;
+      if (step > 1e-4) command_moved = ep[i].t;
     }
     return 0;
   });
@@ -267,19 +280,20 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
   const double lost_after = lost ? ajar::test::seconds(lost->header().stamp()) - t_kill : -1;
   const int last_phase = fig.status_changes.empty() ? -1 : fig.status_changes.back().phase();
   std::printf("FAULT kill=%s open_at=%.3fs killed_at_sim=%.3fs killed_at_wall=%.1fs command_held_sim=+%.3fs "
-              "first_hold_ep_sim=%+.3fs eq_settled_sim=+%.3fs "
-              "largest_eq_step_before=%.2fmm after=%.2fmm restarted_wall=%.2fs world_resumed_wall=%.2fs "
+              "first_hold_ep_sim=%+.3fs eq_settled_sim=+%.3fs largest_step_mm(command before/after=%.2f/%.2f "
+              "arm before/after=%.2f/%.2f equilibrium after=%.2f) restarted_wall=%.2fs world_resumed_wall=%.2fs "
               "component_lost_sim=+%.3fs exit=%d last_phase=%d outcome=%s max_force=%.1fN wall=%.1fs events=[%s]\n",
               c.component.c_str(), open_at, t_kill, open_s, command_moved - t_kill,
-              first_hold < 0 ? -1.0 : first_hold - t_kill, settled_at - t_kill, largest_before * 1e3,
-              largest_after * 1e3, restart_s, resume_s, lost_after, code, last_phase, fig.outcome.c_str(),
-              fig.max_force, wall, kinds.c_str());
+              first_hold < 0 ? -1.0 : first_hold - t_kill, settled_at - t_kill, command_before * 1e3,
+              command_after * 1e3, arm_before * 1e3, arm_after * 1e3, eq_after * 1e3, restart_s, resume_s,
+              lost_after, code, last_phase, fig.outcome.c_str(), fig.max_force, wall, kinds.c_str());
 
   EXPECT_LE(command_moved - t_kill, kHoldWithin) << "the commanded pose still moved " << command_moved - t_kill
                                                  << " s (sim) after " << c.component << " was killed";
   EXPECT_LE(settled_at - t_kill, kHoldWithin) << "the arm's equilibrium still moved " << settled_at - t_kill
                                               << " s (sim) after " << c.component << " was killed";
-  EXPECT_LE(largest_after, kMaxStep) << "the equilibrium jumped after the kill";
+  EXPECT_LE(arm_after, kMaxStep) << "the arm jumped after the kill";
+  EXPECT_LE(command_after, kMaxStep) << "the commanded pose jumped after the kill";
   ASSERT_TRUE(have_final) << "no final event; events: " << kinds;
   ASSERT_NE(lost, nullptr) << "no COMPONENT_LOST; events: " << kinds;
   EXPECT_NE(lost->source().find("(" + c.component + ")"), std::string::npos)

@@ -8,8 +8,11 @@
 // and 0.1 s of sim time more, then SIGKILLs the component and asserts:
 //   - hold: the planner's commanded pose (arm/equilibrium_point) stops changing within 50 ms of
 //     sim time of the kill (it may go on to HOLD at the same point; a dead planner sends nothing);
-//   - hold: the arm's equilibrium (arm/gripper_pose X_WG_eq) settles within 50 ms of sim time of
-//     the kill (no step above 0.5 mm per 10 ms after that);
+//   - hold: the arm's equilibrium (arm/gripper_pose X_WG_eq) settles within 100 ms of sim time of
+//     the kill (no step above 0.5 mm per 10 ms after that; HOLD's ramp of q_eq to the measured q);
+// The kill's sim time is the stamp of the latest arm/gripper_pose (100 Hz) when the signal is sent:
+// the world may take up to one more step of the dead component's input rate before it pauses, so
+// the times measured from it are upper bounds (by at most 10 ms).
 //   - no jump: after the kill, the largest step of the commanded pose (between EPs, 20 ms apart) and
 //     of the measured TCP pose (arm/gripper_pose X_WG, 10 ms apart) is at most 5 mm;
 //   - the launch restarted it (a new process of that component, a child of the launch) and the
@@ -46,7 +49,10 @@ namespace msg = ajar::msg;
 namespace K = ajar::msg::SemanticEvent_Constants;
 namespace S = ajar::msg::TaskStatus_Constants;
 
-constexpr double kHoldWithin = 0.05;     // [s] sim: the equilibrium settles this soon after the kill
+constexpr double kHoldWithin = 0.05;     // [s] sim: the commanded pose stops changing this soon after the kill
+// [s] sim: and the arm's equilibrium this soon: the hold then ramps q_eq to the measured q at the
+// joint step limit (arm_controller.hpp), which takes 20-30 ms more.
+constexpr double kSettleWithin = 0.1;
 constexpr double kSettledStep = 0.0005;  // [m] per 10 ms sample: below this the equilibrium holds
 constexpr double kMaxStep = 0.005;       // [m] per 10 ms sample: larger is a jump
 constexpr double kForceLimit = 45.0;     // [N] seed 001
@@ -290,7 +296,7 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
 
   EXPECT_LE(command_moved - t_kill, kHoldWithin) << "the commanded pose still moved " << command_moved - t_kill
                                                  << " s (sim) after " << c.component << " was killed";
-  EXPECT_LE(settled_at - t_kill, kHoldWithin) << "the arm's equilibrium still moved " << settled_at - t_kill
+  EXPECT_LE(settled_at - t_kill, kSettleWithin) << "the arm's equilibrium still moved " << settled_at - t_kill
                                               << " s (sim) after " << c.component << " was killed";
   EXPECT_LE(arm_after, kMaxStep) << "the arm jumped after the kill";
   EXPECT_LE(command_after, kMaxStep) << "the commanded pose jumped after the kill";

@@ -175,6 +175,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
     }
     ctx_.log().warn("task '{}': {}", start_task_id_, lost.status.reason);
     publish_outputs(lost, now, false);
+    lost_task_ = lost.status;
     task_start_ = t;
     finished_ = true;
     finished_at_ = t;
@@ -212,6 +213,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   if (in.goal) {
     task_start_ = t;
     finished_ = false;
+    lost_task_.reset();
     verdict_seen_ = false;
     ctx_.log().info("task '{}': designated point ({:.3f}, {:.3f}, {:.3f}), strategy {}, direction {}",
                     in.goal->task_id, in.goal->designated_point_W.x(), in.goal->designated_point_W.y(),
@@ -268,7 +270,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   }
   if (finished_ && settings_.exit_when_done && !exit_sent_ &&
       (verdict_seen_ || t - finished_at_ >= exit_grace_)) {
-    const Status& s = planner_->status();
+    const Status& s = lost_task_ ? *lost_task_ : planner_->status();
     const bool success = s.phase == Phase::kDone && s.outcome == task::Outcome::kSuccess;
     ctx_.log().info("OUTCOME task '{}': planner {} {}; monitor {}", s.task_id, to_string(s.phase), to_string(s.outcome),
                     verdict_seen_ ? verdict_ : std::string("gave no verdict within exit_grace"));

@@ -106,6 +106,7 @@ class PlannerNode final : public runtime::Node {
   bool holding_ = false;
   double task_start_ = 0.0;
   double op_peak_force_ = 0.0;  // largest |F| since the last sub-operation change [N]
+  std::optional<Status> lost_task_;  // the task a restarted planner reported lost (see the header)
   bool finished_ = false;
   double finished_at_ = 0.0;
   bool verdict_seen_ = false;

@@ -197,12 +197,26 @@ void FtSensorNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, const 
       (raw_stamp.sec() == 0 && raw_stamp.nanosec() == 0) ? runtime::to_msg(ctx_.clock().now()) : raw_stamp;
   if (const auto* o = orientations_.before(runtime::from_msg(stamp))) processor_.set_gripper_orientation(o->stamp, o->q_WG);
   const std::uint32_t rejected_before = out_.rejected_samples;
+  const double last_stamp = processor_.last_stamp();
+  const std::uint32_t restarts_before = processor_.source_restarts();
   if (!processor_.process(seconds(stamp), raw_S, out_)) {
     if (rejected_before % 1000 == 0) {  // first, then every 1000th: a broken bus must not flood the log
-      ctx_.log().warn("dropped a raw wrench with a non-finite value (NaN or inf) from the device");
+      if (processor_.last_rejection() == FtProcessor::Rejection::kStampBack) {
+        ctx_.log().warn("dropped a raw wrench stamped {:.6f} s, before the previous one ({:.6f} s): out of order or "
+                        "the device's clock stepped back ({} dropped so far)",
+                        seconds(stamp), last_stamp, rejected_before + 1);
+      } else {
+        ctx_.log().warn("dropped a raw wrench with a non-finite value (NaN or inf) from the device ({} dropped so far)",
+                        rejected_before + 1);
+      }
     }
     ++out_.rejected_samples;  // keeps the count for the throttle until the next good sample
     return;
+  }
+  if (processor_.source_restarts() != restarts_before) {
+    ctx_.log().warn("raw wrench stamps went back {:.3f} s (more than {} s): the source started again (a looped "
+                    "trace, a device reset); taken",
+                    last_stamp - seconds(stamp), FtProcessor::kSourceRestartS);
   }
 
   wrench_msg_.header().stamp(stamp);

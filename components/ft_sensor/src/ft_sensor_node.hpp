@@ -23,6 +23,12 @@
 //   out ft/wrench_world   the same wrench in W (frame_id "world"), torque still about the sensor
 //                         origin; published only once a gripper pose is known
 //   out ft/status         ajar::msg::WrenchStatus: saturation per axis, settled, compensated, tare
+// Nonsense from the device (README "Faults"): a sample with a non-finite value, or stamped before
+// the previous one (by up to 1 s: out of order), is dropped; nothing is published for it (the
+// last output stands), it is counted in ft/status rejected_samples and logged (the first, then
+// every 1000th, with the stamps). Stamps going back further are a source that started again (a
+// looped trace): taken, logged. Out-of-range values raise the saturation flags. The IDL's fixed
+// arrays (force_S[3], torque_S[3]) leave no size to get wrong: a short payload does not decode.
 // Until the first pose arrives ft/wrench still carries the gripper weight (status says
 // gravity_compensated = false). Topic names and QoS profiles are defaults the deployment may remap.
 #pragma once

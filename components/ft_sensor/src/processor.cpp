@@ -31,9 +31,23 @@ bool FtProcessor::process(double t, const Vector6& raw_S, FtOutput& out) {
   for (double v : raw_S) {
     if (!std::isfinite(v)) {
       ++rejected_;
+      last_rejection_ = Rejection::kNotFinite;
       return false;
     }
   }
+  if (has_last_t_ && t < last_t_) {
+    if (last_t_ - t <= kSourceRestartS) {
+      // Out of order: a filter fed samples in the wrong order, and consumers fed stamps going
+      // back, would both be wrong; the last good output stands.
+      ++rejected_;
+      last_rejection_ = Rejection::kStampBack;
+      return false;
+    }
+    ++source_restarts_;
+  }
+  has_last_t_ = true;
+  last_t_ = t;
+  last_rejection_ = Rejection::kNone;
   const auto span = static_cast<std::uint32_t>(filter_.span());
   bool any = false;
   for (std::size_t a = 0; a < 6; ++a) {

@@ -1,5 +1,5 @@
 // FtProcessor bookkeeping: saturation per axis (ATI Mini40 ranges), held over the filter span;
-// rejected non-finite samples; tare waiting for settled filters and a pose; no pose yet.
+// rejected non-finite samples and stamps going back; tare waiting for settled filters and a pose; no pose yet.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,6 +93,29 @@ TEST(FtProcessor, WithoutAPoseTheWeightStaysInAndTheWorldOutputIsInvalid) {
   EXPECT_TRUE(out.tared);
   EXPECT_NEAR(out.pose_age, 0.010, 1e-12);
   EXPECT_NEAR(out.wrench_S[2], 0.0, 1e-9);
+}
+
+// Stamps going back (README "Faults"): out of order by up to 1 s is dropped and counted, the last
+// output standing and the filters untouched; further back is a source that started again.
+TEST(FtProcessor, StampsGoingBackAreDroppedUnlessTheSourceStartedAgain) {
+  FtProcessor proc(no_gravity());
+  FtOutput out;
+  double t = 10.0;
+  for (int i = 0; i < 40; ++i) ASSERT_TRUE(proc.process(t += 1e-3, {2, 0, 0, 0, 0, 0}, out));
+  const FtOutput before = out;
+  EXPECT_FALSE(proc.process(t - 0.5e-3, {50, 0, 0, 0, 0, 0}, out));
+  EXPECT_EQ(proc.last_rejection(), FtProcessor::Rejection::kStampBack);
+  EXPECT_FALSE(proc.process(t - 0.9, {50, 0, 0, 0, 0, 0}, out));
+  EXPECT_EQ(out.wrench_S, before.wrench_S);
+  EXPECT_TRUE(proc.process(t, {2, 0, 0, 0, 0, 0}, out)) << "the same stamp again is taken";
+  EXPECT_NEAR(out.wrench_S[0], 2.0, 1e-12) << "the dropped 50 N never entered the filters";
+  EXPECT_EQ(out.rejected_samples, 2u);
+  EXPECT_EQ(proc.source_restarts(), 0u);
+  // A trace played with --loop: back to its start, 10 s earlier.
+  EXPECT_TRUE(proc.process(0.001, {2, 0, 0, 0, 0, 0}, out));
+  EXPECT_EQ(proc.source_restarts(), 1u);
+  EXPECT_EQ(proc.last_rejection(), FtProcessor::Rejection::kNone);
+  EXPECT_TRUE(proc.process(0.002, {2, 0, 0, 0, 0, 0}, out));
 }
 
 }  // namespace

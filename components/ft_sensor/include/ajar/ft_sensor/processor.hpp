@@ -54,8 +54,18 @@ class FtProcessor {
   explicit FtProcessor(const FtConfig& config);
 
   // One raw sample at time t [s] (its stamp). Returns false and leaves `out` untouched when a
-  // value is not finite (the sample is dropped and counted in rejected_samples).
+  // value is not finite, or when its stamp is before the last sample's by up to
+  // kSourceRestartS (out of order, or a device clock stepping back): the sample is dropped and
+  // counted in rejected_samples, last_rejection() says why. A stamp further back is a source that
+  // started again (a looped trace, a device reset): taken, and counted in source_restarts().
+  // Equal stamps are taken (a device without stamps, stamped on arrival by a coarse clock).
   bool process(double t, const Vector6& raw_S, FtOutput& out);
+
+  enum class Rejection { kNone, kNotFinite, kStampBack };
+  Rejection last_rejection() const { return last_rejection_; }
+  double last_stamp() const { return last_t_; }  // [s] of the last sample taken
+  std::uint32_t source_restarts() const { return source_restarts_; }
+  static constexpr double kSourceRestartS = 1.0;  // [s]
 
   // Orientation of the TCP frame G in W (arm/gripper_pose); R_WS = R_WG R_GS.
   void set_gripper_orientation(double t, const Eigen::Quaterniond& q_WG);
@@ -78,6 +88,10 @@ class FtProcessor {
   bool tared_ = false;
   bool tare_pending_ = false;
   std::uint32_t rejected_ = 0;
+  Rejection last_rejection_ = Rejection::kNone;
+  bool has_last_t_ = false;
+  double last_t_ = 0.0;
+  std::uint32_t source_restarts_ = 0;
 };
 
 }  // namespace ajar::ft_sensor

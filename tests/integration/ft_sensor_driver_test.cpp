@@ -2,10 +2,12 @@
 // data/ft_sensor_driver.pbtxt, domain kFtSensorDriver): raw wrenches published on hw/ft/raw come out filtered
 // and gravity-compensated on ft/wrench (S) and ft/wrench_world (W) for the gripper pose published
 // on arm/gripper_pose; ft/tare takes the bias; a reading past the Fz range is flagged on ft/status,
-// which the deployment binds to the reliable "state" profile. Also: SOURCE_HARDWARE without a
-// backend stops cleanly with a message.
+// which the deployment binds to the reliable "state" profile; NaN and out-of-order samples are
+// dropped and counted (domain kFtSensorNonsense). Also: SOURCE_HARDWARE without a backend stops
+// cleanly with a message.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <csignal>
 #include <cmath>
 
@@ -133,6 +135,81 @@ TEST(FtSensorDriver, RawWrenchComesOutFilteredCompensatedInSensorAndWorldFrames)
   EXPECT_FALSE(s.saturated()[0]);
   EXPECT_FALSE(s.saturated()[5]);
 
+  EXPECT_EQ(driver.stop(20s), 0) << driver.log();
+}
+
+// Nonsense from the device (README "Faults"): a NaN and a sample stamped before the previous one
+// (carrying 500 N, past the range) among good 10 N samples. Held: no output carries them (the
+// largest |F| out stays the good 10 N); flagged: ft/status counts them in rejected_samples;
+// reported: the log says what was dropped; no crash: the driver still serves and stops with 0.
+TEST(FtSensorDriver, NonsenseSamplesAreHeldCountedAndLoggedWithoutACrash) {
+  constexpr int kDomain = ajar::test::domain::kFtSensorNonsense;
+  ajar::test::domain::Claim claim(kDomain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
+  ajar::runtime::ParticipantOptions options;
+  options.domain_id = kDomain;
+  options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
+  options.name = "ft_sensor_driver_test";
+  ajar::runtime::Participant participant(options);
+  auto raw_writer = participant.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
+  Latest<ajar::msg::WrenchStatus> status;
+  std::atomic<double> largest{0.0};
+  std::atomic<uint64_t> outputs{0};
+  auto wrench_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+      "ft/wrench", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) {
+        const auto& f = m.wrench().force();
+        largest = std::max(largest.load(), std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z()));
+        ++outputs;
+      });
+  auto status_reader = participant.make_reader<ajar::msg::WrenchStatusPubSubType>(
+      "ft/status", "state", [&](const ajar::msg::WrenchStatus& m) { status.set(m); });
+  ChildProcess driver = start("ft_sensor_driver.pbtxt", "ft_sensor_driver_nonsense_test.log", kDomain);
+  ASSERT_TRUE(driver.started());
+  for (const ajar::runtime::EndpointStatus* e : std::initializer_list<const ajar::runtime::EndpointStatus*>{
+           raw_writer.get(), wrench_reader.get(), status_reader.get()}) {
+    ASSERT_TRUE(e->wait_for_matched(1, 30s)) << driver.log();
+  }
+  device::msg::RawWrench good, bad;
+  good.force_S({10.0, 0.0, 0.0});
+  uint32_t ms = 0;
+  auto stamp = [](device::msg::RawWrench& r, uint32_t at_ms, uint32_t extra_ns = 0) {
+    r.stamp().sec(300 + at_ms / 1000);
+    r.stamp().nanosec((at_ms % 1000) * 1000000 + extra_ns);
+  };
+  // Good samples until the driver answers (the lifecycle gate drops those before activation).
+  bool answered = false;
+  for (int i = 0; i < 10000 && !answered; ++i) {
+    stamp(good, ++ms);
+    raw_writer->publish(good);
+    answered = status.wait_for(2ms, [](const auto& s) { return s.settled(); });
+  }
+  ASSERT_TRUE(answered) << driver.log();
+  // Then each millisecond: a good sample, a NaN, and one stamped half a millisecond before the
+  // good one (out of order), until ft/status has counted both kinds (best effort: some may be lost).
+  bool counted = false;
+  for (int i = 0; i < 2000 && !counted; ++i) {
+    stamp(good, ++ms);
+    raw_writer->publish(good);
+    bad.force_S({std::nan(""), 0.0, 0.0});
+    stamp(bad, ms, 100000);
+    raw_writer->publish(bad);
+    bad.force_S({500.0, 0.0, 0.0});
+    stamp(bad, ms - 1, 500000);
+    raw_writer->publish(bad);
+    counted = status.wait_for(2ms, [](const auto& s) { return s.rejected_samples() >= 20; });
+  }
+  ASSERT_TRUE(counted) << "rejected_samples " << status.get().rejected_samples() << "\n" << driver.log();
+  // Good samples go on coming out after the nonsense.
+  const uint64_t before = outputs.load();
+  for (bool out = false; !out && ms < 20000;) {
+    stamp(good, ++ms);
+    raw_writer->publish(good);
+    out = status.wait_for(2ms, [&](const auto&) { return outputs.load() >= before + 10; });
+  }
+  EXPECT_GE(outputs.load(), before + 10) << driver.log();
+  EXPECT_NEAR(largest.load(), 10.0, 1e-6) << "a dropped sample reached ft/wrench";
+  const std::string log = driver.log();
+  EXPECT_NE(log.find("dropped a raw wrench"), std::string::npos) << log;
   EXPECT_EQ(driver.stop(20s), 0) << driver.log();
 }
 

@@ -51,6 +51,7 @@ inline constexpr int kFtSensorReuse = 15;         // ft_sensor_driver.pbtxt on a
 inline constexpr int kNetFtValues = 16;           // data/netft_hardware.pbtxt
 inline constexpr int kNetFtLossy = 17;            // the same file, --domain 17
 inline constexpr int kNetFtSilent = 18;           // the same file, --domain 18
+inline constexpr int kFtSensorNonsense = 19;      // ft_sensor_driver.pbtxt, --domain 19
 // camera (camera_pipeline_test.cpp: one domain per case, camera_bus.pbtxt's overridden but for the first)
 inline constexpr int kCameraPipelineFrame = 20;     // data/camera_bus.pbtxt
 inline constexpr int kCameraHardware = 21;          // data/camera_hardware.pbtxt
@@ -104,7 +105,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 48> kEntries{{
+inline constexpr std::array<Entry, 49> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -121,6 +122,7 @@ inline constexpr std::array<Entry, 48> kEntries{{
     {"netft hardware values", kNetFtValues, 1, "netft_hardware_test", "netft_hardware.pbtxt"},
     {"netft hardware lost packets", kNetFtLossy, 1, "netft_hardware_test"},
     {"netft hardware silent device", kNetFtSilent, 1, "netft_hardware_test"},
+    {"ft_sensor nonsense input", kFtSensorNonsense, 1, "ft_sensor_driver_test"},
     {"camera pipeline frame", kCameraPipelineFrame, 1, "camera_pipeline_test", "camera_bus.pbtxt"},
     {"camera hardware", kCameraHardware, 1, "camera_hardware_test", "camera_hardware.pbtxt"},
     {"camera pipeline odometry", kCameraPipelineOdometry, 1, "camera_pipeline_test"},

@@ -118,9 +118,13 @@ void MonitorNode::step(runtime::Time now) {
       w.writers = now_matched;
       continue;
     }
-    bool replaced = false;
-    for (const auto& g : now_matched) replaced |= !w.writers.empty() && w.writers.insert(g).second;
-    if (w.writers.empty()) w.writers = now_matched;
+    // New writers while a known one is still matched: the known one died without leaving (its
+    // participant stays matched until its lease ends) and its component came back. A writer that
+    // left cleanly before another came (a swap of components) is not a loss.
+    bool old_still_there = false, replaced = false;
+    for (const auto& g : now_matched) old_still_there |= w.writers.count(g) > 0;
+    for (const auto& g : now_matched) replaced |= w.writers.insert(g).second && old_still_there;
+    if (!old_still_there) w.writers = now_matched;
     if (replaced) in.liveliness_lost.push_back(w.label + " writer replaced (its component was restarted)");
   }
   if (task_running && ctx_.restarts() > 0 && !restart_reported_) {

@@ -16,10 +16,12 @@
 //   camera/scan            sensor_msgs::LaserScan       [sensor]      liveliness of the camera only
 // COMPONENT_LOST: the planner's arm/equilibrium_point writer lost its liveliness, or a writer the
 // task depends on (task/status, arm/gripper_pose, sensors, door/motion, camera/scan) disappeared
-// or was replaced during a task. Replaced: a writer of a new GUID on a stream whose writer was
-// known, i.e. its component was restarted (a SIGKILLed participant stays matched until its
-// lease, 20 s by default, ends, but its restart is seen as soon as the new one is matched; in
-// lockstep the world pauses while it is gone, so the monitor's next step is at the same sim time).
+// or was replaced during a task. Replaced: a writer of a new GUID while the known one is still
+// matched, i.e. its component died without leaving and was restarted (a SIGKILLed participant
+// stays matched until its lease, 20 s by default, ends; the restart is seen as soon as the new one
+// is matched; in lockstep the world pauses while it is gone, so the monitor's next step is at the
+// same sim time). A writer that left cleanly before a new one came (a swap) is not a loss; nor is
+// a restart that took longer than the lease (not seen: the old writer is gone by then).
 // A monitor restarted by the launch (NodeContext::restarts() > 0) has not watched the task
 // meanwhile: it reports COMPONENT_LOST naming itself on the first active task it sees.
 #pragma once

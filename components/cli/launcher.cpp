@@ -347,6 +347,10 @@ int launch(const LaunchOptions& options) {
       // An until_exit_of component that exits (any code) ends the run with its code; one that
       // dies from a signal (a crash, kill -9) did not end the run, so its restart policy applies.
       const bool crashed = WIFSIGNALED(status);
+      if (wants_restart && !may_restart) {
+        std::cout << "[launch] " << c.config.name() << ": its " << policy.max_restarts()
+                  << " restart(s) are used up (restart policy): not restarted\n";
+      }
       if (is_terminal(c.config.name()) && !(crashed && wants_restart && may_restart)) {
         result = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
         ended = true;

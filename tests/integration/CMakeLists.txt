@@ -215,3 +215,9 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
     set_tests_properties(Faults.Kill.${component} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;faults")
   endforeach()
 endif()
+
+# --- restart policy of `ajar launch` (issue 15): kLaunchRestart; seconds, with the integration tests.
+if(TARGET ajar_talker)
+  ajar_add_gtest(launch_restart_test SOURCES launch_restart_test.cpp LABELS integration faults)
+  add_dependencies(launch_restart_test ajar ajar_talker)
+endif()

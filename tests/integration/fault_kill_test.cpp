@@ -22,19 +22,17 @@
 //     task), at most 45 N on ft/wrench_world.
 // The test joins as the deployment's external "observer" (lockstep_observer.hpp). Domains 52-58
 // (tests/support/domains.hpp); CTest label "e2e;faults", resource lock ajar_e2e.
-#include <dirent.h>
 #include <signal.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "../support/domains.hpp"
+#include "../support/proc_children.hpp"
 #include "../support/process.hpp"
 #include "ajar/sim/observed_door.hpp"
 #include "lockstep_observer.hpp"
@@ -102,31 +100,6 @@ std::string write_deployment(const KillCase& c) {
       << "components { name: \"perception\" kind: \"perception\"" << restart << " perception { strategy: \"geometric\" } }\n";
   }
   return path;
-}
-
-// The pid of the launch's child running `component` (ajar_<kind> ... --component NAME), or -1.
-pid_t child_of(pid_t launch, const std::string& component) {
-  DIR* proc = opendir("/proc");
-  if (proc == nullptr) return -1;
-  pid_t found = -1;
-  while (dirent* e = readdir(proc)) {
-    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
-    if (pid <= 0) continue;
-    std::ifstream stat("/proc/" + std::string(e->d_name) + "/stat");
-    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-    const size_t close = text.rfind(')');
-    if (close == std::string::npos) continue;
-    std::istringstream rest(text.substr(close + 2));
-    char state;
-    pid_t ppid = 0;
-    rest >> state >> ppid;
-    if (ppid != launch || state == 'Z') continue;
-    std::ifstream cmd("/proc/" + std::string(e->d_name) + "/cmdline");
-    std::string args((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
-    if (args.find(std::string("--component") + '\0' + component + '\0') != std::string::npos) found = pid;
-  }
-  closedir(proc);
-  return found;
 }
 
 struct EqSample {
@@ -206,7 +179,7 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
     for (const auto& p : observer.finish().phases) phases += " " + std::to_string(p.value) + "@" + std::to_string(p.t);
     FAIL() << "the task never reached OPEN (phases:" << phases << ")";
   }
-  const pid_t victim = child_of(launch.pid(), c.component);
+  const pid_t victim = ajar::test::component_child(launch.pid(), c.component);
   ASSERT_GT(victim, 0) << "no child of the launch runs " << c.component;
   ASSERT_EQ(kill(victim, SIGKILL), 0);
   const auto killed_at = std::chrono::steady_clock::now();
@@ -220,7 +193,7 @@ TEST_P(FaultKillTest, HoldsReportsRestartsAndEnds) {
   const auto restart_deadline = killed_at + 60s;
   while (std::chrono::steady_clock::now() < restart_deadline) {
     if (eq_box.wait([&] {
-          reborn = child_of(launch.pid(), c.component);
+          reborn = ajar::test::component_child(launch.pid(), c.component);
           return reborn > 0 && reborn != victim;
         }, 20ms)) {
       break;

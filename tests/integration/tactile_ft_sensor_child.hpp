@@ -57,6 +57,7 @@ class ChildProcess {
   }
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
 
   // True when the process has exited within `timeout`.
   bool wait_for_exit(std::chrono::milliseconds timeout) {

@@ -218,6 +218,6 @@ endif()
 
 # --- restart policy of `ajar launch` (issue 15): kLaunchRestart; seconds, with the integration tests.
 if(TARGET ajar_talker)
-  ajar_add_gtest(launch_restart_test SOURCES launch_restart_test.cpp LABELS integration faults)
+  ajar_add_gtest(launch_restart_test SOURCES launch_restart_test.cpp LABELS integration)
   add_dependencies(launch_restart_test ajar ajar_talker)
 endif()

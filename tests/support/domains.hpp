@@ -40,6 +40,7 @@ inline constexpr int kFoundationDuration = 4;     // a deployment the test write
 inline constexpr int kCycloneInterop = 5;
 inline constexpr int kRegistryClaim = 6;       // domains_registry_test: Claim's own test, never joined
 inline constexpr int kRuntimeConfigParse = 7;  // runtime_unit_test: a domain_id parsed, never joined
+inline constexpr int kLaunchRestart = 8;       // launch_restart_test: a deployment the test writes
 // tactile and F/T drivers (tactile_driver_test.cpp, ft_sensor_driver_test.cpp)
 inline constexpr int kTactileDriver = 10;         // data/tactile_driver.pbtxt
 inline constexpr int kFtSensorDriver = 11;        // data/ft_sensor_driver.pbtxt
@@ -51,6 +52,7 @@ inline constexpr int kFtSensorReuse = 15;         // ft_sensor_driver.pbtxt on a
 inline constexpr int kNetFtValues = 16;           // data/netft_hardware.pbtxt
 inline constexpr int kNetFtLossy = 17;            // the same file, --domain 17
 inline constexpr int kNetFtSilent = 18;           // the same file, --domain 18
+inline constexpr int kFtSensorNonsense = 19;      // ft_sensor_driver.pbtxt, --domain 19
 // camera (camera_pipeline_test.cpp: one domain per case, camera_bus.pbtxt's overridden but for the first)
 inline constexpr int kCameraPipelineFrame = 20;     // data/camera_bus.pbtxt
 inline constexpr int kCameraHardware = 21;          // data/camera_hardware.pbtxt
@@ -71,6 +73,8 @@ inline constexpr int kBenchSimCount = 8;
 // arm
 inline constexpr int kArmNode = 50;            // data/arm_node.pbtxt
 inline constexpr int kArmSimClosedLoop = 51;   // data/arm_sim_closed_loop.pbtxt
+inline constexpr int kFaultKillFirst = 52;     // fault_kill_test: one per component killed, 52-58
+inline constexpr int kFaultKillCount = 7;
 // perception
 inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
 // planner
@@ -102,7 +106,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 47> kEntries{{
+inline constexpr std::array<Entry, 50> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -110,6 +114,7 @@ inline constexpr std::array<Entry, 47> kEntries{{
     {"cyclone interop", kCycloneInterop, 1, "cyclone_interop_test"},
     {"registry Claim test", kRegistryClaim, 1, "domains_registry_test"},
     {"runtime config parse", kRuntimeConfigParse, 1, "runtime_unit_test"},
+    {"launch restart policy", kLaunchRestart, 1, "launch_restart_test"},
     {"tactile driver", kTactileDriver, 1, "tactile_driver_test", "tactile_driver.pbtxt"},
     {"ft_sensor driver", kFtSensorDriver, 1, "ft_sensor_driver_test", "ft_sensor_driver.pbtxt"},
     {"tactile hardware", kTactileHardware, 1, "tactile_driver_test", "tactile_hardware.pbtxt"},
@@ -119,6 +124,7 @@ inline constexpr std::array<Entry, 47> kEntries{{
     {"netft hardware values", kNetFtValues, 1, "netft_hardware_test", "netft_hardware.pbtxt"},
     {"netft hardware lost packets", kNetFtLossy, 1, "netft_hardware_test"},
     {"netft hardware silent device", kNetFtSilent, 1, "netft_hardware_test"},
+    {"ft_sensor nonsense input", kFtSensorNonsense, 1, "ft_sensor_driver_test"},
     {"camera pipeline frame", kCameraPipelineFrame, 1, "camera_pipeline_test", "camera_bus.pbtxt"},
     {"camera hardware", kCameraHardware, 1, "camera_hardware_test", "camera_hardware.pbtxt"},
     {"camera pipeline odometry", kCameraPipelineOdometry, 1, "camera_pipeline_test"},
@@ -132,6 +138,7 @@ inline constexpr std::array<Entry, 47> kEntries{{
     {"bench sim", kBenchSimFirst, kBenchSimCount, "bench_sim"},
     {"arm node", kArmNode, 1, "arm_node_test", "arm_node.pbtxt"},
     {"arm sim closed loop", kArmSimClosedLoop, 1, "arm_sim_closed_loop_test", "arm_sim_closed_loop.pbtxt"},
+    {"fault: kill -9 mid-task", kFaultKillFirst, kFaultKillCount, "fault_kill_test"},
     {"perception node", kPerceptionNode, 1, "perception_node_test", "perception_node.pbtxt"},
     {"planner node", kPlannerNode, 1, "planner_node_test", "planner_node.pbtxt"},
     {"planner exit", kPlannerExit, 1, "planner_node_test", "planner_exit.pbtxt"},

@@ -156,6 +156,30 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   std::string goal_error;
   bool gripper_fresh = false, wrench_fresh = false;
   std::vector<ajar::msg::SemanticEvent> events;
+  if (settings_.has_start_task && !start_sent_ && ctx_.restarts() > 0) {
+    // Restarted by the launch (README "Faults"): the task of the parameters was running in the
+    // process that died, and what it had done (grasp, handle turned, door half open) is lost
+    // with it. Starting it again from PERCEIVE would move a gripper that may hold the handle;
+    // the task is reported FAILED (COMPONENT_LOST) instead and no equilibrium point is sent, so
+    // the arm stays in the hold it entered when this planner's liveliness was lost.
+    start_sent_ = true;
+    Outputs lost;
+    lost.status.task_id = start_task_id_;
+    lost.status.phase = Phase::kFailed;
+    lost.status.outcome = task::Outcome::kComponentLost;
+    lost.status.reason = "planner restarted (restart " + std::to_string(ctx_.restarts()) +
+                         "): the task was interrupted and is not resumed; the arm holds";
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_id_ = start_task_id_;
+    }
+    ctx_.log().warn("task '{}': {}", start_task_id_, lost.status.reason);
+    publish_outputs(lost, now, false);
+    lost_task_ = lost.status;
+    task_start_ = t;
+    finished_ = true;
+    finished_at_ = t;
+  }
   if (settings_.has_start_task && !start_sent_) {
     Goal g;
     g.task_id = start_task_id_;
@@ -189,6 +213,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   if (in.goal) {
     task_start_ = t;
     finished_ = false;
+    lost_task_.reset();
     verdict_seen_ = false;
     ctx_.log().info("task '{}': designated point ({:.3f}, {:.3f}, {:.3f}), strategy {}, direction {}",
                     in.goal->task_id, in.goal->designated_point_W.x(), in.goal->designated_point_W.y(),
@@ -245,7 +270,7 @@ void PlannerNode::step(runtime::Time now, runtime::Duration period) {
   }
   if (finished_ && settings_.exit_when_done && !exit_sent_ &&
       (verdict_seen_ || t - finished_at_ >= exit_grace_)) {
-    const Status& s = planner_->status();
+    const Status& s = lost_task_ ? *lost_task_ : planner_->status();
     const bool success = s.phase == Phase::kDone && s.outcome == task::Outcome::kSuccess;
     ctx_.log().info("OUTCOME task '{}': planner {} {}; monitor {}", s.task_id, to_string(s.phase), to_string(s.outcome),
                     verdict_seen_ ? verdict_ : std::string("gave no verdict within exit_grace"));

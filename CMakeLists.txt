@@ -26,7 +26,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Warning flags: the ajar_warnings target, applied to ajar's own code below (cmake/AjarWarnings.cmake).
+include(cmake/AjarWarnings.cmake)
 
 # AJAR_SANITIZE=ON: every target with AddressSanitizer and UndefinedBehaviorSanitizer (GCC's), in
 # a build tree of its own (issue 16), e.g.
@@ -76,3 +77,7 @@ option(AJAR_TESTS "Build the tests and benchmarks" ON)
 if(AJAR_TESTS)
   add_subdirectory(tests)
 endif()
+# ajar's own code gets ajar_warnings (every folder but idl/: generated).
+ajar_apply_warnings(${PROJECT_SOURCE_DIR})
+# Install rules, the ajar:: targets and the CMake package (after every part: cmake/AjarPackage.cmake).
+include(cmake/AjarPackage.cmake)

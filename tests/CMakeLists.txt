@@ -1,7 +1,7 @@
 # Every test runs through CTest. Unit tests live in tests/unit/<part>/, integration tests (separate
-# processes over DDS) in tests/integration/, fault injection in tests/fault/, benchmarks in
-# tests/bench/ (run by tests/bench/run.sh; in CTest only as short smoke cases, label bench), fuzz
-# targets in tests/fuzz/.
+# processes over DDS, fault cases among them) in tests/integration/, benchmarks in tests/bench/
+# (run in full by tests/bench/run.sh; in CTest only as short smoke cases, label bench), fuzz
+# targets in tests/fuzz/, the project built on an installed ajar in tests/package/.
 #
 # ajar_add_gtest(<name> SOURCES ... LIBS ... [LABELS ...])
 function(ajar_add_gtest name)
@@ -27,3 +27,12 @@ add_subdirectory(unit)
 add_subdirectory(fuzz)
 add_subdirectory(integration)
 add_subdirectory(bench)
+
+# ajar as a package (tests/package/): install this build into a prefix, build a project outside
+# the tree against it with find_package(ajar), run it. Needs every part (the install holds them).
+if(NOT AJAR_PARTS)
+  add_test(NAME package_outside_project
+    COMMAND ${CMAKE_COMMAND} -DAJAR_BUILD_DIR=${CMAKE_BINARY_DIR} -DAJAR_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/package_work -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
+  set_tests_properties(package_outside_project PROPERTIES LABELS integration TIMEOUT 300)
+endif()

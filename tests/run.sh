@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 deployments/install-deps.sh
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 jobs=$(nproc)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAJAR_TESTS=ON -DAJAR_PARTS=""
+# AJAR_WERROR: a warning in ajar's own code fails the build (cmake/AjarWarnings.cmake).
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAJAR_TESTS=ON -DAJAR_PARTS="" -DAJAR_WERROR=ON
 cmake --build build -j"$jobs"
 if [ "$#" -gt 0 ]; then
   exec ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 "$@"

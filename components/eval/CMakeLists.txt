@@ -37,7 +37,7 @@ if(TARGET ajar_perception_core)
     perception/perception_campaign.cpp perception/perception_tables.cpp perception/perception_cli.cpp)
   target_include_directories(ajar_eval_perception PUBLIC perception/include)
   target_link_libraries(ajar_eval_perception PUBLIC ajar_eval_core ajar_perception_core ajar_sim_core
-    PRIVATE CLI11::CLI11)
+    PRIVATE CLI11::CLI11 ajar_data_files)
   target_link_libraries(ajar_eval_cli PRIVATE ajar_eval_perception)
   target_compile_definitions(ajar_eval_cli PRIVATE AJAR_EVAL_HAVE_PERCEPTION=1)
 endif()

@@ -28,7 +28,7 @@ endif()
 
 add_library(ajar_sim_cli STATIC src/cli.cpp)
 target_include_directories(ajar_sim_cli PUBLIC include)
-target_link_libraries(ajar_sim_cli PUBLIC CLI11::CLI11 PRIVATE ajar_sim_core)
+target_link_libraries(ajar_sim_cli PUBLIC CLI11::CLI11 PRIVATE ajar_sim_core ajar_data_files)
 
 if(TARGET ajar_runtime)
   # The lockstep judge (no DDS: the runtime's progress structs only).

@@ -78,4 +78,3 @@ target_link_libraries(ajar_trace_synth PRIVATE ajar_trace_synth_lib CLI11::CLI11
 #   ajar_trace_world   golden traces recorded from the emulated world (hw_emulators/traces/)
 add_executable(ajar_trace_world tools/world_golden.cpp)
 target_link_libraries(ajar_trace_world PRIVATE ajar_trace_dds ajar_msgs ajar_sim_observed_door CLI11::CLI11)
-target_compile_definitions(ajar_trace_world PRIVATE AJAR_TRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

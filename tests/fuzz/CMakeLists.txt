@@ -13,12 +13,7 @@
 # Targets: fuzz_trace_reader (MCAP reader), fuzz_idl_parser, fuzz_cdr_decoder (trace schemas and
 # samples), fuzz_pbtxt (deployment, world, robot and component parameter loaders), fuzz_samples
 # (planner, monitor, arm, F/T and tactile handling of every sample they read).
-get_property(_ajar_fuzz_added GLOBAL PROPERTY AJAR_FUZZ_DIR_ADDED)
-if(_ajar_fuzz_added)
-  return()
-endif()
-set_property(GLOBAL PROPERTY AJAR_FUZZ_DIR_ADDED TRUE)
-
+# Added once, from tests/CMakeLists.txt.
 option(AJAR_FUZZ "build the libFuzzer targets when clang can (tests/fuzz)" ON)
 set(AJAR_FUZZ_SECONDS 15 CACHE STRING "how long each <name>_live CTest fuzzes [s]")
 

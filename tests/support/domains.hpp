@@ -40,6 +40,7 @@ inline constexpr int kFoundationDuration = 4;     // a deployment the test write
 inline constexpr int kCycloneInterop = 5;
 inline constexpr int kRegistryClaim = 6;       // domains_registry_test: Claim's own test, never joined
 inline constexpr int kRuntimeConfigParse = 7;  // runtime_unit_test: a domain_id parsed, never joined
+inline constexpr int kPackageOutside = 8;      // tests/package: a project built on an installed ajar
 // tactile and F/T drivers (tactile_driver_test.cpp, ft_sensor_driver_test.cpp)
 inline constexpr int kTactileDriver = 10;         // data/tactile_driver.pbtxt
 inline constexpr int kFtSensorDriver = 11;        // data/ft_sensor_driver.pbtxt
@@ -102,7 +103,7 @@ inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 47> kEntries{{
+inline constexpr std::array<Entry, 48> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -110,6 +111,7 @@ inline constexpr std::array<Entry, 47> kEntries{{
     {"cyclone interop", kCycloneInterop, 1, "cyclone_interop_test"},
     {"registry Claim test", kRegistryClaim, 1, "domains_registry_test"},
     {"runtime config parse", kRuntimeConfigParse, 1, "runtime_unit_test"},
+    {"package outside project", kPackageOutside, 1, "package_outside_project"},
     {"tactile driver", kTactileDriver, 1, "tactile_driver_test", "tactile_driver.pbtxt"},
     {"ft_sensor driver", kFtSensorDriver, 1, "ft_sensor_driver_test", "ft_sensor_driver.pbtxt"},
     {"tactile hardware", kTactileHardware, 1, "tactile_driver_test", "tactile_hardware.pbtxt"},

@@ -10,6 +10,7 @@
 #include "ajar/eval/perception_frame.hpp"
 #include "ajar/eval/perception_scoring.hpp"
 #include "ajar/perception/detector.hpp"
+#include "ajar/runtime/data_files.hpp"
 #include "ajar/perception/template_library.hpp"
 #include "ajar/sim/random_world.hpp"
 #include "ajar/sim/world.hpp"
@@ -59,14 +60,18 @@ std::vector<std::string> perception_strategies(const std::string& spec, bool hav
   throw EvalError("--strategy '" + spec + "': use geometric, recognition, colour or all");
 }
 
-ajar::config::PerceptionCampaignReport run_perception_campaign(const PerceptionCampaignOptions& o,
+ajar::config::PerceptionCampaignReport run_perception_campaign(const PerceptionCampaignOptions& given,
                                                                std::ostream& progress) {
+  // The default robot is a path of the source tree; an installed ajar has it under
+  // <prefix>/share/ajar (ajar/runtime/data_files.hpp).
+  PerceptionCampaignOptions o = given;
+  o.robot = ajar::runtime::find_data_file(o.robot);
   if ((o.worlds == 0) == o.world_files.empty()) throw EvalError("give --worlds N (random worlds) or --world FILE..., one of them");
   if (o.kinect_downsample != 1 && o.kinect_downsample != 2 && o.kinect_downsample != 4) {
     throw EvalError("--kinect-downsample " + std::to_string(o.kinect_downsample) + ": use 1 (640 x 480), 2 or 4");
   }
   if (o.world_files.empty() && !fs::exists(o.robot)) {
-    throw EvalError("--robot '" + o.robot + "' does not exist (run from the source root or pass --robot)");
+    throw EvalError("--robot '" + o.robot + "' does not exist (run from the source root, install ajar or pass --robot)");
   }
   std::shared_ptr<const ajar::perception::TemplateLibrary> kb;
   if (!o.knowledge_base.empty()) {

@@ -19,6 +19,7 @@
 #include "ajar/eval/summary.hpp"
 #include "ajar/eval/tables.hpp"
 #include "ajar/eval/trial_runner.hpp"
+#include "ajar/runtime/data_files.hpp"
 #include "ajar/sim/cli.hpp"
 #include "ajar/sim/random_world.hpp"
 #include "ajar/sim/world_file.hpp"
@@ -70,7 +71,7 @@ std::vector<PlannedWorld> plan_worlds(const CampaignOptions& o, const std::strin
     }
     return v;
   }
-  if (!fs::exists(o.robot)) throw EvalError("--robot '" + o.robot + "' does not exist (run from the source root or pass --robot)");
+  if (!fs::exists(o.robot)) throw EvalError("--robot '" + o.robot + "' does not exist (run from the source root, install ajar or pass --robot)");
   const fs::path dir = fs::path(report_dir) / "worlds";
   fs::create_directories(dir);
   for (uint32_t k = 0; k < o.worlds; ++k) {
@@ -95,14 +96,19 @@ std::string eta(double seconds) {
 
 }  // namespace
 
-ajar::config::EvalReport run_campaign(const CampaignOptions& o, std::ostream& progress,
+ajar::config::EvalReport run_campaign(const CampaignOptions& given, std::ostream& progress,
                                       const std::function<void(const ajar::config::EvalReport&)>& on_trial,
                                       const std::atomic<bool>* cancel) {
+  // The default deployment and robot are paths of the source tree; an installed ajar has them
+  // under <prefix>/share/ajar (ajar/runtime/data_files.hpp).
+  CampaignOptions o = given;
+  o.deployment = ajar::runtime::find_data_file(o.deployment);
+  o.robot = ajar::runtime::find_data_file(o.robot);
   if ((o.worlds == 0) == o.world_files.empty()) throw EvalError("give --worlds N (random worlds) or --world FILE..., one of them");
   const auto strategies = parse_strategies(o.strategy);
   check_perception(o.perception);
   const Shard shard = parse_shard(o.shard);
-  if (!fs::exists(o.deployment)) throw EvalError("--deployment '" + o.deployment + "' does not exist (run from the source root or pass --deployment)");
+  if (!fs::exists(o.deployment)) throw EvalError("--deployment '" + o.deployment + "' does not exist (run from the source root, install ajar or pass --deployment)");
   if (o.perception == "recognition" && o.knowledge_base.empty()) {
     throw EvalError("--perception recognition needs --knowledge-base FILE (`ajar kb build -o FILE`)");
   }

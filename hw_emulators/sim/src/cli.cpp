@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <google/protobuf/text_format.h>
 
+#include "ajar/runtime/data_files.hpp"
 #include "ajar/sim/random_world.hpp"
 #include "ajar/sim/world_file.hpp"
 
@@ -37,8 +38,10 @@ void add_cli_verbs(CLI::App& app) {
       ->capture_default_str();
   random->callback([args] {
     namespace fs = std::filesystem;
+    // The default is a path of the source tree; an installed ajar has it under <prefix>/share/ajar.
+    args->robot = ajar::runtime::find_data_file(args->robot);
     if (!fs::exists(args->robot)) {
-      throw CLI::ValidationError("--robot", "'" + args->robot + "' does not exist (run from the source root or pass --robot)");
+      throw CLI::ValidationError("--robot", "'" + args->robot + "' does not exist (run from the source root, install ajar or pass --robot)");
     }
     const fs::path out_dir = fs::absolute(args->out).parent_path();
     // The world names its robot relative to itself.

@@ -37,6 +37,7 @@
 
 #include "ajar/DoorObservationPubSubTypes.h"
 #include "ajar/TaskGoalPubSubTypes.h"
+#include "ajar/runtime/data_files.hpp"
 #include "ajar/runtime/graph.hpp"
 #include "ajar/sim/observed_door.hpp"
 #include "ajar/runtime/participant.hpp"
@@ -135,7 +136,7 @@ std::atomic<bool> g_stop{false};
 
 int main(int argc, char** argv) {
   CLI::App app{"record a golden trace from the emulated world (door, drawer, slip, locked)"};
-  std::string name = "door", out, bin_dir, src = AJAR_TRACE_SOURCE_DIR;
+  std::string name = "door", out, bin_dir, src;
   int domain = 39;
   double kinect_hz = 0.1, max_seconds = 0, timeout_s = 600;
   app.add_option("--case", name, "door, drawer, slip or locked")->check(CLI::IsMember({"door", "drawer", "slip", "locked"}));
@@ -145,7 +146,9 @@ int main(int argc, char** argv) {
                  "re-encode this trace in place with the shipped sampling and compression, then exit "
                  "(no run: for a trace recorded before a sampling change)");
   app.add_option("--bin", bin_dir, "folder of the ajar binaries (default: this tool's folder)");
-  app.add_option("--source", src, "source root (worlds, robots, QoS)");
+  app.add_option("--source", src,
+                 "root of the worlds, robots and QoS profiles (default: <prefix>/share/ajar of an "
+                 "installed ajar, else the working directory, e.g. the source root)");
   app.add_option("--domain", domain, "DDS domain of the run (default 39)");
   app.add_option("--kinect-hz", kinect_hz, "Kinect frames per second of sim time (0 = camera off)");
   app.add_option("--max-seconds", max_seconds, "stop recording after this wall time (0 = when the task ends)");
@@ -168,6 +171,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (bin_dir.empty()) bin_dir = std::filesystem::path(argv[0]).parent_path().string();
+  if (src.empty()) src = ajar::runtime::installed_data_dir();
+  if (src.empty()) src = ".";
   try {
     const Case c = case_named(name);
     const std::string deployment =

@@ -65,7 +65,7 @@ endif()
 # tests/support/domains.hpp; --rt 20 for SCHED_FIFO). tests/bench/run.sh runs every benchmark.
 if(TARGET ajar_cyclone_ros2_types)  # tests/integration's Cyclone DDS IDL types
   find_package(CycloneDDS REQUIRED)  # its imported target is local to the directory that finds it
-  add_executable(bench_wrench_latency bench_wrench_latency.cpp wrench/fastdds_stacks.cpp wrench/cyclone_stack.cpp
+  add_executable(bench_wrench_latency bench_wrench_latency.cpp wrench/reader_process.cpp wrench/fastdds_stacks.cpp wrench/cyclone_stack.cpp
     wrench/floor_stack.cpp)
   target_link_libraries(bench_wrench_latency PRIVATE ajar_runtime ajar_msgs ajar_cyclone_ros2_types CycloneDDS::ddsc)
   # Smoke case (label bench): every path delivers (at least half its samples) in one short round.

@@ -28,7 +28,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -38,6 +37,7 @@
 #include <vector>
 
 #include "../support/domains.hpp"
+#include "wrench/reader_process.hpp"
 #include "wrench/stacks.hpp"
 
 namespace {
@@ -101,65 +101,15 @@ std::unique_ptr<Reader> make_reader(const Path& p, int domain, const std::string
   return make_fastdds_reader(p.stack, p.transport, domain, root, p.profile, sink);
 }
 
-double cpu_seconds(const rusage& u) {
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 bool selected(const Options& o, const Path& p) { return o.paths.empty() ? !p.probe : named(o, p.name); }
 
 // ---- reader process ------------------------------------------------------------------------
 
-// Preallocated: the listener thread only stores two numbers per sample.
-class Recorder final : public Sink {
- public:
-  explicit Recorder(std::size_t capacity) : sequence_(capacity), latency_ns_(capacity) {}
-  void on_sample(std::uint32_t sequence, std::int64_t stamp_ns, std::int64_t received_ns) override {
-    const std::size_t i = count_.fetch_add(1, std::memory_order_relaxed);
-    if (i >= sequence_.size()) return;
-    sequence_[i] = sequence;
-    latency_ns_[i] = received_ns - stamp_ns;
-  }
-  void dump(FILE* out) const {
-    const std::size_t n = std::min(count_.load(), sequence_.size());
-    for (std::size_t i = 0; i < n; ++i) std::fprintf(out, "%u %lld\n", sequence_[i], static_cast<long long>(latency_ns_[i]));
-  }
-
- private:
-  std::vector<std::uint32_t> sequence_;
-  std::vector<std::int64_t> latency_ns_;
-  std::atomic<std::size_t> count_{0};
-};
-
-// Protocol on stdout: "matched" once the reader sees the writer, then (after "stop" on stdin)
-// one "<sequence> <latency ns>" line per sample received, "cpu <s>" (the process's CPU time from
-// "matched" to "stop", all threads) and "end".
+// The reader process (wrench/reader_process.hpp says its protocol on stdout).
 int run_reader(const Path& p, const Options& o, int samples) {
-  Recorder recorder(static_cast<std::size_t>(samples) + kWarmup + 64);
-  std::unique_ptr<Reader> reader;
-  try {
-    reader = make_reader(p, o.domain, o.source_root, recorder);
-  } catch (const std::exception& e) {
-    std::printf("error %s\n", e.what());
-    return 1;
-  }
-  if (!reader->wait_matched(30)) {
-    std::printf("error %s: the reader did not match a writer within 30 s\n", p.name);
-    return 1;
-  }
-  std::printf("matched\n");
-  std::fflush(stdout);
-  rusage u0{}, u1{};
-  getrusage(RUSAGE_SELF, &u0);  // from here to "stop": the samples, not discovery
-  char line[64];
-  while (std::fgets(line, sizeof line, stdin) != nullptr && std::strncmp(line, "stop", 4) != 0) {
-  }
-  getrusage(RUSAGE_SELF, &u1);
-  reader.reset();  // no callback after this point
-  recorder.dump(stdout);
-  std::printf("cpu %.6f\n", cpu_seconds(u1) - cpu_seconds(u0));
-  std::printf("end\n");
-  std::fflush(stdout);
-  return 0;
+  return run_reader_process(
+      p.name, [&](Sink& sink) { return make_reader(p, o.domain, o.source_root, sink); },
+      static_cast<std::size_t>(samples) + kWarmup + 64);
 }
 
 // ---- writer (this process) -----------------------------------------------------------------

@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libopencv-dev libpcl-dev liborocos-kdl-dev libmujoco-dev
   libegl-mesa0 libegl-dev libgl-dev
   libfreenect-dev
-  libzstd-dev liblz4-dev libspdlog-dev libcli11-dev
+  libzstd-dev liblz4-dev libspdlog-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
   stress-ng

@@ -7,7 +7,10 @@
 function(ajar_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  # ajar_warnings first (the top-level CMakeLists.txt links it into every target again; CMake keeps
+  # one copy): its flags then come before gtest's, the order ccache has cached.
+  target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:ajar_warnings> ${ARG_LIBS} GTest::gtest GTest::gtest_main
+    Threads::Threads)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # Where the tree and the build are, for tests that start binaries or read data files
   # (tests/support/process.hpp); the environment variables of the same names override them.

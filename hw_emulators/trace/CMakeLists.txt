@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
+find_package(yaml-cpp REQUIRED)  # Debian's libyaml-cpp-dev: the offered QoS YAML of a channel
 
 add_library(ajar_mcap STATIC
   src/crc32.cpp
@@ -54,6 +55,7 @@ target_include_directories(ajar_trace_schemas PUBLIC include)
 #   ajar_trace_qos     offered QoS <-> rosbag2 offered_qos_profiles YAML, topic names (no DDS)
 add_library(ajar_trace_qos STATIC src/qos_yaml.cpp src/topic_names.cpp)
 target_include_directories(ajar_trace_qos PUBLIC include)
+target_link_libraries(ajar_trace_qos PRIVATE yaml-cpp)
 
 #   ajar_trace_dds     Recorder and Player on Fast DDS (generic CDR payload type)
 add_library(ajar_trace_dds STATIC dds/raw_type.cpp dds/recorder.cpp dds/player.cpp)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 namespace ajar::trace {
 namespace {
 
@@ -20,11 +22,38 @@ void duration(std::ostringstream& o, const char* key, double s) {
   o << "  " << key << ":\n    sec: " << sec << "\n    nsec: " << nsec << "\n";
 }
 
-std::string trim(const std::string& s) {
-  size_t a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  size_t b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
+// "offered_qos_profiles line L, column C: " (yaml-cpp counts from 0; editors from 1).
+std::string where(const YAML::Mark& m) {
+  if (m.is_null()) return "offered_qos_profiles: ";
+  return "offered_qos_profiles line " + std::to_string(m.line + 1) + ", column " + std::to_string(m.column + 1) + ": ";
+}
+
+std::string scalar(const std::string& key, const YAML::Node& v) {
+  if (!v.IsScalar()) throw std::invalid_argument(where(v.Mark()) + key + ": expected a value, not a list or map");
+  return v.Scalar();
+}
+
+long long integer(const std::string& key, const YAML::Node& v) {
+  const std::string text = scalar(key, v);
+  try {
+    size_t used = 0;
+    const long long n = std::stoll(text, &used);
+    if (used == text.size()) return n;
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
+    throw std::invalid_argument(where(v.Mark()) + key + ": integer out of range ('" + text + "')");
+  }
+  throw std::invalid_argument(where(v.Mark()) + key + ": expected an integer ('" + text + "')");
+}
+
+// A rosbag2 duration {sec, nsec} [s]; rosbag2's infinity is -1.
+double seconds(const std::string& key, const YAML::Node& v) {
+  if (!v.IsMap() || !v["sec"] || !v["nsec"]) {
+    throw std::invalid_argument(where(v.Mark()) + key + ": expected a duration {sec: S, nsec: N}");
+  }
+  const long long sec = integer(key + ".sec", v["sec"]);
+  const long long nsec = integer(key + ".nsec", v["nsec"]);
+  return (sec == kInfSec && nsec == kInfNsec) ? -1 : static_cast<double>(sec) + static_cast<double>(nsec) * 1e-9;
 }
 
 }  // namespace
@@ -61,80 +90,53 @@ std::string qos_to_yaml(const std::vector<OfferedQos>& profiles) {
 }
 
 std::vector<OfferedQos> qos_from_yaml(const std::string& yaml) {
+  // yaml-cpp reads any YAML layout of the same data: the block style qos_to_yaml and rosbag2
+  // write, and flow style ("[{history: 1, deadline: {sec: 0, nsec: 50000000}}]") as other
+  // writers of MCAP files may.
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where(e.mark) + "not YAML: " + e.msg);
+  }
   std::vector<OfferedQos> out;
-  std::istringstream in(yaml);
-  std::string line;
-  int n = 0;
-  std::string open_duration;  // key whose sec/nsec lines follow
-  long long sec = 0;
-  auto fail = [&](const std::string& what) {
-    throw std::invalid_argument("offered_qos_profiles line " + std::to_string(n) + ": " + what + " ('" + line + "')");
-  };
-  auto set_duration = [&](const std::string& key, double v) {
-    OfferedQos& q = out.back();
-    if (key == "deadline") q.deadline_s = v;
-    else if (key == "lifespan") q.lifespan_s = v;
-    else if (key == "liveliness_lease_duration") q.lease_s = v;
-  };
-  while (std::getline(in, line)) {
-    ++n;
-    std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    if (t == "[]") continue;
-    if (t.rfind("- ", 0) == 0) {
-      out.emplace_back();
-      t = trim(t.substr(2));
-    }
-    if (out.empty()) fail("expected a list entry '- '");
-    const size_t colon = t.find(':');
-    if (colon == std::string::npos) fail("expected 'key: value'");
-    const std::string key = trim(t.substr(0, colon));
-    const std::string value = trim(t.substr(colon + 1));
-    OfferedQos& q = out.back();
-    auto integer = [&]() -> long long {
-      try {
-        size_t used = 0;
-        long long v = std::stoll(value, &used);
-        if (used != value.size()) fail("expected an integer");
-        return v;
-      } catch (const std::invalid_argument&) {
-        fail("expected an integer");
-      } catch (const std::out_of_range&) {
-        fail("integer out of range");
+  if (root.IsNull()) return out;  // no writer seen
+  if (!root.IsSequence()) throw std::invalid_argument(where(root.Mark()) + "expected a list of profiles ('- history: ...')");
+  for (const YAML::Node& entry : root) {
+    if (!entry.IsMap()) throw std::invalid_argument(where(entry.Mark()) + "expected a profile ('key: value' pairs)");
+    OfferedQos q;
+    for (const auto& kv : entry) {
+      const std::string key = kv.first.Scalar();
+      const YAML::Node& value = kv.second;
+      if (key == "history") {
+        const long long v = integer(key, value);
+        q.history = v == 1 ? OfferedQos::History::kKeepLast : v == 2 ? OfferedQos::History::kKeepAll : OfferedQos::History::kUnknown;
+      } else if (key == "depth") {
+        q.depth = static_cast<int>(integer(key, value));
+      } else if (key == "reliability") {
+        q.reliable = integer(key, value) == 1;
+      } else if (key == "durability") {
+        q.transient_local = integer(key, value) == 1;
+      } else if (key == "deadline") {
+        q.deadline_s = seconds(key, value);
+      } else if (key == "lifespan") {
+        q.lifespan_s = seconds(key, value);
+      } else if (key == "liveliness_lease_duration") {
+        q.lease_s = seconds(key, value);
+      } else if (key == "liveliness") {
+        const long long v = integer(key, value);
+        q.liveliness = v == 2 ? OfferedQos::Liveliness::kManualByParticipant
+                     : v == 3 ? OfferedQos::Liveliness::kManualByTopic : OfferedQos::Liveliness::kAutomatic;
+      } else if (key == "ajar_ownership") {
+        q.exclusive = scalar(key, value) == "exclusive";
+      } else if (key == "ajar_ownership_strength") {
+        q.strength = static_cast<int>(integer(key, value));
+      } else if (key == "ajar_data_sharing") {
+        q.data_sharing = scalar(key, value) == "true";
       }
-      return 0;
-    };
-    if (value.empty()) {
-      open_duration = key;
-      continue;
+      // Other keys (avoid_ros_namespace_conventions, later rosbag2 additions) are ignored.
     }
-    if (key == "sec" && !open_duration.empty()) {
-      sec = integer();
-    } else if (key == "nsec" && !open_duration.empty()) {
-      long long nsec = integer();
-      set_duration(open_duration, (sec == kInfSec && nsec == kInfNsec) ? -1 : static_cast<double>(sec) + nsec * 1e-9);
-      open_duration.clear();
-    } else if (key == "history") {
-      long long v = integer();
-      q.history = v == 1 ? OfferedQos::History::kKeepLast : v == 2 ? OfferedQos::History::kKeepAll : OfferedQos::History::kUnknown;
-    } else if (key == "depth") {
-      q.depth = static_cast<int>(integer());
-    } else if (key == "reliability") {
-      q.reliable = integer() == 1;
-    } else if (key == "durability") {
-      q.transient_local = integer() == 1;
-    } else if (key == "liveliness") {
-      long long v = integer();
-      q.liveliness = v == 2 ? OfferedQos::Liveliness::kManualByParticipant
-                   : v == 3 ? OfferedQos::Liveliness::kManualByTopic : OfferedQos::Liveliness::kAutomatic;
-    } else if (key == "ajar_ownership") {
-      q.exclusive = value == "exclusive";
-    } else if (key == "ajar_ownership_strength") {
-      q.strength = static_cast<int>(integer());
-    } else if (key == "ajar_data_sharing") {
-      q.data_sharing = value == "true";
-    }
-    // Other keys (avoid_ros_namespace_conventions, later rosbag2 additions) are ignored.
+    out.push_back(q);
   }
   return out;
 }

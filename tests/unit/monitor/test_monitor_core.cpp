@@ -97,7 +97,9 @@ TEST(Monitor, LockedAfterBothTipsReachTheLimitWithoutMotion) {
     s.task.phase = Phase::kRetreat;
     s.in.force = 1.0;
     s.run(0.3);
-    if (v == kPushLeft) EXPECT_EQ(s.count(EventKind::kLocked), 0);
+    if (v == kPushLeft) {
+      EXPECT_EQ(s.count(EventKind::kLocked), 0);
+    }
   }
   ASSERT_EQ(s.count(EventKind::kLocked), 1);
   const Event* e = s.find(EventKind::kLocked);

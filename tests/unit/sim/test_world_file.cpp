@@ -267,11 +267,15 @@ TEST(RandomWorld, CoversWhatABuildingHas) {
       if (h.kind() == ajar::config::LEVER) seen.insert("lever/" + ajar::config::TurnDirection_Name(h.turn()));
       locked += w.door().locked();
       blocked += w.door().blocked_at() > 0;
-      if (w.door().blocked_at() > 0) EXPECT_LT(w.door().blocked_at(), 0.61);  // below "opened"
+      if (w.door().blocked_at() > 0) {
+        EXPECT_LT(w.door().blocked_at(), 0.61);  // below "opened"
+      }
     } else {
       locked += w.drawer().locked();
       blocked += w.drawer().blocked_at() > 0;
-      if (w.drawer().blocked_at() > 0) EXPECT_LT(w.drawer().blocked_at(), 0.25);
+      if (w.drawer().blocked_at() > 0) {
+        EXPECT_LT(w.drawer().blocked_at(), 0.25);
+      }
     }
   }
   for (const char* k : {"door/LEVER", "door/KNOB", "door/PULL_HANDLE", "drawer/CABINET_BAR", "drawer/PULL_HANDLE",

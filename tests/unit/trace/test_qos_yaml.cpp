@@ -40,6 +40,48 @@ TEST(QosYaml, ReadsRosbag2HumbleOutputAndRejectsGarbage) {
   EXPECT_THROW(qos_from_yaml("- depth: lots\n"), std::invalid_argument);
 }
 
+// Flow style is the same YAML: a writer other than ajar or rosbag2 may put it in a channel.
+TEST(QosYaml, ReadsFlowStyle) {
+  const std::string flow =
+      "[{history: 1, depth: 5, reliability: 1, durability: 1, deadline: {sec: 0, nsec: 50000000},\n"
+      "  lifespan: {sec: 2147483647, nsec: 4294967295}, liveliness: 3,\n"
+      "  liveliness_lease_duration: {sec: 1, nsec: 250000000}, ajar_ownership: exclusive,\n"
+      "  ajar_ownership_strength: 20, ajar_data_sharing: true},\n"
+      " {history: 3, depth: 0, reliability: 2, durability: 2}]";
+  const auto p = qos_from_yaml(flow);
+  ASSERT_EQ(p.size(), 2u);
+  OfferedQos want;
+  want.reliable = true;
+  want.transient_local = true;
+  want.history = OfferedQos::History::kKeepLast;
+  want.depth = 5;
+  want.deadline_s = 0.05;
+  want.liveliness = OfferedQos::Liveliness::kManualByTopic;
+  want.lease_s = 1.25;
+  want.exclusive = true;
+  want.strength = 20;
+  want.data_sharing = true;
+  EXPECT_EQ(p[0], want);
+  EXPECT_EQ(p[1], OfferedQos{});
+  EXPECT_TRUE(qos_from_yaml("[]").empty());
+  EXPECT_TRUE(qos_from_yaml("").empty());
+}
+
+// What is wrong, and where: the line and column of the offending value.
+TEST(QosYaml, ErrorsNameTheLineAndTheKey) {
+  try {
+    qos_from_yaml("- history: 1\n  depth: lots\n");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("depth: expected an integer ('lots')"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(qos_from_yaml("- deadline: 5\n"), std::invalid_argument);       // not {sec, nsec}
+  EXPECT_THROW(qos_from_yaml("[{history: 1}"), std::invalid_argument);          // unclosed flow list
+  EXPECT_THROW(qos_from_yaml("- [1, 2]\n"), std::invalid_argument);             // an entry that is no map
+  EXPECT_THROW(qos_from_yaml("- depth: 99999999999999999999\n"), std::invalid_argument);
+}
+
 TEST(TopicNames, AllSpellingsMeetOnTheChannelName) {
   EXPECT_EQ(normalize_topic("hw/ft/raw"), "/hw/ft/raw");
   EXPECT_EQ(normalize_topic("/hw/ft/raw"), "/hw/ft/raw");

@@ -31,8 +31,9 @@ struct OfferedQos {
 };
 
 std::string qos_to_yaml(const std::vector<OfferedQos>& profiles);
-// Parses what qos_to_yaml writes (and rosbag2's Humble output). Throws std::invalid_argument
-// naming the line for anything else.
+// Parses what qos_to_yaml writes and rosbag2's Humble output, in any YAML style (block or flow:
+// yaml-cpp reads it). Throws std::invalid_argument naming the line, column and key for anything
+// else (not YAML, not a list of profiles, a value of the wrong kind).
 std::vector<OfferedQos> qos_from_yaml(const std::string& yaml);
 
 }  // namespace ajar::trace

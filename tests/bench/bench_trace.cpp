@@ -53,7 +53,9 @@ struct Topic {
 
 template <class PubSubT, class Fill>
 Topic make_topic(const std::string& name, double hz, int variants, Fill fill) {
-  Topic t{name, hz, {}};
+  Topic t;
+  t.name = name;
+  t.hz = hz;
   PubSubT type;
   t.dds_type = type.getName();
   t.schema = find_known_schema(t.dds_type)->idl_name;

@@ -142,7 +142,9 @@ TEST_F(ArmNodeTest, AnswersEveryStateTracksAnEquilibriumPointAndHoldsWhenTheySto
     EXPECT_GT(std::abs(tau_[1]), 5.0) << "joint 2 carries the arm out front: gravity compensation expected";
     ASSERT_GT(poses_, 0);
     EXPECT_EQ(joint_names_.size(), 7u);
-    if (!joint_names_.empty()) EXPECT_EQ(joint_names_[0], "joint_1");
+    if (!joint_names_.empty()) {
+      EXPECT_EQ(joint_names_[0], "joint_1");
+    }
   }
   const Pose start = measured();
   EXPECT_LT(dist(start, equilibrium()), 1e-6) << "at start the driver holds the measured pose";

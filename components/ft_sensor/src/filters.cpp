@@ -51,7 +51,8 @@ void sort_network(Vector6* v) {
 template <std::size_t... N>
 void sort_network_n(Vector6* v, std::size_t n, std::index_sequence<N...>) {
   // Dispatches the runtime count (window, or fewer during start-up) to its unrolled network.
-  ((n == N + 1 ? (sort_network<N + 1>(v), true) : false) || ...);
+  // (void): the fold is evaluated for its side effect and short-circuit, not its value.
+  (void)((n == N + 1 ? (sort_network<N + 1>(v), true) : false) || ...);
 }
 }  // namespace
 

@@ -1,6 +1,6 @@
 // What one trial showed, as the eval's observer took it from the bus (every sample: the observer
-// is a component of the lockstep, components/eval/run/trial_observer.hpp), in plain structs so the
-// judging (judge.hpp) is unit-tested without DDS. Times are sim time [s]; positions in W [m].
+// is a component of the lockstep, components/eval/run/include/ajar/eval/lockstep_observer.hpp),
+// in plain structs so the judging (judge.hpp) is unit-tested without DDS. Times are sim time [s]; positions in W [m].
 #pragma once
 
 #include <array>

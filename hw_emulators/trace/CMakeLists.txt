@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
+find_package(yaml-cpp REQUIRED)  # Debian's libyaml-cpp-dev: the offered QoS YAML of a channel
 
 add_library(ajar_mcap STATIC
   src/crc32.cpp
@@ -20,7 +21,7 @@ target_include_directories(ajar_mcap PUBLIC include)
 target_link_libraries(ajar_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
 
 #   ajar_trace_idl     IDL parser and CDR decoder (no DDS): decode samples from a trace's schema
-add_library(ajar_trace_idl STATIC src/idl_parser.cpp src/cdr_decoder.cpp)
+add_library(ajar_trace_idl STATIC src/idl_parser.cpp src/idl_schema.cpp src/cdr_decoder.cpp)
 target_include_directories(ajar_trace_idl PUBLIC include)
 
 #   ajar_trace_schemas the self-contained IDL of every type in idl/msg, generated at build time
@@ -54,6 +55,7 @@ target_include_directories(ajar_trace_schemas PUBLIC include)
 #   ajar_trace_qos     offered QoS <-> rosbag2 offered_qos_profiles YAML, topic names (no DDS)
 add_library(ajar_trace_qos STATIC src/qos_yaml.cpp src/topic_names.cpp)
 target_include_directories(ajar_trace_qos PUBLIC include)
+target_link_libraries(ajar_trace_qos PRIVATE yaml-cpp)
 
 #   ajar_trace_dds     Recorder and Player on Fast DDS (generic CDR payload type)
 add_library(ajar_trace_dds STATIC dds/raw_type.cpp dds/recorder.cpp dds/player.cpp)
@@ -78,4 +80,3 @@ target_link_libraries(ajar_trace_synth PRIVATE ajar_trace_synth_lib CLI11::CLI11
 #   ajar_trace_world   golden traces recorded from the emulated world (hw_emulators/traces/)
 add_executable(ajar_trace_world tools/world_golden.cpp)
 target_link_libraries(ajar_trace_world PRIVATE ajar_trace_dds ajar_msgs ajar_sim_observed_door CLI11::CLI11)
-target_compile_definitions(ajar_trace_world PRIVATE AJAR_TRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

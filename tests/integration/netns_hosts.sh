@@ -70,6 +70,21 @@ up() {
     ip -n "$ns" link set eth0 up
     if [ "$multicast" -eq 1 ]; then ip -n "$ns" route add 224.0.0.0/4 dev eth0; fi
   done
+  # Wait until every host's link is up (carrier through the bridge): a participant made before
+  # that finds only loopback among its interfaces, announces 127.0.0.1, and is never heard from
+  # the other hosts (seen: the two-host test failed 4 of 4 times when its launches started
+  # right after `up`, and passed by hand a second later).
+  i=0
+  for host in "$@"; do
+    i=$((i + 1))
+    local ns="${prefix}${host}" tries=0
+    until [ "$(ip netns exec "$ns" cat /sys/class/net/eth0/operstate 2>/dev/null)" = "up" ] &&
+          ip -n "$ns" -4 addr show dev eth0 | grep -q "inet $subnet.$i/"; do
+      tries=$((tries + 1))
+      [ "$tries" -le 100 ] || die "host $host: eth0 not up 10 s after it was made"
+      sleep 0.1
+    done
+  done
 }
 
 case "${1:-}" in

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <vector>
 
+#include "ajar/runtime/data_files.hpp"
 #include "ajar/runtime/config.hpp"
 #include "ajar/runtime/network.hpp"
 
@@ -193,7 +194,11 @@ std::string describe(int status) {
 
 }  // namespace
 
-int launch(const LaunchOptions& options) {
+int launch(const LaunchOptions& given) {
+  // A deployment named as shipped ("deployments/sim.pbtxt") is found under an installed
+  // <prefix>/share/ajar when it is not in the working directory (ajar/runtime/data_files.hpp).
+  LaunchOptions options = given;
+  options.deployment = ajar::runtime::find_data_file(given.deployment);
   ajar::config::Deployment deployment;
   try {
     deployment = ajar::runtime::load_deployment(options.deployment);

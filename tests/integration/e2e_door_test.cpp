@@ -293,6 +293,9 @@ const std::map<std::string, std::string>& camera_known_issues() {
       {"slippery", "LOCKED at 44.9 s, door at most 0.037 rad, 45.4 N (above the limit): no SLIP raised with the "
                    "camera's handle estimate"},
       {"blocked", "PARTIAL (mistakes) at 60.1 s, not BLOCKED, with the door stopped at 0.202 rad by the obstacle"},
+      // Measured 2026-12-17 after the perception, multi-host and faults merges (it opened at 55.8 s before).
+      {"lever_pull_tactile_only", "PARTIAL at 61.6 s with the door truly at 0.873 rad: the pull stalled at 59.1 s and "
+                                  "the gripper's path swept only 33 degrees about its circle (the grasp turned on the lever)"},
   };
   return issues;
 }

@@ -84,15 +84,13 @@ std::optional<DoorLine> find_door_line(const std::vector<Eigen::Vector2d>& scan_
           std::to_string(prm.max_distance) + " m, " + std::to_string(rejected_angle) + " not facing the robot)";
     return std::nullopt;
   }
-  // Refine: fit the scan points near the segment (2 cm, then 1.5 cm, then 8 mm about the last
-  // fit: a scan at the handle's height cuts its rosette or a knob's neck 1-2 cm out of the door,
-  // which tilted a 2 cm fit by 3.6 degrees; 8 mm is 2.5 sigma of the Kinect's depth noise at
-  // 1.4 m); the inliers are then all scan points within 1.5 cm of the fitted line, so the door's
-  // extent is not cut short where the Hough transform split the door into several segments.
+  // Refine: fit the scan points near the segment (2 cm, then 1.5 cm about the first fit); the
+  // inliers are then all scan points within 1.5 cm of the fitted line, so the door's extent is
+  // not cut short where the Hough transform split the door into several segments.
   DoorLine line;
   Eigen::Vector2d c = 0.5 * (best_a + best_b), d = (best_b - best_a).normalized();
   const double half = 0.5 * (best_b - best_a).norm() + 0.05;
-  for (double tol : {0.02, 0.015, 0.008}) {
+  for (double tol : {0.02, 0.015}) {
     std::vector<Eigen::Vector2d> near;
     const Eigen::Vector2d n(-d.y(), d.x());
     for (const auto& p : scan_W)

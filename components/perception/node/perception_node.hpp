@@ -12,9 +12,10 @@
 //                               geometric strategy makes its own scan from the depth image.
 //   in  task/goal               ajar::msg::TaskGoal ["state"]: designated_point_W [m] near the handle.
 //   in  door/motion_reference   ajar::msg::Trigger ["trigger"]: the next scan becomes the reference.
-//   in  arm/gripper_pose        ajar::msg::GripperPose ["state"]: X_WG, the TCP in W. The gripper
-//                               and forearm (motion_body_length 0.45 m back along z_G, widened by
-//                               motion_body_radius 0.10 m) are left out of door/motion.
+//   in  arm/gripper_pose        ajar::msg::GripperPose ["state"]: X_WG, the TCP in W. When
+//                               motion_body_radius is set (say 0.10 m; off by default), the gripper
+//                               and forearm (motion_body_length, 0.45 m back along z_G) are left out
+//                               of door/motion.
 //   out door/observation        ajar::msg::DoorObservation ["state": reliable, transient local], in W;
 //                               one per goal and then per new frame (at most `detect_rate` 10 Hz)
 //                               while the goal stands; NOT_FOUND with the reason on bad input.
@@ -82,7 +83,7 @@ class PerceptionNode : public runtime::Node {
   // in a scan (the gripper pose comes at the arm's rate: 16 cover 16 of its periods).
   runtime::SampleHold<Eigen::Isometry3d> frame_X_WS_;
   runtime::SampleHold<Eigen::Isometry3d, 16> gripper_X_WG_;
-  double body_radius_ = 0.10, body_length_ = 0.45;
+  double body_radius_ = 0.0, body_length_ = 0.45;  // radius 0: nothing left out
   bool take_reference_ = false;
   bool have_goal_ = false;
   bool new_goal_ = false;

@@ -29,7 +29,7 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
                                " m is negative (the robot's body left out of door/motion: 0.10 / 0.45 m, or radius 0 for off)");
   }
   // Off unless set: with it on, EvalDeterminism's two runs once differed by two steps in when
-  // the lever push's twist ended (2026-12-17, cause not established; see the door_motion header).
+  // the lever push's twist ended (2026-12-17, cause not established; components/perception/README.md).
   body_radius_ = cfg.motion_body_radius();
   body_length_ = cfg.motion_body_length() > 0 ? cfg.motion_body_length() : 0.45;
   if (cfg.sim_latency() < 0) {
@@ -46,8 +46,10 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
       "camera/frame", "camera_frame", [this](const ajar::msg::CameraFrame& f) { on_frame(f); }));
   readers_.push_back(ctx.make_reader<sensor_msgs::msg::LaserScanPubSubType>(
       "camera/scan", "sensor", [this](const sensor_msgs::msg::LaserScan& s) { on_scan(s); }));
-  readers_.push_back(ctx.make_reader<ajar::msg::GripperPosePubSubType>(
-      "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& g) { on_gripper(g); }));
+  if (body_radius_ > 0) {  // the arm's poses come at its rate: read only when they are used
+    readers_.push_back(ctx.make_reader<ajar::msg::GripperPosePubSubType>(
+        "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& g) { on_gripper(g); }));
+  }
   readers_.push_back(ctx.make_reader<ajar::msg::TaskGoalPubSubType>(
       "task/goal", "state", [this](const ajar::msg::TaskGoal& g) { on_goal(g); }));
   readers_.push_back(ctx.make_reader<ajar::msg::TriggerPubSubType>(

@@ -12,8 +12,9 @@
 //                               geometric strategy makes its own scan from the depth image.
 //   in  task/goal               ajar::msg::TaskGoal ["state"]: designated_point_W [m] near the handle.
 //   in  door/motion_reference   ajar::msg::Trigger ["trigger"]: the next scan becomes the reference.
-//   in  arm/gripper_pose        ajar::msg::GripperPose ["state"]: X_WG, the TCP in W. When
-//                               motion_body_radius is set (say 0.10 m; off by default), the gripper
+//   in  arm/gripper_pose        ajar::msg::GripperPose ["state"], read only when
+//                               motion_body_radius is set (say 0.10 m; off by default): X_WG, the TCP
+//                               in W; the gripper
 //                               and forearm (motion_body_length, 0.45 m back along z_G) are left out
 //                               of door/motion.
 //   out door/observation        ajar::msg::DoorObservation ["state": reliable, transient local], in W;

@@ -50,7 +50,11 @@ function(ajar_generate_idl)
       # Malformed samples are dropped, never thrown into the DataReader (the script says why).
       COMMAND ${CMAKE_COMMAND} -DDIR=${gen_root}/${pkg} -DTYPES=${${pkg}_types_commas}
               -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/harden_pubsub_types.cmake
+      # Each type's TypeObject registered once per process, not per sample (the script says why).
+      COMMAND ${CMAKE_COMMAND} -DDIR=${gen_root}/${pkg} -DTYPES=${${pkg}_types_commas}
+              -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/register_types_once.cmake
       DEPENDS ${${pkg}_idl_deps} ${umbrella} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/harden_pubsub_types.cmake
+              ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/register_types_once.cmake
       COMMENT "fastddsgen: ${pkg}"
       VERBATIM)
     list(FILTER outputs INCLUDE REGEX "\\.cxx$")

@@ -117,20 +117,13 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
     PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS e2e DISCOVERY_TIMEOUT 30)
 endif()
 
-# --- lockstep (issue 10): kLockstep*, kSimDeployment (tests/support/domains.hpp) -----------
-# deployments/sim.pbtxt as it is (the README's first command), and twice more (once under
-# stress-ng) for the same sequence of phases and events at the same sim times.
+# --- lockstep (issue 10): kLockstep* (tests/support/domains.hpp) --------------------------------
+# deployments/sim.pbtxt (the README's first command) twice, once under stress-ng: it runs to the
+# planner's verdict, and both runs show the same phases and events at the same sim times. (A
+# third run of it as a CTest case of its own, sim_deployment_runs_to_a_verdict, was folded into
+# the first run here on 2026-12-21: four minutes of every CI run for nothing more.)
 if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm AND TARGET ajar_tactile
    AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
-  # It must run to the planner's verdict (its OUTCOME line); it does not open the default door
-  # today (see the comment in deployments/sim.pbtxt), so the verdict itself is not asserted.
-  add_test(NAME sim_deployment_runs_to_a_verdict
-    # --domain: kSimDeployment (domains_registry_test checks it).
-    COMMAND ${CMAKE_BINARY_DIR}/bin/ajar launch deployments/sim.pbtxt --domain 90
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(sim_deployment_runs_to_a_verdict PROPERTIES
-    PASS_REGULAR_EXPRESSION "OUTCOME task 'sim-1': planner (DONE|FAILED)"
-    RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS "e2e;lockstep")
   add_executable(lockstep_determinism_test lockstep_determinism_test.cpp)
   target_link_libraries(lockstep_determinism_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer GTest::gtest GTest::gtest_main
     Threads::Threads)
@@ -182,17 +175,24 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
     ajar_ft_sensor ajar_camera ajar_perception)
   # One add_test per case, not gtest_discover_tests: that writes a list of LABELS unquoted into
   # its generated file (CMake 3.25), and every label after the first is lost.
-  foreach(case SimpleDiscovery DiscoveryServerWithoutMulticast)
+  # The door over a Discovery Server without multicast, in every test run; the same door over
+  # simple discovery is label `long` (tests/run.sh leaves it out: its small case is
+  # TwoHostsOverSimpleDiscoveryEndTogether below; run it with `tests/run.sh -L long`).
+  add_test(NAME Distributed.DiscoveryServerWithoutMulticast
+    COMMAND distributed_door_test --gtest_filter=Distributed.DiscoveryServerWithoutMulticast
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Distributed.DiscoveryServerWithoutMulticast PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600
+    LABELS "e2e;distributed")
+  add_test(NAME Distributed.SimpleDiscovery COMMAND distributed_door_test --gtest_filter=Distributed.SimpleDiscovery
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Distributed.SimpleDiscovery PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600
+    LABELS "e2e;distributed;long")
+  # Seconds, not minutes: with the other integration tests.
+  foreach(case TwoHostsOverADiscoveryServerEndTogether TwoHostsOverSimpleDiscoveryEndTogether)
     add_test(NAME Distributed.${case} COMMAND distributed_door_test --gtest_filter=Distributed.${case}
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(Distributed.${case} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;distributed")
+    set_tests_properties(Distributed.${case} PROPERTIES TIMEOUT 120 LABELS "integration;distributed")
   endforeach()
-  # Seconds, not minutes: with the other integration tests.
-  add_test(NAME Distributed.TwoHostsOverADiscoveryServerEndTogether
-    COMMAND distributed_door_test --gtest_filter=Distributed.TwoHostsOverADiscoveryServerEndTogether
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Distributed.TwoHostsOverADiscoveryServerEndTogether PROPERTIES TIMEOUT 120
-    LABELS "integration;distributed")
 endif()
 
 # --- faults (issue 15): kFaultKill* (tests/support/domains.hpp) ---------------------------------

@@ -178,25 +178,28 @@ void run_case(const Case& c) {
   }
 }
 
-// The launch itself across two hosts without multicast, in seconds (label integration): the
-// listener on b ends the run (until_exit_of), its launch exits 0, and a's launch ends by itself on
-// the listener's departure, which the Discovery Server on b relays before it stops
-// (remote_end.hpp, stop_all). Domain kDistributedTwoHosts.
-TEST(Distributed, TwoHostsOverADiscoveryServerEndTogether) {
-  ajar::test::domain::Claim claim(ajar::test::domain::kDistributedTwoHosts);
+// The launch itself across two hosts, in seconds (label integration): the listener on b ends the
+// run (until_exit_of), its launch exits 0, and a's launch ends by itself on the listener's
+// departure (remote_end.hpp, stop_all); over a Discovery Server on b (no multicast on the
+// bridge), the server relays it before it stops. Over simple discovery this is the small case of
+// the door run `Distributed.SimpleDiscovery` (label long, see CMakeLists.txt): multicast
+// discovery across hosts. Domains kDistributedTwoHosts, kDistributedTwoHostsSimple.
+void run_two_hosts(const std::string& prefix, const std::string& subnet, int domain, bool discovery_server) {
+  ajar::test::domain::Claim claim(domain);
   ASSERT_TRUE(claim.ok()) << claim.error();
-  NetnsHosts net("ajd_two_", "10.78.0", {"a", "b"}, /*multicast=*/false);
+  NetnsHosts net(prefix, subnet, {"a", "b"}, /*multicast=*/!discovery_server);
   ASSERT_TRUE(net.ok()) << net.error() << "\nThis test needs root and network namespaces (see netns_hosts.sh check).";
   const std::string dir = testing::TempDir();
-  const std::string deployment = dir + "ajar_distributed_two_hosts.pbtxt";
-  std::ofstream(deployment) << "name: \"two_hosts\"\ndomain_id: " << ajar::test::domain::kDistributedTwoHosts << "\n"
+  const std::string deployment = dir + prefix + "deployment.pbtxt";
+  std::ofstream(deployment) << "name: \"two_hosts\"\ndomain_id: " << domain << "\n"
                             << "qos_file: \"" << ajar::test::source_dir() << "/deployments/qos/ajar_qos.xml\"\n"
-                            << "hosts { name: \"a\" address: \"10.78.0.1\" }\nhosts { name: \"b\" address: \"10.78.0.2\" }\n"
-                            << "discovery { mode: SERVER server_host: \"b\" }\n"
+                            << "hosts { name: \"a\" address: \"" << subnet << ".1\" }\n"
+                            << "hosts { name: \"b\" address: \"" << subnet << ".2\" }\n"
+                            << (discovery_server ? "discovery { mode: SERVER server_host: \"b\" }\n" : "")
                             << "components { name: \"talker\" kind: \"talker\" host: \"a\" demo { rate_hz: 50 count: 0 } }\n"
                             << "components { name: \"listener\" kind: \"listener\" host: \"b\" demo { count: 50 } }\n"
                             << "until_exit_of: \"listener\"\n";
-  const std::string log_a = dir + "ajar_distributed_two_hosts_a.log", log_b = dir + "ajar_distributed_two_hosts_b.log";
+  const std::string log_a = dir + prefix + "a.log", log_b = dir + prefix + "b.log";
   ChildProcess a(net.exec_on("a", {ajar::test::bin("ajar"), "launch", deployment, "--host", "a"}, log_a));
   ChildProcess b(net.exec_on("b", {ajar::test::bin("ajar"), "launch", deployment, "--host", "b"}, log_b));
   ASSERT_TRUE(a.started() && b.started());
@@ -209,10 +212,23 @@ TEST(Distributed, TwoHostsOverADiscoveryServerEndTogether) {
   ASSERT_TRUE(b_ended) << "b's launch (the listener) did not end within 60 s\n" << text_b << "\n--- a:\n" << text_a;
   EXPECT_EQ(code_b, 0) << text_b;
   EXPECT_NE(text_b.find("received all 50 samples"), std::string::npos) << text_b;
-  EXPECT_NE(text_b.find("[launch] started discovery_server"), std::string::npos) << text_b;
+  if (discovery_server) {
+    EXPECT_NE(text_b.find("[launch] started discovery_server"), std::string::npos) << text_b;
+  } else {
+    EXPECT_EQ(text_b.find("discovery_server"), std::string::npos) << "simple discovery was asked for\n" << text_b;
+    EXPECT_GE(net.multicast_received("b"), 1u) << "b received almost no multicast: was simple discovery used?";
+  }
   ASSERT_TRUE(a_ended) << "a's launch did not end within 30 s of the listener's\n" << text_a;
   EXPECT_EQ(code_a, 0) << text_a;
   EXPECT_NE(text_a.find("[launch] listener on host b has ended (until_exit_of): stopping"), std::string::npos) << text_a;
+}
+
+TEST(Distributed, TwoHostsOverADiscoveryServerEndTogether) {
+  run_two_hosts("ajd_two_", "10.78.0", ajar::test::domain::kDistributedTwoHosts, /*discovery_server=*/true);
+}
+
+TEST(Distributed, TwoHostsOverSimpleDiscoveryEndTogether) {
+  run_two_hosts("ajd_tws_", "10.79.0", ajar::test::domain::kDistributedTwoHostsSimple, /*discovery_server=*/false);
 }
 
 TEST(Distributed, SimpleDiscovery) { run_case({"simple", ajar::test::domain::kDistributedSimple, false}); }

@@ -1,5 +1,6 @@
 // Same seed, same opening (issue 10): deployments/sim.pbtxt, the README's first command (Kinect,
-// camera, geometric perception, every component a process in the world's lockstep), run twice,
+// camera, geometric perception, every component a process in the world's lockstep), must run to
+// the planner's verdict (DONE or FAILED: exit 0 or 3, and a final monitor event), and run twice,
 // the second time with `stress-ng --cpu 2` loading both cores. Both runs must show the same
 // planner phases and monitor events at the same sim times, the same largest force to 0.1 N and
 // the same door angle (sim/truth at the final event) to 1e-6 rad. This test joins each run as
@@ -65,6 +66,9 @@ TEST(LockstepDeterminism, DefaultDeploymentTwiceOnceUnderLoadGivesTheSameRun) {
   // The default door is not opened today (deployments/sim.pbtxt says why): the runs must agree,
   // whatever they end with.
   ASSERT_TRUE(quiet.record.final_event() != nullptr) << "the first run ended without a verdict";
+  // `ajar launch` ends with the planner's exit code (exit_when_done): 0 for DONE, 3 for a task
+  // that FAILED; anything else (a crash, a launch that did not end) is no verdict.
+  EXPECT_TRUE(quiet.exit_code == 0 || quiet.exit_code == 3) << "the launch exited " << quiet.exit_code;
   // Both cores busy with something else for the whole second run.
   ChildProcess stress({"/usr/bin/stress-ng", "--cpu", "2", "--timeout", "900", "--quiet"});
   ASSERT_TRUE(stress.started()) << "stress-ng not found (deployments/install-deps.sh installs it)";

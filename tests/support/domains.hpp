@@ -86,6 +86,7 @@ inline constexpr int kDistributedSimple = 80;  // deployments/multi_host.pbtxt, 
 inline constexpr int kDistributedServer = 81;  // the same over a Discovery Server, no multicast
 inline constexpr int kReplayLaunch = 82;       // data/replay_launch.pbtxt (replay_launch_test.cpp)
 inline constexpr int kDistributedTwoHosts = 83;  // distributed_door_test: talker and listener on two hosts
+inline constexpr int kDistributedTwoHostsSimple = 84;  // the same over simple discovery (multicast)
 // runtime, monitor
 inline constexpr int kRuntimeLockstep = 85;    // runtime_lockstep_test
 inline constexpr int kRuntimeReader = 86;      // runtime_reader_test
@@ -93,7 +94,7 @@ inline constexpr int kMonitorNode = 87;        // data/monitor_node.pbtxt
 // lockstep and end to end
 inline constexpr int kLockstepQuiet = 88;   // lockstep_determinism_test, first run
 inline constexpr int kLockstepLoaded = 89;  // lockstep_determinism_test, run under stress-ng
-inline constexpr int kSimDeployment = 90;   // deployments/sim.pbtxt as a CTest case (tests/integration/CMakeLists.txt)
+// 90 is free (it was sim_deployment_runs_to_a_verdict's, folded into lockstep_determinism_test).
 inline constexpr int kBenchSimDeployment = 91;  // bench_sim's deployments/sim.pbtxt figure
 inline constexpr int kBenchWrenchFirst = 92;    // bench_wrench_latency: one domain per path, 92-99
 inline constexpr int kBenchWrenchCount = 8;
@@ -148,12 +149,12 @@ inline constexpr std::array<Entry, 51> kEntries{{
     {"distributed discovery server", kDistributedServer, 1, "distributed_door_test"},
     {"replay through ajar launch", kReplayLaunch, 1, "replay_launch_test", "replay_launch.pbtxt"},
     {"distributed two hosts end together", kDistributedTwoHosts, 1, "distributed_door_test"},
+    {"distributed two hosts, simple discovery", kDistributedTwoHostsSimple, 1, "distributed_door_test"},
     {"runtime lockstep", kRuntimeLockstep, 1, "runtime_lockstep_test"},
     {"runtime reader", kRuntimeReader, 1, "runtime_reader_test"},
     {"monitor node", kMonitorNode, 1, "monitor_node_test", "monitor_node.pbtxt"},
     {"lockstep_determinism quiet", kLockstepQuiet, 1, "lockstep_determinism_test"},
     {"lockstep_determinism loaded", kLockstepLoaded, 1, "lockstep_determinism_test"},
-    {"sim deployment", kSimDeployment, 1, "sim_deployment_runs_to_a_verdict"},
     {"bench sim deployment", kBenchSimDeployment, 1, "bench_sim"},
     {"bench wrench latency", kBenchWrenchFirst, kBenchWrenchCount, "bench_wrench_latency"},
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},

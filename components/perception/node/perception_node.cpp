@@ -53,9 +53,10 @@ PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
   readers_.push_back(ctx.make_reader<ajar::msg::TaskGoalPubSubType>(
       "task/goal", "state", [this](const ajar::msg::TaskGoal& g) { on_goal(g); }));
   readers_.push_back(ctx.make_reader<ajar::msg::TriggerPubSubType>(
-      "door/motion_reference", "trigger", [this](const ajar::msg::Trigger&) {
+      "door/motion_reference", "trigger", [this](const ajar::msg::Trigger& t) {
         std::lock_guard<std::mutex> lock(mutex_);
-        take_reference_ = true;
+        reference_request_.request(runtime::from_msg(t.header().stamp()).time_since_epoch().count(),
+                                   ctx_.clock().is_sim());
       }));
   ctx.add_periodic("detect", std::chrono::milliseconds(100),
                    [this](runtime::Time now, runtime::Duration) { detect_step(now); });
@@ -103,9 +104,8 @@ void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   std::lock_guard<std::mutex> lock(mutex_);
   const ScanLayout layout{s.angle_min(), s.angle_increment(), s.range_min(), s.range_max()};
   const BodyInScan body = body_in_scan(runtime::from_msg(s.header().stamp()));
-  if (take_reference_) {
+  if (reference_request_.take(runtime::from_msg(s.header().stamp()).time_since_epoch().count())) {
     motion_.set_reference(s.ranges(), layout, body);
-    take_reference_ = false;
   }
   const MotionCount c = motion_.compare(s.ranges(), layout, body);
   ajar::msg::DoorMotion m;

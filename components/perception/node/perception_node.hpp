@@ -85,7 +85,7 @@ class PerceptionNode : public runtime::Node {
   runtime::SampleHold<Eigen::Isometry3d> frame_X_WS_;
   runtime::SampleHold<Eigen::Isometry3d, 16> gripper_X_WG_;
   double body_radius_ = 0.0, body_length_ = 0.45;  // radius 0: nothing left out
-  bool take_reference_ = false;
+  ReferenceRequest reference_request_;  // which scan becomes door/motion's reference (door_motion.hpp)
   bool have_goal_ = false;
   bool new_goal_ = false;
   std::string task_id_;

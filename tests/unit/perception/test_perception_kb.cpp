@@ -171,6 +171,26 @@ TEST(DoorMotion, TheRobotsOwnGripperPushingIsNotTheDoorMoving) {
   EXPECT_EQ(opening.receded, opening.compared);
 }
 
+// A request and the scan of the same lockstep step reach perception in either order: on sim time
+// both orders must give the same reference, the first scan stamped after the request.
+TEST(DoorMotion, TheReferenceIsTheFirstScanAfterTheRequestWhicheverArrivesFirst) {
+  constexpr std::int64_t t = 11'900'000'000, frame = 33'333'333;  // [ns] a request at a frame's stamp
+  ReferenceRequest scan_first;
+  EXPECT_FALSE(scan_first.take(t)) << "no request yet";
+  scan_first.request(t, /*by_stamp=*/true);
+  ReferenceRequest request_first;
+  request_first.request(t, /*by_stamp=*/true);
+  EXPECT_FALSE(request_first.take(t)) << "the scan of the request's own step is not after it";
+  EXPECT_TRUE(request_first.take(t + frame));
+  EXPECT_TRUE(scan_first.take(t + frame));
+  EXPECT_FALSE(scan_first.pending());
+  EXPECT_FALSE(scan_first.take(t + 2 * frame)) << "one reference per request";
+  // On the wall clock (device stamps in their own time base): the next scan, whatever its stamp.
+  ReferenceRequest wall;
+  wall.request(t, /*by_stamp=*/false);
+  EXPECT_TRUE(wall.take(5));
+}
+
 TEST(Scan, LaserScanToWorldPoints) {
   const float inf = std::numeric_limits<float>::infinity();
   const auto pts = scan_points_W({1.0f, inf, 2.0f}, -M_PI / 2, M_PI / 2, 0.1, 5.0, ScanPose{1.0, 0.5, M_PI / 2});

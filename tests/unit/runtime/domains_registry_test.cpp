@@ -113,7 +113,6 @@ TEST(DomainsRegistry, EveryDataFileHasARegisteredDomainOfItsOwnTest) {
 TEST(DomainsRegistry, ScriptDomainsAreTheRegistrys) {
   const std::map<std::string, int> expected = {
       {"hw_emulators/traces/regenerate.sh", domain::kTraceWorldGolden},
-      {"tests/integration/CMakeLists.txt", domain::kSimDeployment},
   };
   static const std::regex re(R"(--domain\s+(\d+))");
   for (const auto& [rel, want] : expected) {

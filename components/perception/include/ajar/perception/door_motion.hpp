@@ -9,6 +9,7 @@
 // A beam whose point, in the reference or now, lies within a radius of the robot's body as seen
 // from the scan (`BodyInScan`) is left out of the comparison: what remains is the door.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace ajar::perception {
@@ -53,6 +54,35 @@ class DoorMotionDetector {
   bool has_reference_ = false;
   std::vector<float> reference_;  // NaN where invalid
   std::vector<bool> reference_on_body_;
+};
+
+/// Which scan becomes the reference after a `door/motion_reference` request.
+///
+/// Why not "the next scan to arrive": in a lockstep run the planner's request stamped t and the
+/// scan of the frame exposed at t go out in the same world step, and reach perception in either
+/// order; the reference was then the scan of t in one run and the scan a frame later in another
+/// (`EvalDeterminism`: a lever push's twist ended 40 ms apart in two runs of one world). On sim
+/// time the reference is the first scan stamped strictly after the request: the same in every
+/// run. On the wall clock a scan's stamp (the device's) need not share the planner's time base,
+/// so there it is the next scan to arrive, as before.
+class ReferenceRequest {
+ public:
+  /// A request stamped `stamp_ns` [ns of sim time]; `by_stamp` true on sim time.
+  void request(std::int64_t stamp_ns, bool by_stamp) {
+    pending_ = true;
+    after_ = by_stamp ? std::optional<std::int64_t>(stamp_ns) : std::nullopt;
+  }
+  /// True when the scan stamped `scan_stamp` [ns] is to become the reference (the request is then done).
+  bool take(std::int64_t scan_stamp) {
+    if (!pending_ || (after_ && !(scan_stamp > *after_))) return false;
+    pending_ = false;
+    return true;
+  }
+  bool pending() const { return pending_; }
+
+ private:
+  bool pending_ = false;
+  std::optional<std::int64_t> after_;
 };
 
 }  // namespace ajar::perception

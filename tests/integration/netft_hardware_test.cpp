@@ -207,6 +207,9 @@ TEST(NetFtHardware, ASilentBoxIsReportedStopsTheOutputsAndIsAskedAgainUntilItStr
   // The driver first: its first requests find no box, which it reports as "no answer yet".
   ChildProcess driver = start("ajar_ft_sensor", "ft_sensor_silent", ajar::test::domain::kNetFtSilent);
   ASSERT_TRUE(driver.started());
+  // The box only once the driver has said so: started at once, the box could answer the first
+  // request within the driver's 100 ms timeout (it did, once the components started faster).
+  ASSERT_TRUE(wait_for_log(driver, std::regex("no answer yet"), 30s)) << driver.log();
   ChildProcess box = start("ajar_netft_emulator", "netft_box_silent", ajar::test::domain::kNetFtSilent);
   ASSERT_TRUE(box.started());
   ASSERT_TRUE(reader->wait_for_matched(1, 30s)) << driver.log();
@@ -220,7 +223,6 @@ TEST(NetFtHardware, ASilentBoxIsReportedStopsTheOutputsAndIsAskedAgainUntilItStr
       << driver.log() << box.log();
   ASSERT_TRUE(wait_for_log(driver, std::regex(R"(samples again after \d+\.\d+ s of silence)"), 10s)) << driver.log();
   const std::string log = driver.log();
-  EXPECT_NE(log.find("no answer yet"), std::string::npos) << log;  // the box started after the driver
   EXPECT_EQ(log.find("packets lost"), std::string::npos) << log;    // a new stream is not a gap
 
   EXPECT_EQ(driver.stop(20s), 0) << driver.log();

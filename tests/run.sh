@@ -19,12 +19,10 @@ fi
 # opening is the same on a loaded machine, but each keeps both cores busy for minutes (two at
 # once took twice as long each, measured 2026-12-17). The e2e cases of known issues
 # (KnownIssues/..., figures printed, nothing asserted) run with `ctest -R KnownIssues`.
-# Label `long` (the door over simple discovery across three hosts, whose small case runs in
-# seconds) is left out: `tests/run.sh -L long` runs it.
 # The first run includes the fuzz targets (tests/fuzz): label fuzz (seeds, committed regression
 # inputs, deterministic corruptions) and, when clang's libFuzzer links, label fuzz_live (each
 # target fuzzed for AJAR_FUZZ_SECONDS, 15 s).
 status=0
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 -LE e2e || status=$?
-ctest --test-dir build --output-on-failure --timeout 1500 -L e2e -LE long -E KnownIssues || status=$?
+ctest --test-dir build --output-on-failure --timeout 1500 -L e2e -E KnownIssues || status=$?
 exit "$status"

@@ -175,18 +175,11 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
     ajar_ft_sensor ajar_camera ajar_perception)
   # One add_test per case, not gtest_discover_tests: that writes a list of LABELS unquoted into
   # its generated file (CMake 3.25), and every label after the first is lost.
-  # The door over a Discovery Server without multicast, in every test run; the same door over
-  # simple discovery is label `long` (tests/run.sh leaves it out: its small case is
-  # TwoHostsOverSimpleDiscoveryEndTogether below; run it with `tests/run.sh -L long`).
-  add_test(NAME Distributed.DiscoveryServerWithoutMulticast
-    COMMAND distributed_door_test --gtest_filter=Distributed.DiscoveryServerWithoutMulticast
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Distributed.DiscoveryServerWithoutMulticast PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600
-    LABELS "e2e;distributed")
-  add_test(NAME Distributed.SimpleDiscovery COMMAND distributed_door_test --gtest_filter=Distributed.SimpleDiscovery
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Distributed.SimpleDiscovery PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600
-    LABELS "e2e;distributed;long")
+  foreach(case SimpleDiscovery DiscoveryServerWithoutMulticast)
+    add_test(NAME Distributed.${case} COMMAND distributed_door_test --gtest_filter=Distributed.${case}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Distributed.${case} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 600 LABELS "e2e;distributed")
+  endforeach()
   # Seconds, not minutes: with the other integration tests.
   foreach(case TwoHostsOverADiscoveryServerEndTogether TwoHostsOverSimpleDiscoveryEndTogether)
     add_test(NAME Distributed.${case} COMMAND distributed_door_test --gtest_filter=Distributed.${case}

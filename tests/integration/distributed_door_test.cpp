@@ -181,9 +181,8 @@ void run_case(const Case& c) {
 // The launch itself across two hosts, in seconds (label integration): the listener on b ends the
 // run (until_exit_of), its launch exits 0, and a's launch ends by itself on the listener's
 // departure (remote_end.hpp, stop_all); over a Discovery Server on b (no multicast on the
-// bridge), the server relays it before it stops. Over simple discovery this is the small case of
-// the door run `Distributed.SimpleDiscovery` (label long, see CMakeLists.txt): multicast
-// discovery across hosts. Domains kDistributedTwoHosts, kDistributedTwoHostsSimple.
+// bridge), the server relays it before it stops; over simple discovery, multicast carries it.
+// Domains kDistributedTwoHosts, kDistributedTwoHostsSimple.
 void run_two_hosts(const std::string& prefix, const std::string& subnet, int domain, bool discovery_server) {
   ajar::test::domain::Claim claim(domain);
   ASSERT_TRUE(claim.ok()) << claim.error();

@@ -128,6 +128,7 @@ class SimLockstepTest : public ::testing::Test {
       std::lock_guard<std::mutex> lock(mutex_);
       if (s.step() != last_step_ && s.step() != last_step_ + 1 && last_step_ != UINT64_MAX) skipped_ = true;
       last_step_ = s.step();
+      if (s.step() == 400) states_at_400_.push_back(q);
       count("hw/arm/state");
       answer = s.step() < answer_until_;
     }
@@ -161,6 +162,7 @@ class SimLockstepTest : public ::testing::Test {
   int64_t last_clock_ns_ = -1;
   int clock_backwards_ = 0;
   int64_t max_back_ns_ = 0;
+  std::vector<std::array<double, 7>> states_at_400_;  // every copy of step 400's state received
   bool skipped_ = false, latched_ = false;
   double ft_y_ = 0, width_ = 0;
   size_t kinect_valid_ = 0;
@@ -193,6 +195,14 @@ TEST_F(SimLockstepTest, PublishesEveryDeviceTopicAndAdvancesOnlyWhenAnswered) {
   EXPECT_GT(kinect_valid_, 640u * 480u / 2);
   // Unanswered, the world stands still at step 400 (it may publish step 400 again).
   EXPECT_FALSE(wait(500ms, [&] { return last_step_ > 400; }));
+  // What it publishes again is the very sample of step 400: a new reading would carry new encoder
+  // noise, and its draws would shift the world's noise stream by as many resends as the wall
+  // clock caused (two runs of one seed parted so under load, 2026-12-21).
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ASSERT_GE(states_at_400_.size(), 2u) << "step 400's state was not sent again while unanswered";
+    for (const auto& q : states_at_400_) EXPECT_EQ(q, states_at_400_.front()) << "a resent state differs from the first";
+  }
   // Answering again resumes it; a gripper command is applied in sim time.
   device::msg::GripperCommand g;
   g.mode(device::msg::GripperCommand_Constants::POSITION);

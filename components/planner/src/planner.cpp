@@ -27,6 +27,7 @@ void Planner::start(const Goal& g, double now) {
   home_valid_ = false;
   hold_ = false;
   approaches_ = 0;
+  looked_back_ = false;
   look_ = Look::kAny;
   mistakes_on_variant_ = 0;
   refused_sides_.clear();

@@ -23,6 +23,20 @@ void Planner::do_perceive(const Inputs& in, double now) {
     // handle comes (a source that answers once per goal; a door the last attempt left ajar).
     const bool reuse = look_ == Look::kFreshOrLast && door_.found && now - phase_start_ > s_.retry_observation_wait;
     if (!reuse) {
+      // Perception answers, and does not find the handle: the robot's own arm may hide it, or it
+      // is at the edge of the view. Back away once and look again (planner.proto, look_back_*).
+      if (ours && !in.observation->found && !s_.fixed_base && !looked_back_ && s_.look_back_distance > 0.0 &&
+          now - phase_start_ > s_.look_back_after) {
+        Eigen::Vector3d away = shoulder_W() - goal_.designated_point_W;
+        away.z() = 0.0;
+        if (away.norm() > 1e-6) {
+          looked_back_ = true;
+          approach_dir_W_ = away / away.norm();
+          approach_duration_ = s_.look_back_distance / s_.base_speed;
+          enter(Phase::kApproach, now, "look back", "handle not found: " + in.observation->reason);
+          return;
+        }
+      }
       if (now - phase_start_ > s_.perceive_timeout) {
         const std::string why = ours && !in.observation->found ? in.observation->reason
                                                                : "no door/observation for this task";

@@ -131,7 +131,8 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.push_max_wrist_distance(), "push_max_wrist_distance", s.push_max_wrist_distance, error) &&
             take(p.base_door_clearance(), "base_door_clearance", s.base_door_clearance, error) &&
             take(p.base_follow_gain(), "base_follow_gain", s.base_follow_gain, error) &&
-            take(p.base_follow_max(), "base_follow_max", s.base_follow_max, error);
+            take(p.base_follow_max(), "base_follow_max", s.base_follow_max, error) &&
+            take(p.look_back_after(), "look_back_after", s.look_back_after, error);
   if (!ok) return false;
   if (rate > 0.0) {
     if (rate < 10.0 || rate > 100.0) {
@@ -147,6 +148,11 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
   if (p.pull_limit_steps() > 0) s.pull_limit_steps = p.pull_limit_steps();
   if (p.max_approaches() > 0) s.max_approaches = p.max_approaches();
   s.fixed_base = p.fixed_base();
+  if (!std::isfinite(p.look_back_distance())) {
+    error = "planner parameter look_back_distance is not a number: give metres, or a negative value for never";
+    return false;
+  }
+  if (p.look_back_distance() != 0.0) s.look_back_distance = p.look_back_distance();
   if (s.approach_margin >= s.reach) {
     error = "planner parameter approach_margin must be below reach";
     return false;

@@ -408,9 +408,10 @@ void SimNode::run_lockstep() {
         last_resend = now;
         resend_clock_locked();
         if (half_ == Half::kSamples && !answered_step_) {
-          builtin_interfaces::msg::Time t;
-          set_stamp(t, sim_stamp());
-          publish_state(t, world_->step_count());
+          // The very sample of this step again, not a new reading: world_->arm() draws encoder
+          // noise, and a reading per resend moved the noise stream by as many draws as the wall
+          // clock caused resends (LockstepDeterminism parted under load 40, 2026-12-21).
+          arm_state_->publish(state_msg_);
         }
         if (now - last_log > std::chrono::seconds(5)) {
           last_log = now;

@@ -432,5 +432,65 @@ TEST(PlannerCore, NoObservationFailsAfterTheTimeout) {
   EXPECT_EQ(p.status().outcome, task::Outcome::kNotFound);
 }
 
+// Perception answers "not found" (the robot's own arm hides the handle): after look_back_after
+// the base backs away from the designated point by look_back_distance, once, and the task goes
+// on with the handle seen from there; the base displacement rides on the way home as any approach.
+TEST(PlannerCore, AHandleNotFoundIsLookedForAgainFromFartherBackOnce) {
+  PlannerSettings s;
+  s.perceive_timeout = 20.0;
+  Planner p(s);
+  GraspWorld w;
+  DoorView hidden;
+  hidden.task_id = "t1";
+  hidden.found = false;
+  hidden.reason = "no handle: 0 clusters in front of the door";
+  Inputs in = w.step(Outputs{}, kDt);
+  in.goal = goal(Direction::kPull);
+  in.observation = hidden;
+  Outputs o = p.step(in, 0.0, kDt);
+  Eigen::Vector3d driven = Eigen::Vector3d::Zero();
+  double first_base_t = -1.0, t = kDt, farthest_back = 0.0;
+  bool backed = false;
+  // Not found until the base has backed away and stopped, then found (stamped after that).
+  for (; t < 12.0 && !o.finished; t += kDt) {
+    in = w.step(o, kDt);
+    backed = backed || (driven.x() < -0.29 && !o.base);  // seen from there on
+    in.observation = backed ? door_view(HandleType::kLever, w.handle0) : hidden;
+    in.observation->task_id = "t1";
+    in.observation->stamp = t;
+    o = p.step(in, t, kDt);
+    if (o.base) {
+      if (first_base_t < 0.0) first_base_t = t;
+      driven += kDt * Eigen::Vector3d(o.base->vx, o.base->vy, 0.0);
+      farthest_back = std::min(farthest_back, driven.x());
+    }
+    if (p.phase() != Phase::kPerceive && p.phase() != Phase::kApproach) break;
+  }
+  EXPECT_NEAR(first_base_t, s.look_back_after, 2 * kDt) << "the base did not back away after look_back_after";
+  // (From there the handle is out of reach: the usual approach then drives in again.)
+  EXPECT_NEAR(farthest_back, -s.look_back_distance, 0.02) << "the base backed away " << farthest_back << " m";
+  EXPECT_NEAR(driven.y(), 0.0, 1e-9);
+  EXPECT_NE(p.phase(), Phase::kFailed) << p.status().reason;
+  EXPECT_NE(p.phase(), Phase::kPerceive) << "the handle seen after backing away started no attempt";
+  // Once per task: still not found after backing away, the task fails at perceive_timeout.
+  Planner q(s);
+  GraspWorld w2;
+  in = w2.step(Outputs{}, kDt);
+  in.goal = goal(Direction::kPull);
+  in.observation = hidden;
+  o = q.step(in, 0.0, kDt);
+  double backed_total = 0.0;
+  for (t = kDt; t < 40.0 && !o.finished; t += kDt) {
+    in = w2.step(o, kDt);
+    in.observation = hidden;
+    in.observation->stamp = t;
+    o = q.step(in, t, kDt);
+    if (o.base) backed_total += kDt * std::abs(o.base->vx);
+  }
+  EXPECT_EQ(q.phase(), Phase::kFailed);
+  EXPECT_EQ(q.status().outcome, task::Outcome::kNotFound);
+  EXPECT_NEAR(backed_total, s.look_back_distance, 0.02) << "backed away more than once";
+}
+
 }  // namespace
 }  // namespace ajar::planner

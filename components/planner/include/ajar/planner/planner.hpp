@@ -121,6 +121,7 @@ class Planner {
   // Base approach (seed 001 V): displacement dead-reckoned from the commanded base velocity, in W
   // (the base does not turn), kept across tasks since W is the base frame at start.
   int approaches_ = 0;
+  bool looked_back_ = false;  // the base backed away once this task to see the handle
   Eigen::Vector3d base_offset_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d approach_dir_W_ = Eigen::Vector3d::Zero();
   double approach_duration_ = 0.0;  // [s]

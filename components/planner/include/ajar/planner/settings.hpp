@@ -147,6 +147,10 @@ struct PlannerSettings {
   double base_follow_gain = 2.0;     // [1/s]
   double base_follow_max = 0.8;      // [m] per operation
   bool fixed_base = false;           // no base to move: no approach, no following (planner.proto)
+  // Not found for look_back_after of PERCEIVE: the base backs away look_back_distance from the
+  // designated point and perception looks again, once per task (planner.proto says why).
+  double look_back_after = 4.0;     // [s]
+  double look_back_distance = 0.3;  // [m] <= 0: never
   double stiffness_scale = 1.0;
   double perceive_timeout = 10.0;
   double phase_timeout = 60.0;

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 
 #include "ajar/runtime/log.hpp"
@@ -220,11 +223,29 @@ void ReaderBase::on_liveliness_changed(dds::DataReader*, const dds::LivelinessCh
   if (s.alive_count_change > 0) fn(false);
 }
 
+namespace {
+// A process that makes several participants from one file (`ajar eval`, a trial per deployment;
+// tests) loads it once: Fast DDS logs an "Error adding profile" for every profile of a file
+// loaded again (28 lines per trial of `ajar eval` with ajar_qos.xml), though nothing is wrong.
+bool load_profiles_once(dds::DomainParticipantFactory& factory, const std::string& file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  const std::string key = ec ? file : canonical.string();
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(key)) return true;
+  if (factory.load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) return false;
+  loaded.insert(key);
+  return true;
+}
+}  // namespace
+
 Participant::Participant(const ParticipantOptions& options)
     : network_(options.network), log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
   ajar::msgs::register_all_type_objects();
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  if (!options.qos_file.empty() && factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
+  if (!options.qos_file.empty() && !load_profiles_once(*factory, options.qos_file)) {
     throw std::runtime_error("cannot load Fast DDS XML profiles '" + options.qos_file +
                              "' (check the deployment's qos_file and the XML syntax)");
   }

@@ -58,6 +58,14 @@ ArmNode::ArmNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
   ep_reader_ = ctx.make_reader<ajar::msg::EquilibriumPointPubSubType>(
       "arm/equilibrium_point", "command", [this](const ajar::msg::EquilibriumPoint& ep) { on_equilibrium_point(ep); });
   ctx.on_liveliness_lost(ep_reader_, [this] {
+    // On sim time the lease (1 s of wall time) is no measure of the planner: on a loaded machine
+    // its announcements came late while the world ran slowly, and the arm held in the middle of a
+    // task, a different run on a busier machine (ajar eval --jobs 2, 2026-12-21). There a planner
+    // that stops is caught by command_timeout (sim s) and, in lockstep, stops the world itself.
+    if (ctx_.clock().is_sim()) {
+      ctx_.log().info("the planner's liveliness on arm/equilibrium_point lapsed on the wall clock: not acted on, on sim time");
+      return;
+    }
     std::lock_guard<std::mutex> lock(inbox_mutex_);
     pending_lost_ = "the planner lost liveliness on arm/equilibrium_point";
   });

@@ -58,6 +58,13 @@ MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
   ep_reader_ = ctx.make_reader<ajar::msg::EquilibriumPointPubSubType>(
       "arm/equilibrium_point", "command", [](const ajar::msg::EquilibriumPoint&) {});
   ctx.on_liveliness_lost(ep_reader_, [this] {
+    // On sim time a 1 s wall lease lapses on a loaded machine while the planner is alive (the
+    // arm says why, arm_node.cpp): a planner that died is seen when its writer goes or is
+    // replaced by its restart (watched_ below), in sim time.
+    if (ctx_.clock().is_sim()) {
+      ctx_.log().info("the planner's liveliness on arm/equilibrium_point lapsed on the wall clock: not a loss on sim time");
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     liveliness_lost_.push_back("arm/equilibrium_point (planner)");
   });

@@ -3,6 +3,9 @@
 add_subdirectory(runtime)
 # The planner-monitor vocabulary (no DDS): built with the runtime, whichever parts are chosen.
 add_subdirectory(task)
+# MCAP traces of the bus: record, play (the replay emulator ajar_play), synthesise, inspect.
+# Before hw_emulators/: netft (fed by hw/ft/raw or a trace) needs ajar_mcap.
+ajar_add_part(trace)
 ajar_add_part(demo)
 ajar_add_part(tactile)
 ajar_add_part(ft_sensor)

@@ -268,7 +268,7 @@ int launch(const LaunchOptions& given) {
     children.push_back(std::move(c));
     if (comp.source() == ajar::config::SOURCE_REPLAY) {
       // Replay emulator: plays the recorded hw/* topics of this driver from its `trace` in place
-      // of the device (hw_emulators/trace, `ajar_play --component <driver>`), then ends.
+      // of the device (components/trace, `ajar_play --component <driver>`), then ends.
       Child replay;
       replay.config = comp;
       replay.config.set_name(comp.name() + "/replay");
@@ -278,7 +278,7 @@ int launch(const LaunchOptions& given) {
       const std::string play = bin + "/ajar_play";
       if (access(play.c_str(), X_OK) != 0) {
         std::cerr << options.deployment << ": component '" << comp.name() << "' has source SOURCE_REPLAY but there is no "
-                  << play << " (build hw_emulators/trace)\n";
+                  << play << " (build components/trace)\n";
         return 2;
       }
       if (comp.trace().empty()) {

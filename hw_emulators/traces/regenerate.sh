@@ -2,7 +2,7 @@
 # Regenerates the shipped golden traces (door, drawer, slip, locked) from the emulated world:
 # ajar_trace_world runs `ajar launch` of the MuJoCo world in lockstep (seed 1) with the arm,
 # tactile and F/T drivers, the planner and the monitor, plays perception from the world geometry,
-# and records the device data (hw/*) and the drivers' outputs (see hw_emulators/trace/tools/
+# and records the device data (hw/*) and the drivers' outputs (see components/trace/tools/
 # world_golden.cpp for the topic list). The world is deterministic for the same commands; the
 # planner reads its inputs as they arrive, so a new run agrees closely with the last, not bitwise:
 # after regenerating, the golden driver tests compare against the new outputs.

@@ -1,4 +1,4 @@
-// libFuzzer target for the schema-driven CDR decoder (hw_emulators/trace/src/cdr_decoder.cpp)
+// libFuzzer target for the schema-driven CDR decoder (components/trace/src/cdr_decoder.cpp)
 // that `ajar trace cat`, the golden-trace comparisons and the eval use on samples read from
 // trace files: any bytes must decode or give a CdrError naming the byte offset, never a crash,
 // a hang or an allocation the sample's size does not justify.

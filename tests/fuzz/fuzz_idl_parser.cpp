@@ -1,4 +1,4 @@
-// libFuzzer target for the IDL parser (hw_emulators/trace/src/idl_parser.cpp): a trace's
+// libFuzzer target for the IDL parser (components/trace/src/idl_parser.cpp): a trace's
 // `omgidl` schema is text from the file, so any text must give a Schema or an IdlError naming
 // line and column, never a crash, a hang or unbounded memory. Each parsed struct's largest CDR
 // size is computed too (recursive types, huge array dimensions).

@@ -1,4 +1,4 @@
-// libFuzzer target for the MCAP reader (hw_emulators/trace): any byte string must give either a
+// libFuzzer target for the MCAP reader (components/trace): any byte string must give either a
 // readable trace or a TraceError, never a crash, a hang or an unbounded allocation. Exercises the
 // indexed open, the recovery scan, the message cursor (decompression, CRC, indexes) and check().
 // Seeds: small traces of each compression, closed and as a killed recorder leaves them.

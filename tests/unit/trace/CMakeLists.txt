@@ -1,4 +1,4 @@
-# unit tests of trace (hw_emulators/trace): MCAP writer/reader, recovery, hostile input, IDL/CDR, QoS.
+# unit tests of trace (components/trace): MCAP writer/reader, recovery, hostile input, IDL/CDR, QoS.
 if(NOT TARGET ajar_mcap)  # AJAR_PARTS leaves trace out
   return()
 endif()

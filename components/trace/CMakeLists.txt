@@ -1,4 +1,4 @@
-# hw_emulators/trace: MCAP traces of the DDS bus.
+# components/trace: MCAP traces of the DDS bus.
 #   ajar_mcap          MCAP writer/reader (no DDS): chunks, zstd/lz4, CRC, indexes, recovery
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)

@@ -3,6 +3,7 @@
 #                  hold / deadline logic, gripper and base command limits; no DDS (unit-tested)
 #   ajar_arm_node  the node binding the core to hw/arm/*, arm/*, gripper/*, base/* topics
 #   ajar_arm       binary build/bin/ajar_arm --deployment FILE --component NAME
+# Folders: src/ and include/ the core, node/ the node and its main.cpp.
 find_package(orocos_kdl REQUIRED)
 
 add_library(ajar_arm_core STATIC
@@ -17,9 +18,9 @@ target_include_directories(ajar_arm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(ajar_arm_core PUBLIC ajar_config ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
 
 if(TARGET ajar_runtime)
-  add_library(ajar_arm_node STATIC src/arm_messages.cpp src/arm_node.cpp)
-  target_include_directories(ajar_arm_node PUBLIC src)
+  add_library(ajar_arm_node STATIC node/arm_messages.cpp node/arm_node.cpp)
+  target_include_directories(ajar_arm_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
   target_link_libraries(ajar_arm_node PUBLIC ajar_arm_core ajar_runtime ajar_msgs)
-  add_executable(ajar_arm src/main.cpp)
+  add_executable(ajar_arm node/main.cpp)
   target_link_libraries(ajar_arm PRIVATE ajar_arm_node)
 endif()

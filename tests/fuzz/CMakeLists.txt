@@ -180,7 +180,7 @@ if(TARGET ajar_planner_node AND TARGET ajar_monitor_node AND TARGET ajar_arm_nod
     LIBS ajar_planner_node ajar_monitor_node ajar_arm_node ajar_sim_core ajar_ft_sensor_core ajar_tactile_core ajar_msgs
     INSTRUMENT ${PROJECT_SOURCE_DIR}/components/planner/node/convert.cpp
                ${PROJECT_SOURCE_DIR}/components/monitor/node/convert.cpp
-               ${PROJECT_SOURCE_DIR}/components/arm/src/arm_messages.cpp
+               ${PROJECT_SOURCE_DIR}/components/arm/node/arm_messages.cpp
     INSTRUMENT_LIBS ajar_planner_core ajar_monitor_core ajar_arm_core ajar_ft_sensor_core ajar_tactile_core
     GENERATED 200)
 endif()

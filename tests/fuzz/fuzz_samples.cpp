@@ -3,7 +3,7 @@
 // support decodes each sample, with random sizes of strings and sequences and random values,
 // NaN and infinities included). What each node does on a sample is replayed without DDS, with
 // the node's own conversion functions and cores (planner/node/convert.cpp, monitor/node/
-// convert.cpp, arm/src/arm_messages.cpp and command_limits, ft_sensor processor, tactile
+// convert.cpp, arm/node/arm_messages.cpp and command_limits, ft_sensor processor, tactile
 // processor), the node glue being the few lines of each *_node.cpp quoted below.
 // Findings (abort with a message): a crash, a sanitizer report, or a non-finite value in what
 // reaches the arm or the robot: the planner's equilibrium point, stiffness, gripper and base

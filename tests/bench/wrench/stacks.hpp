@@ -2,7 +2,7 @@
 // one small interface so the measuring code (bench_wrench_latency.cpp) is the same for all:
 //   ajar     components/runtime (Participant, typed Writer/Reader) with the project's QoS for
 //            ft/wrench: deployments/qos/ajar_qos.xml "sensor_1khz" (best effort, volatile, keep
-//            last 20, deadline 50 ms), as components/ft_sensor/src/ft_sensor_node.hpp states it
+//            last 20, deadline 50 ms), as components/ft_sensor/node/ft_sensor_node.hpp states it
 //   fastdds  raw Fast DDS 2.9.1 DDS API, same type (fastddsgen geometry_msgs::msg::WrenchStamped)
 //            and the same XML profile, a DataReaderListener that take_next_sample()s into a sample
 //            of its own: what an application without ajar would write

@@ -1,11 +1,11 @@
 # unit tests of camera (core library, no DDS)
 ajar_add_gtest(test_camera_core
-  SOURCES test_depth_conversion.cpp test_camera_model.cpp test_point_cloud.cpp
-          test_planar_scan.cpp test_rate_divider.cpp
+  SOURCES depth_conversion_test.cpp camera_model_test.cpp point_cloud_test.cpp
+          planar_scan_test.cpp rate_divider_test.cpp
   LIBS ajar_camera_core
   LABELS unit camera)
 # the node's messages and parameters (generated types and protobuf, no participant)
 ajar_add_gtest(test_camera_node_parts
-  SOURCES test_camera_messages.cpp test_latest_worker.cpp
+  SOURCES camera_messages_test.cpp latest_worker_test.cpp
   LIBS ajar_camera_node
   LABELS unit camera)

@@ -1,43 +1,43 @@
 # unit tests of the semantic monitor core (no DDS), scripted inputs.
 ajar_add_gtest(monitor_core_test
-  SOURCES test_monitor_core.cpp
+  SOURCES monitor_core_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_settings_test
-  SOURCES test_monitor_settings.cpp
+  SOURCES monitor_settings_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 # One test per detector (components/monitor/include/ajar/monitor/detectors/).
 ajar_add_gtest(monitor_slip_detector_test
-  SOURCES test_slip_detector.cpp
+  SOURCES slip_detector_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_wrong_direction_detector_test
-  SOURCES test_wrong_direction_detector.cpp
+  SOURCES wrong_direction_detector_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_blocked_detector_test
-  SOURCES test_blocked_detector.cpp
+  SOURCES blocked_detector_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_locked_detector_test
-  SOURCES test_locked_detector.cpp
+  SOURCES locked_detector_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_sensor_watchdog_test
-  SOURCES test_sensor_watchdog.cpp
+  SOURCES sensor_watchdog_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_component_watchdog_test
-  SOURCES test_component_watchdog.cpp
+  SOURCES component_watchdog_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 ajar_add_gtest(monitor_verdict_detector_test
-  SOURCES test_verdict_detector.cpp
+  SOURCES verdict_detector_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)
 # The composition: what Monitor keeps across detectors.
 ajar_add_gtest(monitor_compose_test
-  SOURCES test_monitor_compose.cpp
+  SOURCES monitor_compose_test.cpp
   LIBS ajar_monitor_core
   LABELS unit monitor)

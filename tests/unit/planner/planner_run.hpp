@@ -1,5 +1,5 @@
 // Steps a whole Planner against a world of door_world.hpp until its task ends, at 50 Hz, for the
-// planner core tests (test_planner_core.cpp, test_planner_retries.cpp).
+// planner core tests (planner_core_test.cpp, planner_retries_test.cpp).
 #pragma once
 
 #include <cmath>

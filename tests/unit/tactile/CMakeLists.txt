@@ -4,9 +4,9 @@ if(NOT TARGET ajar_tactile_core)  # AJAR_PARTS left the component out
 endif()
 ajar_add_gtest(test_tactile_core
   SOURCES
-    test_tactile_calibration.cpp
-    test_tactile_moments.cpp
-    test_tactile_pairs.cpp
-    test_tactile_config.cpp
+    tactile_calibration_test.cpp
+    tactile_moments_test.cpp
+    tactile_pairs_test.cpp
+    tactile_config_test.cpp
   LIBS ajar_tactile_core
   LABELS unit tactile)

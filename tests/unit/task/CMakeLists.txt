@@ -1,5 +1,5 @@
 # The planner-monitor vocabulary (components/task), without DDS.
 ajar_add_gtest(task_vocabulary_test
-  SOURCES test_vocabulary.cpp
+  SOURCES vocabulary_test.cpp
   LIBS ajar_task_vocabulary
   LABELS unit planner monitor)

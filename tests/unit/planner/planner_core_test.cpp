@@ -1,5 +1,5 @@
 // The planner core against the quasi-static worlds of door_world.hpp, stepped at 50 Hz
-// (planner_run.hpp); its retries are in test_planner_retries.cpp.
+// (planner_run.hpp); its retries are in planner_retries_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>

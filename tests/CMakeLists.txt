@@ -1,7 +1,8 @@
 # Every test runs through CTest. Unit tests live in tests/unit/<part>/, integration tests (separate
 # processes over DDS, fault cases among them) in tests/integration/, benchmarks in tests/bench/
 # (run in full by tests/bench/run.sh; in CTest only as short smoke cases, label bench), fuzz
-# targets in tests/fuzz/, the project built on an installed ajar in tests/package/.
+# targets in tests/fuzz/, the project built on an installed ajar in tests/package/. Test files are
+# named <unit>_test.cpp (benchmarks bench_<unit>.cpp, fuzz targets fuzz_<target>.cpp).
 #
 # ajar_add_gtest(<name> SOURCES ... LIBS ... [LABELS ...])
 function(ajar_add_gtest name)

@@ -138,8 +138,11 @@ void Planner::handle_events(const Inputs& in, double now) {
                         p == Phase::kCheck;
     switch (e) {
       case EventKind::kSlip:
-        // Procedure 2: open the gripper, back to the initial position, redo the task.
-        if (acting) mistake(now, "monitor: SLIP", false);
+        // Procedure 2: open the gripper, back to the initial position, redo the task. Not once the
+        // opening reached its goal: the door is open, a handle let go in CHECK takes nothing back
+        // (seen: the default door pulled past 35 degrees, the fingers then at 0 N, and the retry's
+        // way home met the open door at 68 N).
+        if (acting && !(p == Phase::kCheck && evidence_.goal_reached)) mistake(now, "monitor: SLIP", false);
         break;
       case EventKind::kWrongDirection:
         if (acting) mistake(now, "monitor: WRONG_DIRECTION", true);

@@ -70,6 +70,8 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.door_decision_angle_deg(), "door_decision_angle_deg", s.door_decision_angle, error, kDeg) &&
             take(p.door_done_angle_deg(), "door_done_angle_deg", s.door_done_angle, error, kDeg) &&
             take(p.drawer_done_travel(), "drawer_done_travel", s.drawer_done_travel, error) &&
+            take(p.door_open_angle_deg(), "door_open_angle_deg", s.door_open_angle, error, kDeg) &&
+            take(p.drawer_open_travel(), "drawer_open_travel", s.drawer_open_travel, error) &&
             take(p.pull_speed(), "pull_speed", s.pull_speed, error) &&
             take(p.pull_stall_time(), "pull_stall_time", s.pull_stall_time, error) &&
             take(p.pull_stall_distance(), "pull_stall_distance", s.pull_stall_distance, error) &&
@@ -159,6 +161,11 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
   }
   if (s.force_stop_margin >= s.force_limit) {
     error = "planner parameter force_stop_margin must be below force_limit";
+    return false;
+  }
+  if (s.door_open_angle > s.door_done_angle || s.drawer_open_travel > s.drawer_done_travel) {
+    error = "planner parameters door_open_angle_deg / drawer_open_travel (what counts as open) must not exceed "
+            "door_done_angle_deg / drawer_done_travel (the goal the pull aims at)";
     return false;
   }
   if (s.slip_force >= s.force_limit) {

@@ -56,6 +56,31 @@ TEST(PlannerCore, SlipEventMakesThePlannerReleaseRetreatAndRetry) {
   EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
 }
 
+// A SLIP raised in CHECK after the pull reached its goal takes nothing back: the door is open, the
+// task ends a success without a retry (seen on the default door: the retry's way home met the open
+// door at 68 N). The pull also unloads at its goal, so CHECK does not go on pulling.
+TEST(PlannerCore, ASlipInTheCheckAfterTheGoalIsNotAMistake) {
+  Planner p(test::grasp_world_settings());
+  GraspWorld w;
+  bool slipped = false;
+  double check_force = 0.0;
+  run(p, w, door_view(HandleType::kPull, w.handle0), goal(Direction::kPull), 90.0,
+      [&](double, Inputs& in, const Planner& pl) {
+        if (pl.phase() != Phase::kCheck) return;
+        if (in.wrench) check_force = std::max(check_force, in.wrench->force_W.norm());
+        if (!slipped) {
+          slipped = true;
+          w.grasped = false;  // the handle let go of
+          in.events.push_back(EventKind::kSlip);
+        }
+      });
+  ASSERT_TRUE(slipped);
+  EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+  EXPECT_EQ(p.status().outcome, task::Outcome::kSuccess);
+  EXPECT_EQ(p.status().attempt, 1u);
+  EXPECT_LT(check_force, p.settings().force_limit - p.settings().force_stop_margin);
+}
+
 // Back home for a retry, the planner looks again: an observation stamped before it came home
 // (made while the gripper was at the door) does not count; a fresh one is taken at once, and
 // without one the retry goes on after retry_observation_wait with the observation it had.

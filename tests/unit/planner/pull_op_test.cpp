@@ -162,6 +162,24 @@ TEST(PullOp, AGripperThatDoesNotAdvanceStallsThePull) {
   EXPECT_NEAR((h.ep.translation() - w.X_WG.translation()).norm(), 0.0, 1e-9);  // stopped where it is
 }
 
+// Stopped by the arm's reach between what counts as open (35 degrees) and the goal (40): the door
+// is open, and the check is told so.
+TEST(PullOp, AStallPastTheOpenAngleShortOfTheGoalHasOpenedTheDoor) {
+  GraspWorld w;
+  const double stop = 37.5 * M_PI / 180.0;
+  w.reach_min_x = w.handle(stop).x();  // the arm's reach stops the gripper there
+  OpHarness h = holding(w);
+  h.settings.base_follow_max = 0.0;
+  ASSERT_GT(stop, h.settings.door_open_angle);
+  ASSERT_LT(stop, h.settings.door_done_angle);
+  PullOp op(h.settings);
+  ASSERT_EQ(h.run(w, op, 60.0), OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason,
+            "the pull stalled (the gripper did not advance 10 mm in 5 s), the door past door_open_angle");
+  EXPECT_TRUE(h.evidence.goal_reached);
+  EXPECT_NEAR(w.q, stop, 1.0 * M_PI / 180.0);
+}
+
 // The elbow stops the wrist 0.44 m from the shoulder: without the base the pull stalls some
 // degrees open; with it, the base backs away, keeping the wrist pull_keep_wrist_distance from the
 // shoulder, and the door reaches its angle. The base stops with the pull.

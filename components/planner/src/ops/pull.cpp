@@ -127,9 +127,17 @@ OpResult PullOp::pull(OpContext& c) {
   if ((door && swept && *swept >= s.door_done_angle) ||
       (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_done_travel)) {
     c.evidence.goal_reached = true;
+    // Unload, as at the force stop: the equilibrium point leads the gripper by the pull's
+    // compliance, and left there it goes on pulling through CHECK (seen: 45 N in the check, the
+    // handle then pulled out of the fingers).
+    c.ep = g.X_WG;
+    c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * s.pull_unload * g.X_WG.linear().col(2);
     st.reason = door ? "door turned past door_done_angle" : "drawer past drawer_done_travel";
     return OpResult::kDone;
   }
+  // Stopped short of the goal, the door may still be open enough: the check then calls it done.
+  const bool open_enough = (door && swept && *swept >= s.door_open_angle) ||
+                           (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
   if (travel < s.probe_travel && c.force_norm() > s.probe_force) {
     c.ep = g.X_WG;
     c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * s.pull_unload * g.X_WG.linear().col(2);
@@ -147,6 +155,10 @@ OpResult PullOp::pull(OpContext& c) {
     c.ep = g.X_WG;
     c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * s.pull_unload * g.X_WG.linear().col(2);
     st.reason = sense_ == Sense::kPull ? "pull force above force_limit" : "grasped push force above force_limit";
+    if (open_enough) {
+      c.evidence.goal_reached = true;
+      st.reason += door ? ", the door past door_open_angle" : ", the drawer past drawer_open_travel";
+    }
     return OpResult::kDone;
   }
   if ((g.X_WG.translation() - progress_W_).norm() >= s.pull_stall_distance) {
@@ -158,6 +170,10 @@ OpResult PullOp::pull(OpContext& c) {
     st.reason = std::string(sense_ == Sense::kPull ? "the pull" : "the grasped push") + " stalled (the gripper did not advance " +
                 std::to_string(static_cast<int>(s.pull_stall_distance * 1000.0)) + " mm in " +
                 std::to_string(static_cast<int>(s.pull_stall_time)) + " s)";
+    if (open_enough) {
+      c.evidence.goal_reached = true;
+      st.reason += door ? ", the door past door_open_angle" : ", the drawer past drawer_open_travel";
+    }
     return OpResult::kDone;
   }
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.

@@ -147,6 +147,16 @@ Pose PullController::update(const Pose& ep, const Pose& X_WG,
   };
   Eigen::Vector3d dtheta = fuse(dtheta_ft, dtheta_tactile);
   if (hold_turn_) dtheta -= dtheta.dot(z) * z;
+  // A door's hinge is vertical and a drawer runs level: the handle never pitches, so no
+  // correction tilts the approach axis out of the horizontal (the rotation about the horizontal
+  // axis normal to z_G). Left to the loops, the default lever door's spring torque was integrated
+  // into a 45-degree upward tilt: the pull, along -z_G, then dragged the lever down to its stop
+  // and the door's angle from the handle's path read 8 degrees at 32 (48 N).
+  const Eigen::Vector3d pitch_axis = Eigen::Vector3d::UnitZ().cross(z);
+  if (pitch_axis.norm() > 0.2) {
+    const Eigen::Vector3d h = pitch_axis.normalized();
+    dtheta -= dtheta.dot(h) * h;
+  }
   Eigen::Vector3d dx = fuse(dx_ft, dx_tactile);
   // Safety caps: 0.5 rad/s and 0.1 m/s of correction.
   const double max_rot = 0.5 * dt, max_lin = 0.1 * dt;
@@ -154,6 +164,15 @@ Pose PullController::update(const Pose& ep, const Pose& X_WG,
   if (dx.norm() > max_lin) dx *= max_lin / dx.norm();
 
   Pose out = rotate_in_world(ep, dtheta);
+  // Yaw and roll composed still tilt z_G a little (second order): give it back ep's tilt. A
+  // positive turn about up x z lowers z.
+  const Eigen::Vector3d z1 = out.linear().col(2);
+  const Eigen::Vector3d level_axis = Eigen::Vector3d::UnitZ().cross(z1);
+  if (pitch_axis.norm() > 0.2 && level_axis.norm() > 0.2) {
+    const double tilt_now = std::asin(std::clamp(z1.z(), -1.0, 1.0));
+    const double tilt_was = std::asin(std::clamp(z.z(), -1.0, 1.0));
+    out = rotate_in_world(out, (tilt_now - tilt_was) * level_axis.normalized());
+  }
   out.translation() += dx;
   out.translation() -= speed * dt * out.linear().col(2);
   return out;

@@ -164,7 +164,7 @@ TEST(PullController, AHeldTurnGetsNoCorrectionAboutTheApproachAxis) {
   const Pose X = test::start_pose();
   const Eigen::Vector3d z = X.linear().col(2);
   WrenchView w;
-  w.torque_W = 0.8 * z + 0.3 * X.linear().col(0);  // the knob's spring, and a tilt
+  w.torque_W = 0.8 * z + 0.3 * X.linear().col(1);  // the knob's spring, and a yaw (y_G is up)
   TactileView t;
   t.pair_valid = true;
   t.phi = 0.2;  // the handle turning in the fingers
@@ -174,7 +174,30 @@ TEST(PullController, AHeldTurnGetsNoCorrectionAboutTheApproachAxis) {
   c.hold_turn(true);
   ep = c.update(X, X, w, t, Strategy::kFused, 0.02, 0.0);
   EXPECT_NEAR(turn_about(X.linear(), ep.linear(), z), 0.0, 1e-12);
-  EXPECT_GT(rotation_angle(X.linear(), ep.linear()), 1e-4);  // the tilt is still corrected
+  EXPECT_GT(rotation_angle(X.linear(), ep.linear()), 1e-4);  // the yaw is still corrected
+}
+
+// A door's hinge is vertical, a drawer runs level: whatever the torque, the loops never pitch the
+// approach axis out of its tilt from the horizontal (seen: a lever's spring integrated into a
+// 45-degree upward tilt, and the pull along -z_G dragged the lever to its stop at 48 N).
+TEST(PullController, TheApproachAxisNeverPitches) {
+  PlannerSettings s;
+  PullController c(s);
+  Pose X = test::start_pose();
+  const Eigen::Vector3d pitch_axis = X.linear().col(0);  // horizontal, normal to z_G
+  ASSERT_NEAR(pitch_axis.z(), 0.0, 1e-12);
+  WrenchView w;
+  w.torque_W = 0.8 * pitch_axis + 0.3 * Eigen::Vector3d::UnitZ();  // a pitch, and a yaw
+  TactileView t;
+  t.pair_valid = true;
+  t.rho = 0.2;  // and the handle tilting in the fingers
+  t.phi = 0.1;
+  Pose ep = X;
+  for (int i = 0; i < 500; ++i) ep = c.update(ep, ep, w, t, Strategy::kFused, 0.02, s.pull_speed);
+  EXPECT_NEAR(ep.linear().col(2).z(), 0.0, 1e-9);  // still level
+  EXPECT_GT(rotation_angle(X.linear(), ep.linear()), 0.1);  // but it turned (yaw, roll)
+  EXPECT_LT(ep.translation().z() - X.translation().z(), 1e-9);  // and the pull stays level too
+  EXPECT_GT(ep.translation().z() - X.translation().z(), -1e-9);
 }
 
 class PullDoor : public ::testing::TestWithParam<Strategy> {};

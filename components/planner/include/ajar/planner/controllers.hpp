@@ -4,7 +4,9 @@
 //                tactile: P on (rho, theta, phi) from the pads (eq. 9-11), desired 0;
 //   position     F/T: P on the force projected into the plane normal to z_G (eq. 12);
 //                tactile: P on the opposing pads' force difference, along y_G.
-// Both corrections comply: the gripper moves and turns the way the handle pushes and turns it.
+// Both corrections comply: the gripper moves and turns the way the handle pushes and turns it,
+// but never pitches: the approach axis keeps its tilt from the horizontal (a door turns about a
+// vertical hinge, a drawer runs level).
 #pragma once
 
 #include <optional>

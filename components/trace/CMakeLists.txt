@@ -20,8 +20,9 @@ add_library(ajar_mcap STATIC
 target_include_directories(ajar_mcap PUBLIC include)
 target_link_libraries(ajar_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
 
-#   ajar_trace_idl     IDL parser and CDR decoder (no DDS): decode samples from a trace's schema
-add_library(ajar_trace_idl STATIC src/idl_parser.cpp src/idl_schema.cpp src/cdr_decoder.cpp)
+#   ajar_trace_idl     IDL parser and CDR decoder (no DDS): decode samples from a trace's schema;
+#                      the JSON line of a sample `ajar trace cat` and `ajar echo` both print
+add_library(ajar_trace_idl STATIC src/idl_parser.cpp src/idl_schema.cpp src/cdr_decoder.cpp src/sample_json.cpp)
 target_include_directories(ajar_trace_idl PUBLIC include)
 
 #   ajar_trace_schemas the self-contained IDL of every type in idl/msg, generated at build time

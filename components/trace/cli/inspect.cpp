@@ -5,14 +5,12 @@
 #include <ctime>
 #include <iomanip>
 #include <map>
-#include <memory>
 #include <sstream>
 
-#include "ajar/trace/cdr.hpp"
 #include "ajar/trace/cli.hpp"
-#include "ajar/trace/idl.hpp"
 #include "ajar/trace/mcap_reader.hpp"
 #include "ajar/trace/qos_yaml.hpp"
+#include "ajar/trace/sample_json.hpp"
 #include "ajar/trace/topic_names.hpp"
 
 namespace ajar::trace {
@@ -131,41 +129,23 @@ int trace_cat(const std::string& file, const CatOptions& options, std::ostream& 
   MessageFilter filter;
   for (const auto& t : options.topics) filter.topics.insert(normalize_topic(t));
   filter.start_time = s.statistics.message_start_time + static_cast<uint64_t>(options.start_s * 1e9);
-  std::map<uint16_t, std::unique_ptr<idl::Schema>> parsed;  // by schema id
-  std::map<uint16_t, std::string> parse_errors;
+  // One decoder per schema id (the IDL parsed once); channels without a decodable schema print
+  // size and hex (SampleDecoder's default).
+  std::map<uint16_t, SampleDecoder> decoders;
+  const SampleDecoder no_schema;
   MessageCursor cursor = r.messages(filter);
   MessageView m;
   uint64_t n = 0;
   while (cursor.next(m) && (options.limit == 0 || n < options.limit)) {
     ++n;
-    out << "{\"topic\":\"" << m.channel->topic << "\",\"log_time\":" << m.log_time << ",\"publish_time\":"
-        << m.publish_time << ",\"sequence\":" << m.sequence << ",";
-    std::string data;
+    const SampleDecoder* decoder = &no_schema;
     if (m.schema && m.schema->encoding == "omgidl" && m.channel->message_encoding == "cdr") {
-      const uint16_t sid = m.schema->id;
-      if (!parsed.count(sid) && !parse_errors.count(sid)) {
-        try {
-          parsed[sid] = std::make_unique<idl::Schema>(idl::parse(m.schema->data));
-        } catch (const idl::IdlError& e) {
-          parse_errors[sid] = e.what();
-        }
-      }
-      if (parsed.count(sid)) {
-        try {
-          data = "\"data\":" + cdr::to_json(*parsed[sid], m.schema->name, m.data, m.size, options.max_array);
-        } catch (const cdr::CdrError& e) {
-          data = "\"error\":\"" + std::string(e.what()) + "\"";
-        }
-      } else {
-        data = "\"error\":\"schema: " + parse_errors[sid] + "\"";
-      }
+      auto it = decoders.find(m.schema->id);
+      if (it == decoders.end()) it = decoders.emplace(m.schema->id, SampleDecoder(m.schema->name, m.schema->data)).first;
+      decoder = &it->second;
     }
-    if (data.empty()) {  // no decodable schema: size and the first bytes in hex
-      std::ostringstream hex;
-      for (uint64_t i = 0; i < m.size && i < 32; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(m.data[i]);
-      data = "\"size\":" + std::to_string(m.size) + ",\"hex\":\"" + hex.str() + "\"";
-    }
-    out << data << "}\n";
+    const SampleMeta meta{m.channel->topic, m.log_time, m.publish_time, m.sequence};
+    out << sample_json_line(meta, decoder->payload_fields(m.data, m.size, options.max_array)) << "\n";
   }
   return 0;
 }

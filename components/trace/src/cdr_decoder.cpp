@@ -236,6 +236,8 @@ std::string json_number(double v) {
   return o.str();
 }
 
+}  // namespace
+
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
@@ -253,6 +255,8 @@ std::string json_string(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
 
 class JsonWriter : public Visitor {
  public:

@@ -1,6 +1,7 @@
 // Decoding of CDR samples (as on the wire: 4-byte encapsulation header, then classic CDR / XCDR1
 // as Fast CDR 1 writes it, little or big endian) driven by an IDL schema (ajar/trace/idl.hpp),
-// so `ajar trace cat` and the golden-trace comparisons need no compiled types.
+// so `ajar trace cat`, `ajar echo` (both through sample_json.hpp) and the golden-trace comparisons
+// need no compiled types.
 // Errors (CdrError) name the byte offset in the sample, header included.
 #pragma once
 
@@ -58,5 +59,8 @@ std::string to_json(const idl::Schema& schema, const std::string& root, const ui
 // "counts[17]"; arrays longer than `max_array` elements are left out.
 std::map<std::string, double> flatten_numbers(const idl::Schema& schema, const std::string& root,
                                               const uint8_t* data, uint64_t size, uint32_t max_array = 4096);
+
+// `s` as a JSON string, quotes included ('"' and '\\' escaped, control characters as \u00XX).
+std::string json_string(const std::string& s);
 
 }  // namespace ajar::trace::cdr

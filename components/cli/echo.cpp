@@ -1,160 +1,106 @@
-#include <fastdds/dds/domain/DomainParticipant.hpp>
+// `ajar echo TOPIC`: the samples of a live topic, one JSON line each, decoded exactly as
+// `ajar trace cat` decodes recorded ones (ajar/trace/sample_json.hpp). The reader takes the
+// serialized CDR bytes (RawPayloadType, the recorder's type) under the type name and QoS the
+// first writer announced in discovery, and the IDL schema of that type (ajar/trace/schemas.hpp,
+// every type of idl/msg) decodes them: no compiled type, no TypeObject.
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastrtps/types/DynamicDataFactory.h>
-#include <fastrtps/types/DynamicPubSubType.h>
-#include <fastrtps/types/DynamicType.h>
-#include <fastrtps/types/DynamicTypeMember.h>
-#include <fastrtps/types/MemberDescriptor.h>
-#include <fastrtps/types/TypeDescriptor.h>
-#include <fastrtps/types/TypeObjectFactory.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <iostream>
-#include <map>
-#include <sstream>
+#include <mutex>
 #include <thread>
 
 #include "ajar/runtime/graph.hpp"
 #include "ajar/runtime/participant.hpp"
+#include "ajar/trace/cdr.hpp"
+#include "ajar/trace/idl.hpp"
+#include "ajar/trace/raw_type.hpp"
+#include "ajar/trace/sample_json.hpp"
+#include "ajar/trace/schemas.hpp"
+#include "ajar/trace/topic_names.hpp"
 #include "inspect.hpp"
-
-namespace ajar::msgs { void register_all_type_objects(); }
 
 namespace ajar::cli {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
-namespace types = eprosima::fastrtps::types;
-using types::DynamicData;
-using types::DynamicType_ptr;
-using types::MemberId;
+using eprosima::fastrtps::types::ReturnCode_t;
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-/// Prints DynamicData as indented YAML-like text; long arrays are elided after `max_items`.
-class Printer {
- public:
-  explicit Printer(int max_items) : max_items_(max_items) {}
+uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
+  if (t.seconds() < 0) return 0;
+  return static_cast<uint64_t>(t.seconds()) * 1000000000ull + t.nanosec();
+}
 
-  void struct_fields(DynamicData* d, const DynamicType_ptr& t, int indent, std::ostream& out) const {
-    std::map<MemberId, types::DynamicTypeMember*> members;
-    t->get_all_members(members);
-    for (const auto& [id, m] : members) {
-      out << std::string(indent, ' ') << m->get_name() << ':';
-      value(d, id, m->get_descriptor()->get_type(), indent, out);
-    }
-  }
-
- private:
-  static DynamicType_ptr resolve(DynamicType_ptr t) {
-    while (t && t->get_kind() == types::TK_ALIAS) t = t->get_descriptor()->get_base_type();
-    return t;
-  }
-
-  void value(DynamicData* d, MemberId id, DynamicType_ptr t, int indent, std::ostream& out) const {
-    t = resolve(t);
-    switch (t->get_kind()) {
-      case types::TK_STRUCTURE: {
-        out << '\n';
-        DynamicData* inner = d->loan_value(id);
-        if (inner) {
-          struct_fields(inner, t, indent + 2, out);
-          d->return_loaned_value(inner);
-        }
-        return;
-      }
-      case types::TK_ARRAY:
-      case types::TK_SEQUENCE: {
-        DynamicData* seq = d->loan_value(id);
-        if (!seq) { out << " ?\n"; return; }
-        const DynamicType_ptr elem = resolve(t->get_descriptor()->get_element_type());
-        const uint32_t n = seq->get_item_count();
-        const bool scalar = elem->get_kind() != types::TK_STRUCTURE;
-        if (scalar) {
-          out << " [";
-          for (uint32_t i = 0; i < n && static_cast<int>(i) < max_items_; ++i) out << (i ? ", " : "") << scalar_text(seq, i, elem);
-          if (static_cast<int>(n) > max_items_) out << ", ... (" << n << " items)";
-          out << "]\n";
-        } else {
-          out << '\n';
-          for (uint32_t i = 0; i < n && static_cast<int>(i) < max_items_; ++i) {
-            out << std::string(indent + 2, ' ') << "- #" << i << '\n';
-            DynamicData* item = seq->loan_value(i);
-            if (item) {
-              struct_fields(item, elem, indent + 4, out);
-              seq->return_loaned_value(item);
-            }
-          }
-          if (static_cast<int>(n) > max_items_) out << std::string(indent + 2, ' ') << "... (" << n << " items)\n";
-        }
-        d->return_loaned_value(seq);
-        return;
-      }
-      default:
-        out << ' ' << scalar_text(d, id, t) << '\n';
-    }
-  }
-
-  static std::string scalar_text(DynamicData* d, MemberId id, const DynamicType_ptr& t) {
-    std::ostringstream s;
-    switch (t->get_kind()) {
-      case types::TK_BOOLEAN: s << (d->get_bool_value(id) ? "true" : "false"); break;
-      case types::TK_BYTE: s << static_cast<int>(d->get_byte_value(id)); break;
-      case types::TK_INT16: s << d->get_int16_value(id); break;
-      case types::TK_INT32: s << d->get_int32_value(id); break;
-      case types::TK_INT64: s << d->get_int64_value(id); break;
-      case types::TK_UINT16: s << d->get_uint16_value(id); break;
-      case types::TK_UINT32: s << d->get_uint32_value(id); break;
-      case types::TK_UINT64: s << d->get_uint64_value(id); break;
-      case types::TK_FLOAT32: s << d->get_float32_value(id); break;
-      case types::TK_FLOAT64: s << d->get_float64_value(id); break;
-      case types::TK_CHAR8: s << d->get_char8_value(id); break;
-      case types::TK_STRING8: s << '"' << d->get_string_value(id) << '"'; break;
-      case types::TK_ENUM: s << d->get_enum_value(id); break;
-      default: s << "<kind " << static_cast<int>(t->get_kind()) << '>';
-    }
-    return s.str();
-  }
-
-  int max_items_;
-};
-
+// Prints each sample as its JSON line (stdout); a sample whose bytes do not decode is reported
+// on stderr (the decoder's CdrError: the byte and what is wrong) and skipped.
 class EchoListener final : public dds::DataReaderListener {
  public:
-  EchoListener(DynamicType_ptr type, const EchoOptions& o) : type_(std::move(type)), options_(o), printer_(o.max_items) {}
+  EchoListener(const std::string& wire, const trace::SampleDecoder& decoder, const EchoOptions& o)
+      : wire_(wire), channel_(trace::channel_topic_from_wire(wire)), decoder_(decoder), options_(o) {}
+
   void on_data_available(dds::DataReader* reader) override {
-    DynamicData* data = types::DynamicDataFactory::get_instance()->create_data(type_);
+    std::lock_guard<std::mutex> lock(mutex_);  // one listener call at a time: sample_ is reused
     dds::SampleInfo info;
-    while (reader->take_next_sample(data, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      const int n = ++received_;
-      if (!options_.hz && (options_.count == 0 || n <= options_.count)) {
-        std::ostringstream out;
-        printer_.struct_fields(data, type_, 0, out);
-        std::cout << out.str() << "---" << std::endl;
+      ++received_;
+      if (options_.hz || (options_.count > 0 && printed_ >= options_.count)) continue;
+      // The meta fields as the recorder stores them (recorder.cpp), so a line matches trace cat's.
+      const trace::SampleMeta meta{channel_, to_ns(info.reception_timestamp), to_ns(info.source_timestamp),
+                                   info.sample_identity.sequence_number().low};
+      std::string json;
+      try {
+        json = decoder_.decode(sample_.owned.data(), sample_.owned.size(), static_cast<uint32_t>(std::max(0, options_.max_items)));
+      } catch (const trace::cdr::CdrError& e) {
+        ++skipped_;
+        std::cerr << "ajar echo: " << wire_ << ": sample " << meta.sequence << " (" << sample_.owned.size()
+                  << " bytes) does not decode as " << decoder_.root() << ": " << e.what()
+                  << "; skipped (is the writer's type really this one?)" << std::endl;
+        continue;
       }
+      std::cout << trace::sample_json_line_with_data(meta, json) << std::endl;
+      ++printed_;
     }
-    types::DynamicDataFactory::get_instance()->delete_data(data);
   }
-  std::atomic<int> received_{0};
+
+  std::atomic<int> received_{0};  // every valid sample, printed or not
+  std::atomic<int> printed_{0};
+  std::atomic<int> skipped_{0};   // bytes that did not decode
 
  private:
-  DynamicType_ptr type_;
+  std::string wire_;
+  std::string channel_;
+  const trace::SampleDecoder& decoder_;
   EchoOptions options_;
-  Printer printer_;
+  std::mutex mutex_;
+  trace::RawSample sample_;
 };
+
+// The reader's QoS from what the writer offers: reliable, transient local and exclusive where it
+// is, so late samples of latched topics (observations, events) are shown too.
+dds::DataReaderQos reader_qos(const runtime::EndpointInfo& writer) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = writer.reliability == "RELIABLE" ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = writer.durability == "TRANSIENT_LOCAL" ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  qos.ownership().kind = writer.ownership == "EXCLUSIVE" ? dds::EXCLUSIVE_OWNERSHIP_QOS : dds::SHARED_OWNERSHIP_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 50;
+  return qos;
+}
 
 }  // namespace
 
 int echo(const BusOptions& bus, const EchoOptions& options) {
-  ajar::msgs::register_all_type_objects();
   const std::string wire = runtime::wire_topic_name(options.topic);
   runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_echo");
   if (!graph.wait_for_writer(wire, std::chrono::milliseconds(static_cast<int>(bus.wait_s * 1000)))) {
@@ -163,38 +109,37 @@ int echo(const BusOptions& bus, const EchoOptions& options) {
     return 1;
   }
   const auto writer = *graph.first_writer(wire);
-  auto* factory = types::TypeObjectFactory::get_instance();
-  // fastddsgen registers TypeObjects under the IDL name (pkg::msg::Name); -typeros2 only renames
-  // the wire type (pkg::msg::dds_::Name_).
-  std::string idl_name = writer.type;
-  if (const auto pos = idl_name.find("::dds_::"); pos != std::string::npos) {
-    idl_name.erase(pos, 6);
-    if (!idl_name.empty() && idl_name.back() == '_') idl_name.pop_back();
-  }
-  const types::TypeIdentifier* id = factory->get_type_identifier(idl_name, true);
-  const types::TypeObject* obj = factory->get_type_object(idl_name, true);
-  if (id == nullptr || obj == nullptr) {
-    std::cerr << "type '" << writer.type << "' of '" << wire << "' is not one ajar was built with; "
-              << "`ajar record` can still store it\n";
+  const trace::KnownSchema* known = trace::find_known_schema(writer.type);
+  if (known == nullptr) {
+    std::cerr << "ajar echo: type '" << writer.type << "' of '" << wire << "' has no IDL schema in ajar "
+              << "(ajar knows the types of idl/msg), so its samples cannot be decoded: add its .idl to idl/msg "
+              << "and idl/CMakeLists.txt and rebuild, or `ajar record` the topic (it stores any type's bytes) "
+              << "and look at them with `ajar trace cat`\n";
     return 1;
   }
-  DynamicType_ptr type = factory->build_dynamic_type(writer.type, id, obj);
-  dds::TypeSupport support(new types::DynamicPubSubType(type));
+  const trace::SampleDecoder decoder(known->idl_name, known->idl);
+  if (!decoder.has_schema()) {  // the schema table is generated from idl/msg: a build problem
+    std::cerr << "ajar echo: the built-in schema of '" << known->idl_name << "' does not parse: "
+              << decoder.schema_error() << " (a bug of components/trace/tools/schema_bundle.cpp?)\n";
+    return 1;
+  }
+  // The largest sample when the type is bounded, as the recorder does (data sharing needs it).
+  uint32_t max_size = 0;
+  const int64_t bound = trace::idl::max_cdr_size(*decoder.schema(), known->idl_name);
+  if (bound > 0 && bound < (int64_t{1} << 31)) max_size = static_cast<uint32_t>(bound + 4);
+
   auto* p = graph.raw();
-  support.register_type(p, writer.type);
+  dds::TypeSupport support(new trace::RawPayloadType(writer.type, max_size));
+  if (support.register_type(p) != ReturnCode_t::RETCODE_OK) {
+    std::cerr << "ajar echo: cannot register type '" << writer.type << "' for '" << wire << "'\n";
+    return 1;
+  }
   dds::Topic* topic = p->create_topic(wire, writer.type, dds::TOPIC_QOS_DEFAULT);
   dds::Subscriber* sub = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  // Match what the writer offers: reliable and transient-local where it does, so late samples of
-  // latched topics (observations, events) are shown too.
-  qos.reliability().kind = writer.reliability == "RELIABLE" ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = writer.durability == "TRANSIENT_LOCAL" ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 50;
-  EchoListener listener(type, options);
-  dds::DataReader* reader = sub->create_datareader(topic, qos, &listener);
+  EchoListener listener(wire, decoder, options);
+  dds::DataReader* reader = topic && sub ? sub->create_datareader(topic, reader_qos(writer), &listener) : nullptr;
   if (reader == nullptr) {
-    std::cerr << "cannot subscribe to '" << wire << "'\n";
+    std::cerr << "ajar echo: cannot subscribe to '" << wire << "' (type " << writer.type << ")\n";
     return 1;
   }
   std::signal(SIGINT, on_signal);
@@ -203,9 +148,9 @@ int echo(const BusOptions& bus, const EchoOptions& options) {
   auto last = start;
   int last_count = 0;
   while (!g_stop) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // Ctrl-C, --count and --hz are polled
     const int n = listener.received_.load();
-    if (!options.hz && options.count > 0 && n >= options.count) break;
+    if (!options.hz && options.count > 0 && listener.printed_.load() >= options.count) break;
     const auto now = std::chrono::steady_clock::now();
     if (options.hz && now - last >= std::chrono::seconds(1)) {
       const double dt = std::chrono::duration<double>(now - last).count();
@@ -219,6 +164,10 @@ int echo(const BusOptions& bus, const EchoOptions& options) {
   sub->delete_datareader(reader);
   p->delete_subscriber(sub);
   p->delete_topic(topic);
+  if (const int skipped = listener.skipped_.load()) {
+    std::cerr << "ajar echo: " << skipped << " of " << listener.received_.load() << " samples on '" << wire
+              << "' did not decode (above)\n";
+  }
   return 0;
 }
 

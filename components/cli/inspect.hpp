@@ -2,9 +2,12 @@
 //
 // topics: every topic discovered within --wait seconds, with type, writers and readers (by
 //   participant name) and the writers' QoS.
-// echo: subscribes to a topic with the type its writer announced, decodes samples through the
-//   type's TypeObject (any type ajar was built with), prints them (arrays longer than --max-items
-//   elided), or with --hz only measures the rate.
+// echo: subscribes to a topic under the type name and QoS its writer announced, takes the CDR
+//   bytes (trace::RawPayloadType) and prints each sample as one JSON line, decoded from the type's
+//   IDL schema exactly as `ajar trace cat` prints a recorded one (ajar/trace/sample_json.hpp; any
+//   type of idl/msg; arrays longer than --max-items elided), or with --hz only measures the rate.
+//   A type without a schema is refused (exit 1, naming it); a sample that does not decode is
+//   reported on stderr and skipped.
 #pragma once
 
 #include <string>
@@ -26,10 +29,10 @@ int list_topics(const BusOptions& bus);
 
 struct EchoOptions {
   std::string topic;     // with or without the rt/ prefix
-  int count = 0;         // 0 = until Ctrl-C
+  int count = 0;         // samples to print, then exit; 0 = until Ctrl-C
   bool hz = false;       // print the rate every second instead of samples
   double duration_s = 0; // with --hz: stop after this long
-  int max_items = 8;
+  int max_items = 8;     // array elements printed before eliding (trace cat's --max-array)
 };
 
 int echo(const BusOptions& bus, const EchoOptions& options);

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   t->add_option("--host", bus.host, "with --deployment: the host this runs on");
 
   ajar::cli::EchoOptions echo;
-  auto* e = app.add_subcommand("echo", "print the samples of a topic (any type ajar was built with)");
+  auto* e = app.add_subcommand("echo", "print the samples of a topic, one JSON line each as `ajar trace cat` (any type of idl/msg)");
   e->add_option("topic", echo.topic, "topic, e.g. ft/wrench")->required();
   e->add_option("--count", echo.count, "exit after N samples");
   e->add_flag("--hz", echo.hz, "print the rate every second instead of the samples");

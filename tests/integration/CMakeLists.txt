@@ -6,6 +6,13 @@
 ajar_add_gtest(foundation_launch_test SOURCES foundation_launch_test.cpp LABELS integration)
 add_dependencies(foundation_launch_test ajar ajar_talker ajar_listener)
 
+# `ajar echo` prints a live sample as `ajar trace cat` prints it recorded (kCliEchoDecode), and
+# refuses a type without a schema (kCliEchoUnknownType).
+if(TARGET ajar_trace_cli)
+  ajar_add_gtest(cli_echo_test SOURCES cli_echo_test.cpp LIBS ajar_trace_cli ajar_msgs LABELS integration cli trace)
+  add_dependencies(cli_echo_test ajar)
+endif()
+
 find_package(CycloneDDS REQUIRED)
 idlc_generate(TARGET ajar_cyclone_ros2_types FILES cyclone/ros2_wrench_stamped.idl)
 ajar_add_gtest(cyclone_interop_test SOURCES cyclone_interop_test.cpp

@@ -30,7 +30,7 @@ struct Entry {
 
 // Named entries, grouped by the parts' old blocks (foundation 1-9, tactile/ft 10-19, camera 20-29,
 // traces 30-39, sim 40-49, arm 50-59, perception 60-69, planner 70-79, distributed 80-84,
-// runtime/monitor/lockstep 85-99, e2e 100-139). A new test takes a free id, adds a constant and a kEntries row, and claims
+// runtime/monitor/lockstep 85-99, e2e 100-139, cli 143-149). A new test takes a free id, adds a constant and a kEntries row, and claims
 // it (Claim below) while it runs.
 // foundation (tests/integration/foundation_launch_test.cpp, cyclone_interop_test.cpp)
 inline constexpr int kFoundationTalk = 1;         // data/foundation_talk.pbtxt
@@ -103,12 +103,15 @@ inline constexpr int kE2eCount = 40;
 // ajar eval (components/eval): its trials claim their domains with the same lock files
 inline constexpr int kEvalDeterminismFirst = 141;  // eval_determinism_test: `ajar eval --jobs 2` from 141 (140 kept free)
 inline constexpr int kEvalDeterminismCount = 2;
+// cli (tests/integration/cli_echo_test.cpp: one domain per case)
+inline constexpr int kCliEchoDecode = 143;       // `ajar echo` prints what `ajar trace cat` prints
+inline constexpr int kCliEchoUnknownType = 144;  // `ajar echo` of a type without an IDL schema
 inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-231
 inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 51> kEntries{{
+inline constexpr std::array<Entry, 53> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -159,6 +162,8 @@ inline constexpr std::array<Entry, 51> kEntries{{
     {"bench wrench latency", kBenchWrenchFirst, kBenchWrenchCount, "bench_wrench_latency"},
     {"e2e (first of 40)", kE2eFirst, kE2eCount, "e2e_door_test"},
     {"eval determinism (2 job slots)", kEvalDeterminismFirst, kEvalDeterminismCount, "eval_determinism_test"},
+    {"ajar echo decodes as trace cat", kCliEchoDecode, 1, "cli_echo_test"},
+    {"ajar echo of an unknown type", kCliEchoUnknownType, 1, "cli_echo_test"},
     {"ajar eval default trial slots", kEvalDefaultFirst, kEvalDefaultCount, "ajar eval (not a test: its default --domain)"},
 }};
 

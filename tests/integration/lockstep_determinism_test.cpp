@@ -1,6 +1,7 @@
 // Same seed, same opening (issue 10): deployments/sim.pbtxt, the README's first command (Kinect,
-// camera, geometric perception, every component a process in the world's lockstep), must run to
-// the planner's verdict (DONE or FAILED: exit 0 or 3, and a final monitor event), and run twice,
+// camera, geometric perception, every component a process in the world's lockstep), must open
+// the default door (exit 0, the monitor's final SUCCESS, the door at least 30 degrees in sim/truth
+// when it is said, 45 N at most on ft/wrench_world), and run twice,
 // the second time with `stress-ng --cpu 2` loading both cores. Both runs must show the same
 // planner phases and monitor events at the same sim times, the same largest force to 0.1 N and
 // the same door angle (sim/truth at the final event) to 1e-6 rad. This test joins each run as
@@ -63,12 +64,18 @@ std::string describe(const std::vector<RunRecord::Stamped>& v) {
 
 TEST(LockstepDeterminism, DefaultDeploymentTwiceOnceUnderLoadGivesTheSameRun) {
   const LaunchRun quiet = run_default_deployment(ajar::test::domain::kLockstepQuiet, "quiet");
-  // The default door is not opened today (deployments/sim.pbtxt says why): the runs must agree,
-  // whatever they end with.
   ASSERT_TRUE(quiet.record.final_event() != nullptr) << "the first run ended without a verdict";
   // `ajar launch` ends with the planner's exit code (exit_when_done): 0 for DONE, 3 for a task
-  // that FAILED; anything else (a crash, a launch that did not end) is no verdict.
-  EXPECT_TRUE(quiet.exit_code == 0 || quiet.exit_code == 3) << "the launch exited " << quiet.exit_code;
+  // that FAILED, anything else a crash or a launch that did not end. The README's first command
+  // opens the default door.
+  EXPECT_EQ(quiet.exit_code, 0) << "the default door was not opened";
+  EXPECT_EQ(quiet.record.final_event()->kind(), ajar::msg::SemanticEvent_Constants::SUCCESS);
+  {
+    const auto* truth = quiet.record.truth_at(ajar::test::seconds(quiet.record.final_event()->header().stamp()));
+    ASSERT_TRUE(truth != nullptr);
+    EXPECT_GE(truth->door_angle(), 0.524) << "SUCCESS said with the door at " << truth->door_angle() << " rad";
+  }
+  EXPECT_LE(quiet.record.max_force, 45.0) << "ft/wrench_world above seed 001's 45 N";
   // Both cores busy with something else for the whole second run.
   ChildProcess stress({"/usr/bin/stress-ng", "--cpu", "2", "--timeout", "900", "--quiet"});
   ASSERT_TRUE(stress.started()) << "stress-ng not found (deployments/install-deps.sh installs it)";

@@ -4,15 +4,33 @@
 #pragma once
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <sys/types.h>
+#include <unistd.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 
 namespace ajar::test {
+
+/// A /proc file's text, empty when it cannot be read. POSIX reads, not a std::ifstream: a process
+/// that exits between the open and the read makes read() fail with ESRCH, and libstdc++'s
+/// filebuf throws on that ("basic_filebuf::underflow error reading the file: No such process",
+/// seen in Faults.Kill.planner while the launch was stopping).
+inline std::string read_proc_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return {};
+  std::string text;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n <= 0) break;  // end, or the process is gone
+    text.append(buf, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
 
 /// The pid of a live (not zombie) child of `parent` whose command line has
 /// `--component <component>`, or -1.
@@ -24,8 +42,7 @@ inline pid_t component_child(pid_t parent, const std::string& component) {
     const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
     if (pid <= 0) continue;
     const std::string dir = "/proc/" + std::string(e->d_name);
-    std::ifstream stat(dir + "/stat");
-    const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const std::string text = read_proc_file(dir + "/stat");
     const size_t close = text.rfind(')');  // the command name may hold spaces and parentheses
     if (close == std::string::npos || close + 2 > text.size()) continue;
     std::istringstream rest(text.substr(close + 2));
@@ -33,8 +50,7 @@ inline pid_t component_child(pid_t parent, const std::string& component) {
     pid_t ppid = 0;
     rest >> state >> ppid;
     if (ppid != parent || state == 'Z') continue;
-    std::ifstream cmd(dir + "/cmdline");
-    const std::string args((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
+    const std::string args = read_proc_file(dir + "/cmdline");
     if (args.find(std::string("--component") + '\0' + component + '\0') != std::string::npos) found = pid;
   }
   closedir(proc);

@@ -35,7 +35,7 @@ TEST(PlannerSettings, DefaultsAreThePapersNumbers) {
   EXPECT_DOUBLE_EQ(s.push_distance, 0.30);
   EXPECT_DOUBLE_EQ(s.push_force_limit, 30.0);
   EXPECT_DOUBLE_EQ(s.door_decision_travel, 0.20);
-  EXPECT_NEAR(s.door_done_angle, 40.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(s.door_done_angle, 35.0 * M_PI / 180.0, 1e-12);
   EXPECT_DOUBLE_EQ(s.drawer_done_travel, 0.28);
   EXPECT_FALSE(s.has_start_task);
   // The sub-operations' tolerances, named (ops/*.hpp), at the values they had as literals.

@@ -162,14 +162,15 @@ TEST(PullOp, AGripperThatDoesNotAdvanceStallsThePull) {
   EXPECT_NEAR((h.ep.translation() - w.X_WG.translation()).norm(), 0.0, 1e-9);  // stopped where it is
 }
 
-// Stopped by the arm's reach between what counts as open (35 degrees) and the goal (40): the door
-// is open, and the check is told so.
+// Stopped by the arm's reach between what counts as open (35 degrees) and a goal set past it
+// (40): the door is open, and the check is told so.
 TEST(PullOp, AStallPastTheOpenAngleShortOfTheGoalHasOpenedTheDoor) {
   GraspWorld w;
   const double stop = 37.5 * M_PI / 180.0;
   w.reach_min_x = w.handle(stop).x();  // the arm's reach stops the gripper there
   OpHarness h = holding(w);
   h.settings.base_follow_max = 0.0;
+  h.settings.door_done_angle = 40.0 * M_PI / 180.0;  // a goal set past what counts as open
   ASSERT_GT(stop, h.settings.door_open_angle);
   ASSERT_LT(stop, h.settings.door_done_angle);
   PullOp op(h.settings);

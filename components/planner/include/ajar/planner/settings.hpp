@@ -38,14 +38,16 @@ struct PlannerSettings {
   // Seed 000 VII pull.
   double door_decision_travel = 0.20;
   double door_decision_angle = 10.0 * M_PI / 180.0;
-  // The goal lies past what counts as open (35 degrees, 25 cm: the evaluation's judge): the
-  // planner's angle is the handle path's, a compliant grasp's estimate a few degrees off the
-  // leaf's (seen in ajar eval: a knob door called done at 31 degrees true, a drawer at 0.24 m).
-  double door_done_angle = 40.0 * M_PI / 180.0;
+  // A drawer's goal lies 3 cm past what counts as open (25 cm, the evaluation's judge): the
+  // gripper's travel runs a little ahead of the drawer's (seen: a knob drawer called done at
+  // 0.24 m). A door's stays at 35 degrees: its angle from the handle's path is off by -10 to +7
+  // degrees (a knob door called done at 33 true; lever doors at 45-60 true, where the arm met the
+  // swinging leaf at 55 N when the goal was 40), and going further only finds the leaf.
+  double door_done_angle = 35.0 * M_PI / 180.0;
   double drawer_done_travel = 0.28;
   // A pull or grasped push stopped short of that goal (stalled at the arm's reach, or at the force
-  // stop) has still opened the door when its angle or travel is past these (seen: the default
-  // door's estimate stalled at 39.3 degrees with the leaf at 47).
+  // stop) has still opened the door when its angle or travel is past these (seen: a drawer's
+  // gripper stalled at 0.26 m of travel, past what counts as open).
   double door_open_angle = 35.0 * M_PI / 180.0;
   double drawer_open_travel = 0.25;
   double pull_speed = 0.04;

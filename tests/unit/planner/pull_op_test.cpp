@@ -79,12 +79,11 @@ TEST(PullOp, ADoorThatDoesNotComeEndsThePullAtTheProbeForce) {
   EXPECT_LT(h.status.travel, h.settings.probe_travel);
 }
 
-// A grasp whose yaw leads the door three times over (seen on a knob: its point contacts hold no
-// torque about the vertical). A lever is on a door from the start, so its angle is the yaw until
-// the path is long enough: done at the door's angle by the path, not at a third of it by the yaw.
-TEST(PullOp, AGraspYawingAheadOfTheDoorIsDoneByThePathNotTheYaw) {
+// A knob's grasp whose yaw leads the door three times over (seen: its point contacts hold no
+// torque about the vertical): done at the door's angle by the path, not at a third of it by the yaw.
+TEST(PullOp, AKnobYawingAheadOfTheDoorIsDoneByThePathNotTheYaw) {
   GraspWorld w;
-  OpHarness h = holding(w, HandleType::kLever);
+  OpHarness h = holding(w, HandleType::kKnob);
   PullOp op(h.settings);
   OpResult r = OpResult::kRunning;
   for (int i = 0; i < 3000 && r == OpResult::kRunning; ++i) {
@@ -95,6 +94,23 @@ TEST(PullOp, AGraspYawingAheadOfTheDoorIsDoneByThePathNotTheYaw) {
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
   EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
   EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
+}
+
+// A lever held firmly: its gripper's yaw counts too, and the larger of yaw and path stops the pull
+// (the path reads low when the grasp slides along the handle: seen 35 degrees with the leaf at 61).
+TEST(PullOp, ALeversPullStopsOnTheLargerOfYawAndPath) {
+  GraspWorld w;
+  OpHarness h = holding(w, HandleType::kLever);
+  PullOp op(h.settings);
+  OpResult r = OpResult::kRunning;
+  for (int i = 0; i < 3000 && r == OpResult::kRunning; ++i) {
+    r = h.step(w, op, [&](Inputs& in) {
+      in.gripper->X_WG.linear() = Eigen::AngleAxisd(-0.3 * w.q, Eigen::Vector3d::UnitZ()) * in.gripper->X_WG.linear();
+    });
+  }
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_NEAR(w.q * 1.3, h.settings.door_done_angle, 2.0 * M_PI / 180.0);  // the yaw's 35, the door's 27
 }
 
 // The same operation pushes a grasped handle on a door that opens away: forward along its arc,

@@ -98,7 +98,16 @@ OpResult PullOp::pull(OpContext& c) {
   const double yaw = yaw_change(z0_W_, g.X_WG.linear().col(2));
   door_path_.add(g.X_WG.translation());
   const std::optional<double> swept = door_path_.swept_angle(s.door_decision_travel);
-  const double angle = st.object_kind == ObjectKind::kDoor && swept ? *swept : yaw;
+  // The door's angle, once the path is long enough: the path's, and for a handle held firmly (a
+  // lever, a bar: not a knob, which turns in the fingers) the larger of the path's and the
+  // gripper's yaw. The path reads low when the grasp slides along the handle (seen: 35 degrees
+  // with the default door's leaf at 61, the arm then met the leaf at 60 N), while the yaw of a
+  // gripper that no longer pitches lagged the leaf by 3 degrees there. Stopping on the larger
+  // keeps the pull from going on into the leaf.
+  const bool knob = c.door.type == HandleType::kKnob;
+  std::optional<double> door_angle;
+  if (swept) door_angle = knob ? *swept : std::max(*swept, yaw);
+  const double angle = st.object_kind == ObjectKind::kDoor && door_angle ? *door_angle : yaw;
   st.travel = travel;
   st.angle = angle;
   c.evidence.open_travel = travel;
@@ -124,7 +133,7 @@ OpResult PullOp::pull(OpContext& c) {
   // Done on the path's angle only: a grasp's yaw can lead the door as well as lag it (seen: a
   // knob's gripper yawed 36 degrees on a door at 16, the knob's two point contacts holding no
   // torque about the vertical), and no door's handle sweeps 35 degrees in less path than it takes.
-  if ((door && swept && *swept >= s.door_done_angle) ||
+  if ((door && door_angle && *door_angle >= s.door_done_angle) ||
       (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_done_travel)) {
     c.evidence.goal_reached = true;
     // Unload, as at the force stop: the equilibrium point leads the gripper by the pull's
@@ -136,7 +145,7 @@ OpResult PullOp::pull(OpContext& c) {
     return OpResult::kDone;
   }
   // Stopped short of the goal, the door may still be open enough: the check then calls it done.
-  const bool open_enough = (door && swept && *swept >= s.door_open_angle) ||
+  const bool open_enough = (door && door_angle && *door_angle >= s.door_open_angle) ||
                            (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
   if (travel < s.probe_travel && c.force_norm() > s.probe_force) {
     c.ep = g.X_WG;

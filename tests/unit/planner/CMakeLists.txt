@@ -1,6 +1,6 @@
 # unit tests of the planner core (no DDS), driven by quasi-static door worlds (door_world.hpp).
 ajar_add_gtest(planner_core_test
-  SOURCES planner_core_test.cpp planner_retries_test.cpp knowledge_patterns_test.cpp door_path_test.cpp
+  SOURCES planner_core_test.cpp planner_retries_test.cpp pull_controller_test.cpp knowledge_patterns_test.cpp door_path_test.cpp
   LIBS ajar_planner_core
   LABELS unit planner)
 # One test per sub-operation (components/planner/include/ajar/planner/ops/), each stepped alone

@@ -68,6 +68,19 @@ void PullOp::follow_with_base(OpContext& c) {
   base_moving_ = true;
 }
 
+void PullOp::unload(OpContext& c) const {
+  // The equilibrium point goes just ahead of the measured gripper, towards the handle, so the
+  // arm's spring stops pulling (or pushing) while q_eq catches up.
+  const Pose& X = c.gripper().X_WG;
+  c.ep = X;
+  c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * c.settings.pull_unload * X.linear().col(2);
+}
+
+void PullOp::opened_short_of_goal(OpContext& c, bool door) const {
+  c.evidence.goal_reached = true;
+  c.status.reason += door ? ", the door past door_open_angle" : ", the drawer past drawer_open_travel";
+}
+
 OpResult PullOp::pull(OpContext& c) {
   const PlannerSettings& s = c.settings;
   const GripperView& g = c.gripper();
@@ -130,17 +143,16 @@ OpResult PullOp::pull(OpContext& c) {
   const bool door = st.object_kind == ObjectKind::kDoor;
   const double goal_fraction = door ? angle / s.door_done_angle : travel / s.drawer_done_travel;
   st.progress = kProgressStart + kProgressSpan * std::clamp(goal_fraction, 0.0, 1.0);
-  // Done on the path's angle only: a grasp's yaw can lead the door as well as lag it (seen: a
-  // knob's gripper yawed 36 degrees on a door at 16, the knob's two point contacts holding no
-  // torque about the vertical), and no door's handle sweeps 35 degrees in less path than it takes.
+  // Done only once the path is long enough for door_angle (no door's handle sweeps 35 degrees in
+  // less path than it takes), a knob's on the path alone: its yaw can lead the door (seen: a
+  // knob's gripper yawed 36 degrees on a door at 16, its two point contacts holding no torque
+  // about the vertical).
   if ((door && door_angle && *door_angle >= s.door_done_angle) ||
       (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_done_travel)) {
     c.evidence.goal_reached = true;
-    // Unload, as at the force stop: the equilibrium point leads the gripper by the pull's
-    // compliance, and left there it goes on pulling through CHECK (seen: 45 N in the check, the
-    // handle then pulled out of the fingers).
-    c.ep = g.X_WG;
-    c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * s.pull_unload * g.X_WG.linear().col(2);
+    // Unload here too: left leading the gripper, the equilibrium point goes on pulling through
+    // CHECK (seen: 45 N in the check, the handle then pulled out of the fingers).
+    unload(c);
     st.reason = door ? "door turned past door_done_angle" : "drawer past drawer_done_travel";
     return OpResult::kDone;
   }
@@ -148,8 +160,7 @@ OpResult PullOp::pull(OpContext& c) {
   const bool open_enough = (door && door_angle && *door_angle >= s.door_open_angle) ||
                            (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
   if (travel < s.probe_travel && c.force_norm() > s.probe_force) {
-    c.ep = g.X_WG;
-    c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * s.pull_unload * g.X_WG.linear().col(2);
+    unload(c);
     c.evidence.direction_refused = true;
     char why[120];
     std::snprintf(why, sizeof why, "the door does not %s (%.0f N within %.0f mm)",
@@ -159,15 +170,9 @@ OpResult PullOp::pull(OpContext& c) {
   }
   steps_over_limit_ = c.force_norm() > c.stop_force() ? steps_over_limit_ + 1 : 0;
   if (steps_over_limit_ >= s.pull_limit_steps) {
-    // Unload: the equilibrium point goes ahead of the measured gripper, towards the handle, so
-    // the arm's spring stops pulling while q_eq catches up.
-    c.ep = g.X_WG;
-    c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * s.pull_unload * g.X_WG.linear().col(2);
+    unload(c);
     st.reason = sense_ == Sense::kPull ? "pull force above force_limit" : "grasped push force above force_limit";
-    if (open_enough) {
-      c.evidence.goal_reached = true;
-      st.reason += door ? ", the door past door_open_angle" : ", the drawer past drawer_open_travel";
-    }
+    if (open_enough) opened_short_of_goal(c, door);
     return OpResult::kDone;
   }
   if ((g.X_WG.translation() - progress_W_).norm() >= s.pull_stall_distance) {
@@ -179,10 +184,7 @@ OpResult PullOp::pull(OpContext& c) {
     st.reason = std::string(sense_ == Sense::kPull ? "the pull" : "the grasped push") + " stalled (the gripper did not advance " +
                 std::to_string(static_cast<int>(s.pull_stall_distance * 1000.0)) + " mm in " +
                 std::to_string(static_cast<int>(s.pull_stall_time)) + " s)";
-    if (open_enough) {
-      c.evidence.goal_reached = true;
-      st.reason += door ? ", the door past door_open_angle" : ", the drawer past drawer_open_travel";
-    }
+    if (open_enough) opened_short_of_goal(c, door);
     return OpResult::kDone;
   }
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.

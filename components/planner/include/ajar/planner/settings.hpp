@@ -46,8 +46,8 @@ struct PlannerSettings {
   double door_done_angle = 35.0 * M_PI / 180.0;
   double drawer_done_travel = 0.28;
   // A pull or grasped push stopped short of that goal (stalled at the arm's reach, or at the force
-  // stop) has still opened the door when its angle or travel is past these (seen: a drawer's
-  // gripper stalled at 0.26 m of travel, past what counts as open).
+  // stop) has still opened the door when its angle or travel is past these (seen with a door goal
+  // of 40 degrees: the default door's estimate stalled at 39.3 with the leaf at 47).
   double door_open_angle = 35.0 * M_PI / 180.0;
   double drawer_open_travel = 0.25;
   double pull_speed = 0.04;

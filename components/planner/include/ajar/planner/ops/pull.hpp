@@ -51,6 +51,10 @@ class PullOp {
 
   OpResult pull(OpContext& c);
   void follow_with_base(OpContext& c);
+  // The equilibrium point to just ahead of the measured gripper (pull_unload along the pull).
+  void unload(OpContext& c) const;
+  // A pull stopped short of its goal past door_open_angle / drawer_open_travel: the goal counts.
+  void opened_short_of_goal(OpContext& c, bool door) const;
 };
 
 }  // namespace ajar::planner

@@ -63,6 +63,8 @@ if(TARGET ajar_runtime)
     LABELS integration runtime)
   ajar_add_gtest(runtime_reader_test SOURCES runtime_reader_test.cpp LIBS ajar_runtime ajar_msgs
     LABELS integration runtime)
+  ajar_add_gtest(runtime_data_sharing_test SOURCES runtime_data_sharing_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration runtime)
 endif()
 if(TARGET ajar_monitor)
   ajar_add_gtest(monitor_node_test SOURCES monitor_node_test.cpp LIBS ajar_runtime ajar_msgs

@@ -56,6 +56,9 @@ struct WorldCase {
   std::string world;      // file under hw_emulators/worlds/
   int domain;
   std::string strategy = "fused";
+  // The task's direction ("push", "pull"; empty: auto). Auto grasps a lever first; the push case
+  // asks for seed 001's push (hook and twist) so that its twist is the scan's to stop.
+  std::string direction;
   Eyes eyes = Eyes::kCamera;
   std::string perception = "geometric";  // perception strategy (camera runs)
   ajar::sim::DoorGeometry door;  // what the test's perception reports (observed_door.hpp)
@@ -107,7 +110,9 @@ std::string write_deployment(const WorldCase& c) {
     << "components { name: \"tactile\" kind: \"tactile\" source: SOURCE_BUS tactile { } }\n"
     << "components { name: \"ft_sensor\" kind: \"ft_sensor\" source: SOURCE_BUS ft_sensor { tare_on_start: true } }\n"
     << "components { name: \"planner\" kind: \"planner\" planner { designated_point_W: [" << gx << ", " << gy << ", "
-    << gz << "] default_strategy: \"" << c.strategy << "\" exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
+    << gz << "] default_strategy: \"" << c.strategy << "\""
+    << (c.direction.empty() ? "" : " direction: \"" + c.direction + "\"")
+    << " exit_when_done: true perceive_timeout: 20 reach: 1.0 } }\n"
     << "components { name: \"monitor\" kind: \"monitor\" monitor { sensor_deadline: 2.0 } }\n"
     << "components { name: \"" << ajar::test::kObserverName << "\" kind: \"observer\" external: true }\n"
     << "until_exit_of: \"planner\"\n";
@@ -253,6 +258,7 @@ std::vector<WorldCase> worlds() {
   push.door.robot_x = -0.75; push.door.robot_y = 0.15; push.door.length = 0.13;
   push.expected = {K::SUCCESS}; push.min_open = 0.2;
   push.twist_stopped_by_scan = true;
+  push.direction = "push";
   push.success_open_issue = "a push ends at push_distance of travel, not at 35 degrees (0.283 rad seen)";
   v.push_back(push);
   WorldCase knob = make_case("knob_pull", "knob_pull.pbtxt");
@@ -289,9 +295,10 @@ std::vector<WorldCase> worlds() {
 // print their figures, then are skipped with the reason.
 const std::map<std::string, std::string>& camera_known_issues() {
   static const std::map<std::string, std::string> issues = {
-      {"drawer", "PARTIAL at 59 s with the drawer truly out 0.281 m: the planner stopped short of its goal"},
-      {"slippery", "LOCKED at 44.9 s, door at most 0.037 rad, 45.4 N (above the limit): no SLIP raised with the "
-                   "camera's handle estimate"},
+      // Measured 2026-12-21 (130e3a5): the slippery camera case passes since (SUCCESS at 64.3 s, SLIP
+      // seen, 0.663 rad, 41.2 N) and is a Worlds case again.
+      {"drawer", "PARTIAL at 40.5 s with the drawer truly out 0.247 m, 42.1 N: the camera's bar was taken for a "
+                 "lever (a twist and push first), and the grasped pull stalled 3 mm short of drawer_open_travel"},
       {"blocked", "PARTIAL (mistakes) at 60.1 s, not BLOCKED, with the door stopped at 0.202 rad by the obstacle"},
       // Measured 2026-12-17 after the perception, multi-host and faults merges (it opened at 55.8 s before).
       {"lever_pull_tactile_only", "PARTIAL at 61.6 s with the door truly at 0.873 rad: the pull stalled at 59.1 s and "

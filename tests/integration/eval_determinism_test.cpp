@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "../support/child_process.hpp"
 #include "../support/domains.hpp"
@@ -24,22 +26,32 @@ using ajar::test::source_dir;
 
 constexpr const char* kTimeLimit = "12";  // [s] sim time per trial
 
-ajar::config::EvalReport run_eval(const std::string& name, const std::string& jobs) {
-  const std::string dir = testing::TempDir() + "ajar_eval_" + name;
-  const std::string json = dir + "/eval.json";
-  std::filesystem::remove_all(dir);
+std::string report_dir(const std::string& name) { return testing::TempDir() + "ajar_eval_" + name; }
+
+// `ajar eval` of the two worlds into report_dir(name); its exit code. `fresh`: the folder is
+// emptied first (a --resume run keeps what is there).
+int eval_exit_code(const std::string& name, const std::string& jobs, const std::vector<std::string>& extra = {},
+                   bool fresh = true) {
+  const std::string dir = report_dir(name);
+  if (fresh) std::filesystem::remove_all(dir);
   const std::string src = source_dir();
-  ajar::test::ChildProcess eval({bin("ajar"), "eval", "--world", src + "/hw_emulators/worlds/lever_push.pbtxt",
-                                 src + "/hw_emulators/worlds/drawer.pbtxt", "--seed", "3", "--time-limit", kTimeLimit,
-                                 "--jobs", jobs, "--domain", std::to_string(ajar::test::domain::kEvalDeterminismFirst),
-                                 "--deployment", src + "/deployments/sim.pbtxt", "--report", dir, "--json", json});
+  std::vector<std::string> args = {bin("ajar"), "eval", "--world", src + "/hw_emulators/worlds/lever_push.pbtxt",
+                                   src + "/hw_emulators/worlds/drawer.pbtxt", "--seed", "3", "--time-limit", kTimeLimit,
+                                   "--jobs", jobs, "--domain", std::to_string(ajar::test::domain::kEvalDeterminismFirst),
+                                   "--deployment", src + "/deployments/sim.pbtxt", "--report", dir, "--json", dir + "/eval.json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  ajar::test::ChildProcess eval(args);
   EXPECT_TRUE(eval.started());
   int code = -1;
   const bool ended = eval.wait_for_exit(std::chrono::minutes(8), code);
   if (!ended) eval.stop();
   EXPECT_TRUE(ended) << "ajar eval did not end";
-  EXPECT_EQ(code, 0) << "ajar eval failed (its output is above)";
-  return ajar::eval::read_report(json);
+  return code;
+}
+
+ajar::config::EvalReport run_eval(const std::string& name, const std::string& jobs) {
+  EXPECT_EQ(eval_exit_code(name, jobs), 0) << "ajar eval failed (its output is above)";
+  return ajar::eval::read_report(report_dir(name) + "/eval.json");
 }
 
 TEST(EvalDeterminism, SameSeedSameJsonButForWallTimes) {
@@ -84,6 +96,31 @@ TEST(EvalDeterminism, SameSeedSameJsonButForWallTimes) {
     ADD_FAILURE() << "the eval JSON of the two runs differs first at:\n  " << a.substr(from, at - from + 40)
                   << "\n  " << b.substr(from, at - from + 40);
   }
+}
+
+// A campaign cut short (here: the serial run's report with its second trial taken out) is finished
+// by `--resume`: the kept trial is not run again (its wall time is the one written), the missing
+// one runs, and the report is the whole campaign's. Other options are refused at once.
+TEST(EvalDeterminism, ResumeRunsOnlyTheTrialsTheReportLacks) {
+  const auto whole = run_eval("resume_whole", "1");
+  ASSERT_EQ(whole.trials_size(), 2);
+  const std::string dir = report_dir("resume_cut");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ajar::config::EvalReport cut = whole;
+  cut.mutable_trials()->RemoveLast();
+  ajar::eval::write_report(cut, dir + "/eval.json");
+
+  EXPECT_EQ(eval_exit_code("resume_cut", "1", {"--time-limit", "13", "--resume"}, false), 2)
+      << "a report of other options (another --time-limit) is refused";
+  EXPECT_EQ(ajar::eval::read_report(dir + "/eval.json").trials_size(), 1) << "and left as it was";
+
+  ASSERT_EQ(eval_exit_code("resume_cut", "1", {"--resume"}, false), 0);
+  const auto resumed = ajar::eval::read_report(dir + "/eval.json");
+  ASSERT_EQ(resumed.trials_size(), 2);
+  EXPECT_EQ(resumed.trials(0).wall_time(), whole.trials(0).wall_time()) << "the kept trial was run again";
+  EXPECT_EQ(ajar::eval::to_json(ajar::eval::without_wall_times(resumed)),
+            ajar::eval::to_json(ajar::eval::without_wall_times(whole)));
 }
 
 }  // namespace

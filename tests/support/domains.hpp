@@ -106,12 +106,13 @@ inline constexpr int kEvalDeterminismCount = 2;
 // cli (tests/integration/cli_echo_test.cpp: one domain per case)
 inline constexpr int kCliEchoDecode = 143;       // `ajar echo` prints what `ajar trace cat` prints
 inline constexpr int kCliEchoUnknownType = 144;  // `ajar echo` of a type without an IDL schema
+inline constexpr int kRuntimeDataSharing = 145;  // runtime_data_sharing_test
 inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-231
 inline constexpr int kEvalDefaultCount = 82;
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 53> kEntries{{
+inline constexpr std::array<Entry, 54> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -164,6 +165,7 @@ inline constexpr std::array<Entry, 53> kEntries{{
     {"eval determinism (2 job slots)", kEvalDeterminismFirst, kEvalDeterminismCount, "eval_determinism_test"},
     {"ajar echo decodes as trace cat", kCliEchoDecode, 1, "cli_echo_test"},
     {"ajar echo of an unknown type", kCliEchoUnknownType, 1, "cli_echo_test"},
+    {"runtime data sharing off for external participants", kRuntimeDataSharing, 1, "runtime_data_sharing_test"},
     {"ajar eval default trial slots", kEvalDefaultFirst, kEvalDefaultCount, "ajar eval (not a test: its default --domain)"},
 }};
 

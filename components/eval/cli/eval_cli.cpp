@@ -48,6 +48,7 @@ void add_cli_verbs(CLI::App& app) {
   auto* eval = app.add_subcommand("eval", "run worlds through the real deployment and judge them from sim/truth");
   auto o = std::make_shared<CampaignOptions>();
   auto json = std::make_shared<std::string>();
+  auto resume = std::make_shared<bool>(false);
   eval->add_option("--worlds", o->worlds, "random worlds to draw (ajar world random)");
   eval->add_option("--seed", o->seed, "campaign seed (same seed and options, same JSON but for wall times)")->capture_default_str();
   eval->add_option("--world", o->world_files, "world files to run instead of random ones")->check(CLI::ExistingFile);
@@ -64,6 +65,7 @@ void add_cli_verbs(CLI::App& app) {
   eval->add_option("--robot", o->robot, "robot file of the random worlds")->capture_default_str();
   eval->add_option("--kinect-downsample", o->kinect_downsample, "1, 2 or 4 (0 = the world's)")->capture_default_str();
   eval->add_flag("!--no-trace", o->trace, "do not record an MCAP per trial");
+  eval->add_flag("--resume", *resume, "keep the trials of the JSON report an earlier run of the same options left (stopped or crashed), run the rest");
 
   auto* merge_cmd = eval->add_subcommand("merge", "join the JSON of shards into one report");
 #if AJAR_EVAL_HAVE_PERCEPTION
@@ -110,12 +112,20 @@ void add_cli_verbs(CLI::App& app) {
     }
   });
 
-  eval->callback([eval, merge_cmd, perception_cmd, o, json] {
+  eval->callback([eval, merge_cmd, perception_cmd, o, json, resume] {
     if (merge_cmd->parsed() || (perception_cmd && perception_cmd->parsed())) return;
     ajar::config::EvalReport report;
     try {
       const std::string out = json->empty() ? (std::filesystem::path(o->report_dir) / "eval.json").string() : *json;
       const std::string index = (std::filesystem::path(o->report_dir) / "index.html").string();
+      if (*resume) {
+        if (std::filesystem::exists(out)) {
+          o->resume = read_report(out);
+          std::cerr << "[eval] --resume: " << o->resume->trials_size() << " trials in " << out << "\n";
+        } else {
+          std::cerr << "[eval] --resume: no " << out << " yet, every trial runs\n";
+        }
+      }
       // Ctrl-C / SIGTERM: the running trials are stopped, the trials done are written.
       struct sigaction sa {};
       sa.sa_handler = on_signal;

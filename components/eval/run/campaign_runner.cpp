@@ -14,6 +14,7 @@
 #include <thread>
 
 #include <google/protobuf/text_format.h>
+#include <google/protobuf/util/message_differencer.h>
 
 #include "ajar/eval/campaign.hpp"
 #include "ajar/eval/summary.hpp"
@@ -132,8 +133,26 @@ ajar::config::EvalReport run_campaign(const CampaignOptions& given, std::ostream
   const uint32_t total = static_cast<uint32_t>(worlds.size() * strategies.size());
   opt.set_total_trials(total);
 
+  std::map<uint32_t, ajar::config::Trial> done;
+  unsigned openable = 0, opened = 0;
+  auto count = [&](const ajar::config::Trial& t) {
+    if (!t.openable()) return;
+    ++openable;
+    if (t.outcome() == ajar::config::OPENED) ++opened;
+  };
+  if (o.resume) {
+    if (!google::protobuf::util::MessageDifferencer::Equals(o.resume->options(), opt)) {
+      throw EvalError("--resume: the report was made with other options (" + to_json(o.resume->options()) +
+                      ", now " + to_json(opt) + "): give the same options, or run without --resume");
+    }
+    for (const auto& t : o.resume->trials()) {
+      if (!t.error().empty() || !shard.selects(t.index())) continue;
+      done[t.index()] = t;
+      count(t);
+    }
+  }
   std::vector<uint32_t> selected;
-  for (uint32_t i = 0; i < total; ++i) if (shard.selects(i)) selected.push_back(i);
+  for (uint32_t i = 0; i < total; ++i) if (shard.selects(i) && !done.count(i)) selected.push_back(i);
   const uint32_t jobs = std::min<uint32_t>(o.jobs, std::max<size_t>(selected.size(), 1));
 
   // One domain per job slot, the first free ones from o.domain.
@@ -144,12 +163,11 @@ ajar::config::EvalReport run_campaign(const CampaignOptions& given, std::ostream
   }
   if (domains.size() < jobs) throw EvalError("not enough free DDS domains from " + std::to_string(o.domain) + " for " + std::to_string(jobs) + " jobs");
 
-  std::map<uint32_t, ajar::config::Trial> done;
   std::mutex mutex;
   std::atomic<size_t> next{0};
   const auto t0 = std::chrono::steady_clock::now();
-  unsigned openable = 0, opened = 0;
-  progress << "[eval] " << selected.size() << " trials (" << worlds.size() << " worlds x " << strategies.size()
+  const size_t kept = done.size();
+  progress << "[eval] " << selected.size() << " trials" << (kept ? " (" + std::to_string(kept) + " kept from --resume)" : "") << " (" << worlds.size() << " worlds x " << strategies.size()
            << " strategies" << (o.shard.empty() ? "" : ", shard " + o.shard) << "), " << jobs << " at a time, domains "
            << domains.front()->id() << (jobs > 1 ? "-" + std::to_string(domains.back()->id()) : "") << ", report in "
            << report_dir << "\n" << std::flush;
@@ -174,16 +192,14 @@ ajar::config::EvalReport run_campaign(const CampaignOptions& given, std::ostream
       spec.cancel = cancel;
       ajar::config::Trial t = run_trial(spec);
       std::lock_guard<std::mutex> lock(mutex);
-      if (t.openable()) {
-        ++openable;
-        if (t.outcome() == ajar::config::OPENED) ++opened;
-      }
+      count(t);
       done[i] = t;
+      const size_t ran = done.size() - kept;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double left = elapsed / done.size() * (selected.size() - done.size());
+      const double left = elapsed / ran * (selected.size() - ran);
       char rate[32];
       std::snprintf(rate, sizeof rate, "%.0f %%", openable ? 100.0 * opened / openable : 0.0);
-      progress << "[eval] " << done.size() << "/" << selected.size() << "  trial " << i << " " << t.world() << " ("
+      progress << "[eval] " << ran << "/" << selected.size() << "  trial " << i << " " << t.world() << " ("
                << t.fixture() << "/" << t.handle_type() << "/" << t.direction()
                << (t.locked() ? ", locked" : t.blocked() ? ", blocked" : "") << ", " << t.strategy()
                << "): " << outcome_name(t.outcome()) << " (monitor " << (t.monitor_final_event().empty() ? "-" : t.monitor_final_event())

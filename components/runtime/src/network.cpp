@@ -151,6 +151,7 @@ DiscoveryServerLocator discovery_server_to_start(const ajar::config::Deployment&
 std::string NetworkPlan::describe() const {
   std::string s = udp_only ? "UDPv4 only" : "transports of the QoS file";
   if (data_sharing_domain >= 0) s += ", data sharing within host (domain " + std::to_string(data_sharing_domain) + ")";
+  if (!share_memory) s += ", no data sharing";
   switch (discovery) {
     case Discovery::kSimple: s += ", simple discovery"; break;
     case Discovery::kClient: s += ", discovery server client of"; break;

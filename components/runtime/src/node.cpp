@@ -63,6 +63,9 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
   options.name = component_name;
   // Which host this component is on decides its transports, data sharing and discovery.
   options.network = network_plan(deployment_, component_.host(), deployment_path);
+  // A component the launch does not start outlives the ones it does: it shares no memory with
+  // them (deployment.proto, Component.external).
+  if (component_.external()) options.network.share_memory = false;
   if (is_multi_host(deployment_) || options.network.discovery != NetworkPlan::Discovery::kSimple) {
     log_->info("on host '{}': {}", component_.host(), options.network.describe());
   }

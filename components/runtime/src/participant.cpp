@@ -335,6 +335,10 @@ void Participant::confine_data_sharing(dds::DataWriterQos& qos) const { confine(
 void Participant::confine_data_sharing(dds::DataReaderQos& qos) const { confine(qos.data_sharing()); }
 
 void Participant::confine(dds::DataSharingQosPolicy& ds) const {
+  if (!network_.share_memory) {
+    ds.off();
+    return;
+  }
   if (network_.data_sharing_domain < 0) return;
   if (ds.kind() == dds::OFF) return;
   // Memory is shared only between endpoints with a data-sharing domain in common: this host's.
@@ -378,8 +382,9 @@ void Participant::attach_writer(WriterBase& w, const std::string& topic_name, co
   w.owner_ = publisher_;
   w.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
-  if (network_.data_sharing_domain >= 0) {
-    // Fast DDS's default QoS shares memory too (AUTO): every endpoint is confined to its host.
+  if (network_.data_sharing_domain >= 0 || !network_.share_memory) {
+    // Fast DDS's default QoS shares memory too (AUTO): every endpoint is confined to its host, or
+    // shares none.
     dds::DataWriterQos q = publisher_->get_default_datawriter_qos();
     if (profile.empty() || publisher_->get_datawriter_qos_from_profile(profile, q) == ReturnCode_t::RETCODE_OK) {
       confine_data_sharing(q);
@@ -405,7 +410,7 @@ void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, co
   r.owner_ = subscriber_;
   r.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
-  if (network_.data_sharing_domain >= 0) {
+  if (network_.data_sharing_domain >= 0 || !network_.share_memory) {
     dds::DataReaderQos q = subscriber_->get_default_datareader_qos();
     if (profile.empty() || subscriber_->get_datareader_qos_from_profile(profile, q) == ReturnCode_t::RETCODE_OK) {
       confine_data_sharing(q);

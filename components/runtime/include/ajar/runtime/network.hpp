@@ -35,6 +35,11 @@ struct NetworkPlan {
   enum class Discovery { kSimple, kClient, kSuperClient };
   bool udp_only = false;           // replace the participant's transports by one UDPv4 transport
   int data_sharing_domain = -1;    // >= 0: data-sharing domain of every endpoint that shares memory
+  // false: every endpoint's data sharing is OFF, whatever its profile says. For a participant
+  // that outlives the processes it talks to (an external component: a test, `ajar eval`'s
+  // observer): a peer killed while holding a mutex of a shared segment makes Fast DDS 2.9 throw
+  // boost's "Interprocess mutex timeout" in this process, which aborts it.
+  bool share_memory = true;
   Discovery discovery = Discovery::kSimple;
   std::vector<DiscoveryServerLocator> servers;  // for kClient / kSuperClient
   std::string describe() const;    // one line for the log

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -31,6 +32,11 @@ struct CampaignOptions {
   int domain = 150;                     // first DDS domain of the trials
   uint32_t kinect_downsample = 2;
   bool trace = true;
+  // The report of an earlier run of the same campaign (`ajar eval --resume`): its trials are kept
+  // and not run again, but for those with an `error` (they did not run). Its options must be
+  // these (EvalError otherwise): a campaign stopped by a crash, a signal or the end of a session
+  // is finished later without losing what it measured.
+  std::optional<ajar::config::EvalReport> resume;
 };
 
 /// Throws EvalError for bad options (missing files, bad shard, unknown strategy); a trial that

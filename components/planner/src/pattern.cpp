@@ -84,7 +84,8 @@ std::vector<Variant> BuiltinPatterns::variants(HandleType type, Direction reques
   if (requested == Direction::kPush || requested == Direction::kPull) {
     dirs = {requested};
   } else {
-    Direction first = type == HandleType::kLever ? Direction::kPush : Direction::kPull;
+    // Pull first for every type (a lever's grasped pull pushes in place when refused, below).
+    Direction first = Direction::kPull;
     Direction second = first == Direction::kPush ? Direction::kPull : Direction::kPush;
     // Prior knowledge: the direction that worked more often for this type goes first.
     if (score({type, second, std::nullopt}) > score({type, first, std::nullopt})) std::swap(first, second);
@@ -102,17 +103,45 @@ std::vector<Variant> BuiltinPatterns::variants(HandleType type, Direction reques
     for (Direction d : dirs) out.push_back(make_variant(type, d, 0));
     return out;
   }
-  // Interleave: d1/s1, d2/s1, d1/s2, d2/s2.
   std::vector<int> signs;
   for (Direction d : dirs) signs.push_back(first_sign(d));
+  if (type == HandleType::kLever && requested != Direction::kPush) {
+    // A lever of unknown direction: grasped first. The grasped turn, then the pull; a door that
+    // does not come (probe_force within probe_travel) is pushed at once with the same grasp
+    // (Planner::switch_direction_in_place takes the next variant when it differs in direction
+    // only), so one grasp per turning sense finds the direction. Seed 001's hook and twist push
+    // comes after, on both tips. Measured 2026-12-21 on 25 worlds of `ajar eval --worlds 100
+    // --seed 1 --shard 1/4`: pushed first, 6 of 8 openable lever push doors ended unopened (the
+    // push met 35 N at once: the lever let go after the twist, the latch caught again) and the
+    // grasped pull/down that followed, refused, went on to the twist of the other tip, never to
+    // a grasped push with the lever held down.
+    const int pull_sign = first_sign(Direction::kPull);
+    for (int round = 0; round < 2; ++round) {
+      const Side side = make_variant(type, Direction::kPull, round == 0 ? pull_sign : -pull_sign).side;
+      for (Direction d : dirs) {
+        out.push_back(d == Direction::kPull ? make_variant(type, d, round == 0 ? pull_sign : -pull_sign)
+                                            : make_grasped_lever_push(side));
+      }
+    }
+    if (std::find(dirs.begin(), dirs.end(), Direction::kPush) != dirs.end()) {
+      const int tip = first_sign(Direction::kPush);
+      out.push_back(make_variant(type, Direction::kPush, tip));
+      out.push_back(make_variant(type, Direction::kPush, -tip));
+    }
+    return out;
+  }
+  // Interleave: d1/s1, d2/s1, d1/s2, d2/s2.
   for (int round = 0; round < 2; ++round)
     for (std::size_t i = 0; i < dirs.size(); ++i)
       out.push_back(make_variant(type, dirs[i], round == 0 ? signs[i] : -signs[i]));
-  // Seed 001's twist only pushes a lever's free end down. A lever that unlatches upwards on a
-  // door that opens away needs the grasped turn up and the grasped push (seen: such a door
-  // reported LOCKED after both tips and both pulls). Last: the other four cover every other door.
-  if (type == HandleType::kLever && std::find(dirs.begin(), dirs.end(), Direction::kPush) != dirs.end())
+  // A push asked for on a lever: seed 001's hook and twist on both tips first. Its twist only
+  // pushes the free end down; a lever that unlatches upwards, or one the twist lets go of, needs
+  // the grasped turn and the grasped push, down and up (seen: such a door reported LOCKED after
+  // both tips and both pulls).
+  if (type == HandleType::kLever) {
+    out.push_back(make_grasped_lever_push(Side::kDown));
     out.push_back(make_grasped_lever_push(Side::kUp));
+  }
   return out;
 }
 

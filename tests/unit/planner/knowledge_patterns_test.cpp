@@ -50,31 +50,31 @@ TEST(KnowledgePatterns, MissingFileStartsEmptyWithTheBuiltinOrderAndIsCreatedOnT
   EXPECT_FALSE(kb->existed());
   auto v = kb->variants(HandleType::kLever, Direction::kAuto, lever_door());
   ASSERT_FALSE(v.empty());
-  EXPECT_EQ(v.front().direction, Direction::kPush) << "no prior: seed 001 pushes a lever first";
+  EXPECT_EQ(v.front().direction, Direction::kPull) << "no prior: a lever is grasped and pulled first";
   EXPECT_FALSE(fs::exists(path));
-  // The push failed, the pull worked: the file now says so.
+  // The pull failed, the grasped push worked: the file now says so.
   kb->record(HandleType::kLever, v.front(), false);
-  kb->record(HandleType::kLever, make_variant(HandleType::kLever, Direction::kPull, 1), true);
+  kb->record(HandleType::kLever, make_grasped_lever_push(ajar::task::Side::kDown), true);
   EXPECT_EQ(kb->take_save_error(), "");
   ASSERT_TRUE(fs::exists(path));
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 
-  // A new planner (the next task, or the next run) reads it and pulls first.
+  // A new planner (the next task, or the next run) reads it and pushes first.
   auto again = KnowledgeBasePatterns::open(path, error);
   ASSERT_TRUE(again) << error;
   EXPECT_TRUE(again->existed());
   ASSERT_EQ(again->knowledge().types_size(), 1);
   const auto& prior = again->knowledge().types(0).prior();
   EXPECT_EQ(again->knowledge().types(0).handle_type(), "lever");
-  EXPECT_EQ(prior.pull_successes(), 1u);
-  EXPECT_EQ(prior.push_successes(), 0u);
+  EXPECT_EQ(prior.pull_successes(), 0u);
+  EXPECT_EQ(prior.push_successes(), 1u);
   EXPECT_EQ(prior.failures(), 1u);
-  EXPECT_EQ(prior.last_successful_direction(), "pull");
+  EXPECT_EQ(prior.last_successful_direction(), "push");
   auto w = again->variants(HandleType::kLever, Direction::kAuto, lever_door());
   ASSERT_FALSE(w.empty());
-  EXPECT_EQ(w.front().direction, Direction::kPull);
+  EXPECT_EQ(w.front().direction, Direction::kPush);
   // A requested direction still wins over the prior.
-  EXPECT_EQ(again->variants(HandleType::kLever, Direction::kPush, lever_door()).front().direction, Direction::kPush);
+  EXPECT_EQ(again->variants(HandleType::kLever, Direction::kPull, lever_door()).front().direction, Direction::kPull);
 }
 
 TEST(KnowledgePatterns, KnobTurningSenseThatWorkedGoesFirst) {

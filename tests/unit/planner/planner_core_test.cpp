@@ -98,28 +98,43 @@ TEST(PlannerSettings, BadValuesAreReportedWithTheField) {
   EXPECT_TRUE(s.exit_when_done);
 }
 
-TEST(Patterns, LeverPushTriesBothTipsAndInterleavesDirections) {
+TEST(Patterns, ALeverPushAskedForHooksBothTipsThenPushesGrasped) {
   BuiltinPatterns b;
   DoorView d = door_view(HandleType::kLever, {0.7, 0, 1});
   auto push = b.variants(HandleType::kLever, Direction::kPush, d);
-  ASSERT_EQ(push.size(), 3u);
+  ASSERT_EQ(push.size(), 4u);
   EXPECT_EQ(push[0].name(), "push/left");
   EXPECT_EQ(push[1].name(), "push/right");
   EXPECT_EQ(push[0].ops.front(), Operation::kHook);
-  // Last, a lever that unlatches upwards: grasped, turned up, pushed.
-  EXPECT_EQ(push[2].name(), "push/up");
-  EXPECT_EQ(push[2].ops, (std::vector<Operation>{Operation::kGrasp, Operation::kRotateLever, Operation::kPush}));
+  // Then the grasped turn and push, down and up (a lever the twist lets go of, one that
+  // unlatches upwards).
+  EXPECT_EQ(push[2].name(), "push/down");
+  EXPECT_EQ(push[3].name(), "push/up");
+  EXPECT_EQ(push[3].ops, (std::vector<Operation>{Operation::kGrasp, Operation::kRotateLever, Operation::kPush}));
   d.hinge_side = 2;  // right hinge: the free end is the right tip
   EXPECT_EQ(b.variants(HandleType::kLever, Direction::kPush, d)[0].name(), "push/right");
-  auto all = b.variants(HandleType::kLever, Direction::kAuto, d);
-  ASSERT_EQ(all.size(), 5u);
-  EXPECT_EQ(all[4].name(), "push/up");
-  EXPECT_EQ(all[0].direction, Direction::kPush);
-  EXPECT_EQ(all[1].direction, Direction::kPull);
-  // Prior knowledge: after pulls worked twice, pulling goes first.
+}
+
+TEST(Patterns, ALeverOfUnknownDirectionIsGraspedFirstEachTurnPulledThenPushedInPlace) {
+  BuiltinPatterns b;
+  DoorView d = door_view(HandleType::kLever, {0.7, 0, 1});
+  d.hinge_side = 2;
+  std::vector<std::string> names;
+  const auto all = b.variants(HandleType::kLever, Direction::kAuto, d);
+  for (const auto& v : all) names.push_back(v.name());
+  EXPECT_EQ(names, (std::vector<std::string>{"pull/down", "push/down", "pull/up", "push/up", "push/right", "push/left"}));
+  // Each grasped push differs from the pull before it in direction only: the planner switches to
+  // it in place when the pull is refused.
+  EXPECT_EQ(all[1].ops, (std::vector<Operation>{Operation::kGrasp, Operation::kRotateLever, Operation::kPush}));
+  EXPECT_EQ(all[0].side, all[1].side);
+  // Prior knowledge: after pushes worked twice, pushing goes first in each pair.
   b.record(HandleType::kLever, all[1], true);
   b.record(HandleType::kLever, all[1], true);
-  EXPECT_EQ(b.variants(HandleType::kLever, Direction::kAuto, d)[0].direction, Direction::kPull);
+  const auto learned = b.variants(HandleType::kLever, Direction::kAuto, d);
+  EXPECT_EQ(learned[0].name(), "push/down");
+  EXPECT_EQ(learned[1].name(), "pull/down");
+  // A pull asked for: the grasped pulls only.
+  EXPECT_EQ(b.variants(HandleType::kLever, Direction::kPull, d).size(), 2u);
   auto drawer = b.variants(HandleType::kPull, Direction::kAuto, d);
   ASSERT_EQ(drawer.size(), 2u);
   EXPECT_EQ(drawer[0].name(), "pull/none");

@@ -53,10 +53,13 @@ class PatternSource {
   virtual void record(HandleType type, const Variant& v, bool success) = 0;
 };
 
-// The built-in table: lever push first (seed 001), knob / pull handle / bar pull first (seeds
-// 000, 002); the first lever tip is the free end on the hinge side (seed 001's heuristic), left
-// when the hinge is unknown. Directions are interleaved so that failing both tips of one
-// direction or both directions means the door is locked (seed 001 VI-D).
+// The built-in table: every type pulls first (seeds 000, 002), the prior's direction first once
+// it knows one. A lever of unknown direction is grasped first: per turning sense (down, then up)
+// the grasped pull and the grasped push, the second done in place when the first is refused;
+// then seed 001's hook and twist push on both tips. A push asked for on a lever starts with seed
+// 001's two tips (the first the free end on the hinge side, left when the hinge is unknown), then
+// the grasped pushes down and up. Other types interleave the directions so that failing both
+// sides of one direction or both directions means the door is locked (seed 001 VI-D).
 class BuiltinPatterns : public PatternSource {
  public:
   std::vector<Variant> variants(HandleType type, Direction requested,

@@ -275,8 +275,9 @@ std::vector<WorldCase> worlds() {
   locked.expected = {K::LOCKED}; locked.max_open = 0.02;
   v.push_back(locked);
   WorldCase slip = make_case("slippery", "slippery.pbtxt");
-  // The closer shuts the door once the robot lets go: max_open, not the final angle, is checked.
-  slip.expected = {K::SUCCESS}; slip.must_see = K::SLIP; slip.min_open = 0.5;
+  // The closer shuts the door once the robot lets go: max_open, not the final angle, is checked,
+  // nor the angle when SUCCESS is said (after the back-off: seen 0.0001 rad then, 0.697 at most).
+  slip.expected = {K::SUCCESS}; slip.must_see = K::SLIP; slip.min_open = 0.5; slip.success_open = 0.0;
   v.push_back(slip);
   WorldCase blocked = make_case("blocked", "blocked.pbtxt");
   blocked.expected = {K::BLOCKED}; blocked.min_open = 0.1; blocked.max_open = 0.27;

@@ -111,8 +111,8 @@ TEST(EvalDeterminism, ResumeRunsOnlyTheTrialsTheReportLacks) {
   cut.mutable_trials()->RemoveLast();
   ajar::eval::write_report(cut, dir + "/eval.json");
 
-  EXPECT_EQ(eval_exit_code("resume_cut", "1", {"--time-limit", "13", "--resume"}, false), 2)
-      << "a report of other options (another --time-limit) is refused";
+  EXPECT_EQ(eval_exit_code("resume_cut", "1", {"--strategy", "ft_only", "--resume"}, false), 2)
+      << "a report of other options (another strategy) is refused";
   EXPECT_EQ(ajar::eval::read_report(dir + "/eval.json").trials_size(), 1) << "and left as it was";
 
   ASSERT_EQ(eval_exit_code("resume_cut", "1", {"--resume"}, false), 0);

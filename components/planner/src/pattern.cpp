@@ -85,8 +85,7 @@ std::vector<Variant> BuiltinPatterns::variants(HandleType type, Direction reques
     dirs = {requested};
   } else {
     // Pull first for every type (a lever's grasped pull pushes in place when refused, below).
-    Direction first = Direction::kPull;
-    Direction second = first == Direction::kPush ? Direction::kPull : Direction::kPush;
+    Direction first = Direction::kPull, second = Direction::kPush;
     // Prior knowledge: the direction that worked more often for this type goes first.
     if (score({type, second, std::nullopt}) > score({type, first, std::nullopt})) std::swap(first, second);
     dirs = {first, second};
@@ -103,8 +102,6 @@ std::vector<Variant> BuiltinPatterns::variants(HandleType type, Direction reques
     for (Direction d : dirs) out.push_back(make_variant(type, d, 0));
     return out;
   }
-  std::vector<int> signs;
-  for (Direction d : dirs) signs.push_back(first_sign(d));
   if (type == HandleType::kLever && requested != Direction::kPush) {
     // A lever of unknown direction: grasped first. The grasped turn, then the pull; a door that
     // does not come (probe_force within probe_travel) is pushed at once with the same grasp
@@ -117,11 +114,8 @@ std::vector<Variant> BuiltinPatterns::variants(HandleType type, Direction reques
     // a grasped push with the lever held down.
     const int pull_sign = first_sign(Direction::kPull);
     for (int round = 0; round < 2; ++round) {
-      const Side side = make_variant(type, Direction::kPull, round == 0 ? pull_sign : -pull_sign).side;
-      for (Direction d : dirs) {
-        out.push_back(d == Direction::kPull ? make_variant(type, d, round == 0 ? pull_sign : -pull_sign)
-                                            : make_grasped_lever_push(side));
-      }
+      const Variant pull = make_variant(type, Direction::kPull, round == 0 ? pull_sign : -pull_sign);
+      for (Direction d : dirs) out.push_back(d == Direction::kPull ? pull : make_grasped_lever_push(pull.side));
     }
     if (std::find(dirs.begin(), dirs.end(), Direction::kPush) != dirs.end()) {
       const int tip = first_sign(Direction::kPush);
@@ -131,6 +125,8 @@ std::vector<Variant> BuiltinPatterns::variants(HandleType type, Direction reques
     return out;
   }
   // Interleave: d1/s1, d2/s1, d1/s2, d2/s2.
+  std::vector<int> signs;
+  for (Direction d : dirs) signs.push_back(first_sign(d));
   for (int round = 0; round < 2; ++round)
     for (std::size_t i = 0; i < dirs.size(); ++i)
       out.push_back(make_variant(type, dirs[i], round == 0 ? signs[i] : -signs[i]));

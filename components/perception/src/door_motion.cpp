@@ -1,8 +1,11 @@
 #include "ajar/perception/door_motion.hpp"
 
+#include "ajar/perception/door_line.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace ajar::perception {
 namespace {
@@ -56,6 +59,198 @@ MotionCount DoorMotionDetector::compare(const std::vector<float>& ranges, const 
     if (change > threshold_) ++c.receded;
   }
   return c;
+}
+
+}  // namespace ajar::perception
+
+namespace ajar::perception {
+namespace {
+
+double line_distance(const PlaneLine& l, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - l.point;
+  return std::abs(d.x() * l.direction.y() - d.y() * l.direction.x());
+}
+
+// Total least squares: the line through the centroid along the principal direction.
+PlaneLine tls_line(const std::vector<Eigen::Vector2d>& points, const std::vector<std::size_t>& idx) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (std::size_t i : idx) c += points[i];
+  c /= static_cast<double>(idx.size());
+  double sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t i : idx) {
+    const Eigen::Vector2d d = points[i] - c;
+    sxx += d.x() * d.x();
+    sxy += d.x() * d.y();
+    syy += d.y() * d.y();
+  }
+  const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);  // the direction of most spread
+  return {c, Eigen::Vector2d(std::cos(theta), std::sin(theta))};
+}
+
+std::vector<std::size_t> inliers_of(const PlaneLine& l, const std::vector<Eigen::Vector2d>& points, double dist) {
+  std::vector<std::size_t> in;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (line_distance(l, points[i]) <= dist) in.push_back(i);
+  return in;
+}
+
+// Beam i's point in W, or nothing (no return, or on the robot's body, which is given in S).
+std::optional<Eigen::Vector2d> beam_point(float r, std::size_t i, const ScanLayout& l, const ScanPose& X_WS,
+                                          const BodyInScan& body) {
+  if (!valid(r, l)) return std::nullopt;
+  const double a = l.angle_min + static_cast<double>(i) * l.angle_increment;
+  const double xs = r * std::cos(a), ys = r * std::sin(a);
+  if (!body.segments.empty() && body.covers(xs, ys)) return std::nullopt;
+  const double c = std::cos(X_WS.yaw), s = std::sin(X_WS.yaw);
+  return Eigen::Vector2d(X_WS.x + c * xs - s * ys, X_WS.y + s * xs + c * ys);
+}
+
+// Where two lines meet, or nothing when they are parallel within `min_sin`.
+std::optional<Eigen::Vector2d> intersection(const PlaneLine& a, const PlaneLine& b, double min_sin) {
+  const double cross = a.direction.x() * b.direction.y() - a.direction.y() * b.direction.x();
+  if (std::abs(cross) < min_sin) return std::nullopt;
+  const Eigen::Vector2d d = b.point - a.point;
+  const double t = (d.x() * b.direction.y() - d.y() * b.direction.x()) / cross;
+  return Eigen::Vector2d(a.point + t * a.direction);
+}
+
+}  // namespace
+
+std::optional<LineFit> ransac_line(const std::vector<Eigen::Vector2d>& points, double inlier_distance, int iterations,
+                                   const std::function<bool(const PlaneLine&)>& accept) {
+  const std::size_t n = points.size();
+  if (n < 2) return std::nullopt;
+  // A fixed-seed generator and plain modulo (not std::uniform_int_distribution, whose output the
+  // standard leaves to the library): the same samples, hence the same line, in every run.
+  std::mt19937 gen(20240601u);
+  std::optional<LineFit> best;
+  const auto consider = [&](const PlaneLine& l) {
+    if (accept && !accept(l)) return;
+    std::vector<std::size_t> in = inliers_of(l, points, inlier_distance);
+    if (!best || in.size() > best->inliers.size()) best = LineFit{l, std::move(in)};
+  };
+  const std::size_t pairs = n * (n - 1) / 2;
+  if (pairs <= static_cast<std::size_t>(std::max(iterations, 0))) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const Eigen::Vector2d d = points[j] - points[i];
+        if (d.norm() > 1e-6) consider({points[i], d.normalized()});
+      }
+  } else {
+    for (int k = 0; k < iterations; ++k) {
+      const std::size_t i = gen() % n, j = gen() % n;
+      const Eigen::Vector2d d = points[j] - points[i];
+      if (i == j || d.norm() < 1e-6) continue;
+      consider({points[i], d.normalized()});
+    }
+  }
+  if (!best || best->inliers.size() < 2) return std::nullopt;
+  // Refine twice: total least squares on the inliers, then the inliers of the refined line
+  // (kept only while it is still acceptable and holds no fewer points).
+  for (int k = 0; k < 2; ++k) {
+    const PlaneLine l = tls_line(points, best->inliers);
+    if (accept && !accept(l)) break;
+    std::vector<std::size_t> in = inliers_of(l, points, inlier_distance);
+    if (in.size() < best->inliers.size()) break;
+    best = LineFit{l, std::move(in)};
+  }
+  return best;
+}
+
+bool LeafAngleEstimator::set_reference(const std::vector<float>& ranges, const ScanLayout& layout,
+                                       const ScanPose& X_WS, const BodyInScan& body,
+                                       const Eigen::Vector2d& designated_W) {
+  designated_W_ = designated_W;
+  reference_.resize(ranges.size());
+  closed_.reset();
+  std::vector<Eigen::Vector2d> all, near;
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    reference_[i] = valid(ranges[i], layout) ? ranges[i] : std::numeric_limits<float>::quiet_NaN();
+    const auto p = beam_point(ranges[i], i, layout, X_WS, body);
+    if (!p) continue;
+    all.push_back(*p);
+    if ((*p - designated_W).norm() <= params_.closed_radius) near.push_back(*p);
+  }
+  // Seed 001 IV-A's door line first (the farthest long segment facing the scanner near the
+  // designated point): the gripper and forearm at the handle, nearer the scanner, are not it.
+  std::string why;
+  const auto door = find_door_line(all, designated_W, Eigen::Vector2d(X_WS.x, X_WS.y), X_WS.yaw, DoorLineParams{}, why);
+  if (door && door->inliers.size() >= params_.min_closed_inliers) {
+    closed_ = PlaneLine{door->point, Eigen::Vector2d(-door->normal.y(), door->normal.x())};
+    closed_why_.clear();
+    return true;
+  }
+  // Else the line with the most points near the designated point.
+  const auto fit = ransac_line(near, params_.inlier_distance, params_.iterations);
+  if (!fit || fit->inliers.size() < params_.min_closed_inliers) {
+    closed_why_ = "no closed door line (" + why + "): " + std::to_string(fit ? fit->inliers.size() : 0) + " of " +
+                  std::to_string(near.size()) + " reference points near the designated point on a line";
+    return false;
+  }
+  closed_ = fit->line;
+  closed_why_.clear();
+  return true;
+}
+
+LeafAngle LeafAngleEstimator::measure(const std::vector<float>& ranges, const ScanLayout& layout, const ScanPose& X_WS,
+                                      const BodyInScan& body) const {
+  LeafAngle out;
+  if (!closed_ || ranges.size() != reference_.size()) {
+    out.why = closed_ ? "the scan's beams differ from the reference's" : closed_why_;
+    return out;
+  }
+  out.closed = *closed_;
+  const PlaneLine closed = *closed_;
+  std::vector<Eigen::Vector2d> moved;
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    if (std::isfinite(reference_[i]) && valid(ranges[i], layout) && std::abs(ranges[i] - reference_[i]) <= threshold_)
+      continue;  // the same range as in the reference
+    const auto p = beam_point(ranges[i], i, layout, X_WS, body);
+    if (!p || (*p - designated_W_).norm() > params_.leaf_radius) continue;
+    if (line_distance(closed, *p) <= params_.off_line) continue;
+    moved.push_back(*p);
+  }
+  out.candidates = static_cast<std::uint32_t>(moved.size());
+  // The designated point's foot on the closed line: the hinge is within a door's width of it.
+  const Eigen::Vector2d foot = closed.point + (designated_W_ - closed.point).dot(closed.direction) * closed.direction;
+  const double min_sin = std::sin(params_.min_angle);
+  const double max_hinge = params_.max_hinge_distance;
+  const auto through_hinge = [&](const PlaneLine& l) {
+    const auto h = intersection(closed, l, min_sin);
+    if (!h) return false;
+    const double d = (*h - foot).norm();
+    return d >= params_.min_hinge_distance && d <= max_hinge;
+  };
+  const auto fit = ransac_line(moved, params_.inlier_distance, params_.iterations, through_hinge);
+  if (!fit || fit->inliers.size() < params_.min_leaf_inliers) {
+    out.inliers = fit ? static_cast<std::uint32_t>(fit->inliers.size()) : 0;
+    out.why = "no leaf line: " + std::to_string(out.inliers) + " of " + std::to_string(moved.size()) +
+              " moved points on a line through a hinge";
+    return out;
+  }
+  const Eigen::Vector2d hinge = *intersection(closed, fit->line, min_sin);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t i : fit->inliers) {
+    const double t = (moved[i] - fit->line.point).dot(fit->line.direction);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+    gap = std::min(gap, (moved[i] - hinge).norm());
+  }
+  out.inliers = static_cast<std::uint32_t>(fit->inliers.size());
+  out.leaf = fit->line;
+  const double angle = std::acos(std::clamp(std::abs(closed.direction.dot(fit->line.direction)), 0.0, 1.0));
+  if (hi - lo < params_.min_span) {
+    out.why = "leaf line too short: " + std::to_string(hi - lo) + " m";
+    return out;
+  }
+  if (gap > params_.off_line / std::max(std::sin(angle), min_sin) + params_.max_hinge_gap) {
+    out.why = "the line's points begin " + std::to_string(gap) + " m from its hinge: not a leaf";
+    return out;
+  }
+  out.angle = angle;
+  out.valid = true;
+  return out;
 }
 
 }  // namespace ajar::perception

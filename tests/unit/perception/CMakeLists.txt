@@ -1,5 +1,5 @@
 # unit tests of perception (synthetic Kinect v1 scenes, no DDS)
-foreach(t geometric colour recognition bad_frames scene kb door_line)
+foreach(t geometric colour recognition bad_frames scene kb door_line leaf_angle)
   ajar_add_gtest(test_perception_${t} SOURCES perception_${t}_test.cpp
     LIBS ajar_perception_core ajar_config LABELS perception unit)
 endforeach()

@@ -9,8 +9,14 @@
 // A beam whose point, in the reference or now, lies within a radius of the robot's body as seen
 // from the scan (`BodyInScan`) is left out of the comparison: what remains is the door.
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
+
+#include <Eigen/Core>
+
+#include "ajar/perception/scan.hpp"
 
 namespace ajar::perception {
 
@@ -84,5 +90,83 @@ class ReferenceRequest {
   bool pending_ = false;
   std::optional<std::int64_t> after_;
 };
+
+/// A line in the plane: a point on it and its unit direction.
+struct PlaneLine {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
+};
+
+struct LeafAngleParams {
+  double closed_radius = 0.6;     // [m] reference points this near the designated point fit the closed door's line
+  double leaf_radius = 1.3;       // [m] current points this near it may be the leaf (doors are at most 1.2 m wide)
+  double inlier_distance = 0.01;  // [m] a point on a line
+  double off_line = 0.02;         // [m] a point this far off the closed line has moved off it
+  // [m] the leaf's line meets the closed one (the hinge) this far from the designated point's foot
+  // on it: a door's width at most, and not at the handle itself (the forearm reaching the handle
+  // makes a line there).
+  double min_hinge_distance = 0.30, max_hinge_distance = 1.3;
+  // [m] the leaf's inliers begin this near the hinge, beyond the stretch that has not moved off_line
+  // yet (off_line / sin(angle)): a leaf turns about its own hinge, an arm floats free of it.
+  double max_hinge_gap = 0.15;
+  double min_angle = 0.5 * 3.14159265358979323846 / 180.0;  // [rad] below: no hinge to test, not a leaf
+  double min_span = 0.10;         // [m] the leaf's inliers span at least this along its line
+  std::uint32_t min_closed_inliers = 20;
+  std::uint32_t min_leaf_inliers = 10;
+  int iterations = 400;           // RANSAC samples (fixed seed: the same answer in every run)
+};
+
+struct LeafAngle {
+  bool valid = false;
+  double angle = 0.0;           // [rad] >= 0, between the closed line and the leaf's line; 0 if not valid
+  std::uint32_t inliers = 0;    // current points on the leaf's line
+  std::uint32_t candidates = 0;  // current points that moved off the closed line (the leaf's, the arm's, ...)
+  PlaneLine closed, leaf;       // in W (or S, as the poses given)
+  std::string why;              // when not valid
+};
+
+/// The door leaf's angle from two planar scans (door/motion's leaf_angle). In the reference
+/// scan (the door closed), the closed door's line: RANSAC over the points within closed_radius of
+/// the designated point (the handle), refined by total least squares; the wall beside the door
+/// is on it too, the handle and the gripper holding it are not. In a current scan the leaf is
+/// among the beams that moved (range changed by more than the detector's threshold, or no return
+/// in the reference) and whose points lie more than off_line off the closed line: RANSAC over
+/// those for the line with the most inliers whose intersection with the closed line (the hinge)
+/// is between min_hinge_distance and max_hinge_distance from the designated point's foot on the
+/// closed line, and whose inliers reach to within max_hinge_gap of that hinge. The robot's arm and gripper in the
+/// scan are outliers to it (they fit no line through the hinge) and, with `body`, left out.
+///
+/// Points are placed in W by the scan's pose (`X_WS`, the scan frame S's position and yaw), so
+/// the angle holds when the base moves between the scans; with identity poses all is in S.
+class LeafAngleEstimator {
+ public:
+  explicit LeafAngleEstimator(LeafAngleParams p = {}, double moved_threshold_m = 0.005)
+      : params_(p), threshold_(moved_threshold_m) {}
+  /// The reference scan (the door closed) and the designated point near the handle in W [m].
+  /// Returns whether the closed door's line was found (`closed_why()` otherwise).
+  bool set_reference(const std::vector<float>& ranges, const ScanLayout& layout, const ScanPose& X_WS,
+                     const BodyInScan& body, const Eigen::Vector2d& designated_W);
+  LeafAngle measure(const std::vector<float>& ranges, const ScanLayout& layout, const ScanPose& X_WS,
+                    const BodyInScan& body = {}) const;
+  bool has_closed_line() const { return closed_.has_value(); }
+  const std::string& closed_why() const { return closed_why_; }
+
+ private:
+  LeafAngleParams params_;
+  double threshold_;
+  std::vector<float> reference_;  // NaN where invalid
+  std::optional<PlaneLine> closed_;
+  std::string closed_why_ = "no reference scan";
+  Eigen::Vector2d designated_W_ = Eigen::Vector2d::Zero();
+};
+
+/// RANSAC line through `points` (fixed seed), refined by total least squares on its inliers
+/// within `inlier_distance`. `accept` (optional) rejects candidate lines. Empty below 2 points.
+struct LineFit {
+  PlaneLine line;
+  std::vector<std::size_t> inliers;
+};
+std::optional<LineFit> ransac_line(const std::vector<Eigen::Vector2d>& points, double inlier_distance, int iterations,
+                                   const std::function<bool(const PlaneLine&)>& accept = {});
 
 }  // namespace ajar::perception

@@ -104,10 +104,27 @@ void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   std::lock_guard<std::mutex> lock(mutex_);
   const ScanLayout layout{s.angle_min(), s.angle_increment(), s.range_min(), s.range_max()};
   const BodyInScan body = body_in_scan(runtime::from_msg(s.header().stamp()));
+  // The scan frame in W (the newest frame's X_WS stamped before the scan), for the leaf's angle.
+  const Eigen::Isometry3d* X_WS = frame_X_WS_.before(runtime::from_msg(s.header().stamp()));
+  std::optional<ScanPose> pose;
+  if (X_WS) {
+    pose = ScanPose{X_WS->translation().x(), X_WS->translation().y(),
+                    std::atan2(X_WS->linear()(1, 0), X_WS->linear()(0, 0))};
+  }
   if (reference_request_.take(runtime::from_msg(s.header().stamp()).time_since_epoch().count())) {
     motion_.set_reference(s.ranges(), layout, body);
+    leaf_ = LeafAngleEstimator(LeafAngleParams{}, motion_.threshold());
+    if (!have_goal_ || !pose) {
+      ctx_.log().info("door/motion reference taken; no leaf angle ({})", !have_goal_ ? "no task/goal" : "no scan pose X_WS");
+    } else if (leaf_.set_reference(s.ranges(), layout, *pose, body, p_W_designated_.head<2>())) {
+      ctx_.log().info("door/motion reference taken; the closed door's line for the leaf angle found");
+    } else {
+      ctx_.log().info("door/motion reference taken; no leaf angle: {}", leaf_.closed_why());
+    }
   }
   const MotionCount c = motion_.compare(s.ranges(), layout, body);
+  LeafAngle leaf;
+  if (c.reference_valid && pose && leaf_.has_closed_line()) leaf = leaf_.measure(s.ranges(), layout, *pose, body);
   ajar::msg::DoorMotion m;
   m.header(s.header());
   m.reference_valid(c.reference_valid);
@@ -115,6 +132,9 @@ void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   m.compared_points(c.compared);
   m.receded_points(c.receded);
   m.threshold(static_cast<float>(motion_.threshold()));
+  m.leaf_angle_valid(leaf.valid);
+  m.leaf_angle(leaf.valid ? static_cast<float>(leaf.angle) : 0.0f);
+  m.leaf_inlier_points(leaf.inliers);
   motion_writer_->publish(m);
   scans_.put(runtime::from_msg(s.header().stamp()),
              HeldScan{s.ranges(), s.angle_min(), s.angle_increment(), s.range_min(), s.range_max()});

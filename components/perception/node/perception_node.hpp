@@ -24,7 +24,11 @@
 //                               stamp, never when the CPU happened to finish (lockstep).
 //   out door/motion             ajar::msg::DoorMotion ["sensor"], per scan: beams that moved more than
 //                               motion_threshold [m] (0.005, seed 001) against the reference,
-//                               beams on the robot's own body left out (ajar/perception/door_motion.hpp).
+//                               beams on the robot's own body left out (ajar/perception/door_motion.hpp);
+//                               and the door leaf's angle [rad] against the reference, the closed
+//                               door's line fitted near task/goal's designated point, both lines in W
+//                               (the scan placed by its frame's X_WS), with its inlier count
+//                               (LeafAngleEstimator; not valid before a goal and a reference).
 // Detection runs on a periodic loop of the deployment's clock, never on a DDS thread; the frame
 // callback only copies the frame.
 #include <memory>
@@ -61,6 +65,7 @@ class PerceptionNode : public runtime::Node {
 
   std::unique_ptr<DoorDetector> detector_;
   DoorMotionDetector motion_;
+  LeafAngleEstimator leaf_;  // the leaf's angle against the reference (guarded by mutex_)
   runtime::Duration sim_latency_{};
   std::shared_ptr<runtime::Writer<ajar::msg::DoorObservationPubSubType>> observation_writer_;
   std::shared_ptr<runtime::Writer<ajar::msg::DoorMotionPubSubType>> motion_writer_;

@@ -175,6 +175,9 @@ MotionView from_msg(const ajar::msg::DoorMotion& m) {
   v.moved_points = m.moved_points();
   v.compared_points = m.compared_points();
   v.receded_points = m.receded_points();
+  v.leaf_angle_valid = m.leaf_angle_valid() && std::isfinite(m.leaf_angle()) && m.leaf_angle() >= 0.0f;
+  v.leaf_angle = v.leaf_angle_valid ? static_cast<double>(m.leaf_angle()) : 0.0;
+  v.leaf_inlier_points = m.leaf_inlier_points();
   return v;
 }
 

@@ -2,7 +2,9 @@
 // force stop counted in loop steps, the stall, the runaway guard.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "ajar/planner/ops/pull.hpp"
 #include "op_harness.hpp"
@@ -31,7 +33,7 @@ TEST(PullOp, ADoorIsDecidedAfterTheDecisionTravelAndDoneAtItsAngle) {
     if (decided_at < 0.0 && h.status.object_kind != ObjectKind::kUnknown) decided_at = h.status.travel;
   });
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
   EXPECT_TRUE(h.evidence.goal_reached);
   EXPECT_TRUE(h.evidence.door_motion_seen);
@@ -61,7 +63,7 @@ TEST(PullOp, AGraspThatDoesNotTurnWithTheDoorIsStillADoorByItsPath) {
   const OpResult r = h.run(w, op, 60.0);
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
   EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
 }
 
@@ -92,7 +94,7 @@ TEST(PullOp, AKnobYawingAheadOfTheDoorIsDoneByThePathNotTheYaw) {
     });
   }
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
 }
 
@@ -109,7 +111,7 @@ TEST(PullOp, ALeversPullStopsOnTheLargerOfYawAndPath) {
     });
   }
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_NEAR(w.q * 1.3, h.settings.door_done_angle, 2.0 * M_PI / 180.0);  // the yaw's 35, the door's 27
 }
 
@@ -123,7 +125,7 @@ TEST(PullOp, PushingAGraspedHandleFollowsTheArcAwayToTheDoneAngle) {
   const OpResult r = h.run(w, op, 60.0);
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
   EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_TRUE(h.evidence.goal_reached);
   EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
   EXPECT_LT(w.max_force, h.settings.force_limit - h.settings.force_stop_margin);
@@ -192,7 +194,7 @@ TEST(PullOp, AStallPastTheOpenAngleShortOfTheGoalHasOpenedTheDoor) {
   PullOp op(h.settings);
   ASSERT_EQ(h.run(w, op, 60.0), OpResult::kDone) << h.status.reason;
   EXPECT_EQ(h.status.reason,
-            "the pull stalled (the gripper did not advance 10 mm in 5 s), the door past door_open_angle");
+            "the pull stalled (the gripper did not advance 10 mm in 5 s), the door past door_open_angle (the handle path's angle)");
   EXPECT_TRUE(h.evidence.goal_reached);
   EXPECT_NEAR(w.q, stop, 1.0 * M_PI / 180.0);
 }
@@ -227,7 +229,7 @@ TEST(PullOp, TheBaseBacksAwaySoTheArmNeverFoldsIntoItsLimits) {
     closest = std::min(closest, (wrist - h.shoulder_W).norm());
   });
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
   EXPECT_GT(w.base_x, -h.settings.base_follow_max - 1e-9);
   EXPECT_LT(w.base_x, -0.04);  // it did back away (the arc comes 0.34 m towards the robot)
@@ -265,7 +267,7 @@ TEST(PullOp, AGraspedPushBringsTheBaseAfterTheHandleShortOfTheDoor) {
   double farthest_forward = -1.0;
   ASSERT_EQ(h.run(w, op, 60.0, [&](const PullOp&) { farthest_forward = std::max(farthest_forward, h.shoulder_W.x()); }),
             OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle");
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)");
   EXPECT_GT(op.base_travel(), 0.05);
   // The door's normal is -x: the shoulder stays at x <= 0.7 - 0.9, up to one step of the base.
   EXPECT_LE(farthest_forward, 0.7 - 0.9 + h.settings.base_speed * h.dt + 1e-9);
@@ -287,6 +289,84 @@ TEST(PullOp, TheEquilibriumPointStopsRunningAheadOfAGripperThatDoesNotFollow) {
   // At most one step of pull_speed past the guard (the corrections add a little).
   EXPECT_GT(farthest, h.settings.pull_runaway_distance);
   EXPECT_LT(farthest, h.settings.pull_runaway_distance + 0.005);
+}
+
+}  // namespace
+}  // namespace ajar::planner
+
+namespace ajar::planner {
+namespace {
+
+// door/motion's leaf angle as the scan would report it: `offset` [rad] off the world's true
+// angle, valid on `points` scan points.
+std::function<void(Inputs&)> scan_reports(const test::GraspWorld& w, double offset, uint32_t points, bool valid = true) {
+  return [&w, offset, points, valid](Inputs& in) {
+    MotionView m;
+    m.reference_valid = true;
+    m.leaf_angle_valid = valid;
+    m.leaf_angle = valid ? std::max(0.0, w.q + offset) : 0.0;
+    m.leaf_inlier_points = points;
+    in.motion = m;
+  };
+}
+
+OpResult pull_with(test::GraspWorld& w, test::OpHarness& h, PullOp& op, const std::function<void(Inputs&)>& edit) {
+  OpResult r = OpResult::kRunning;
+  const double end = h.t + 60.0;
+  while (r == OpResult::kRunning && h.t < end) r = h.step(w, op, edit);
+  return r;
+}
+
+test::OpHarness holding_door(test::GraspWorld& w) {
+  test::OpHarness h;
+  h.door = test::door_view(HandleType::kPull, w.handle0);
+  h.variant = make_variant(HandleType::kPull, Direction::kPull, 0);
+  test::hold_handle(w, h);
+  h.shoulder_W = Eigen::Vector3d(-0.2, 0.0, 0.91);
+  return h;
+}
+
+// The scan sees the leaf 10 degrees farther open than the handle's path (a grasp sliding on its
+// handle): the pull is done when the scan says door_done_angle, and says so.
+TEST(PullOp, TheScansLeafAngleDecidesWhenValid) {
+  test::GraspWorld w;
+  test::OpHarness h = holding_door(w);
+  PullOp op(h.settings);
+  const double offset = 10.0 * M_PI / 180.0;
+  const OpResult r = pull_with(w, h, op, scan_reports(w, offset, 200));
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the scan's leaf angle)");
+  EXPECT_NEAR(w.q, h.settings.door_done_angle - offset, 2.0 * M_PI / 180.0);
+  EXPECT_NEAR(h.status.angle, w.q + offset, 1e-9);
+  // No twist before this pull: it asked for door/motion's reference as it began.
+  ASSERT_FALSE(h.history.empty());
+  EXPECT_TRUE(h.history.front().request_motion_reference);
+}
+
+// Too few points on the leaf's line, or no valid line: the path's angle, as before.
+TEST(PullOp, AScanAngleOnTooFewPointsOrInvalidIsNotUsed) {
+  for (const bool valid : {true, false}) {
+    test::GraspWorld w;
+    test::OpHarness h = holding_door(w);
+    PullOp op(h.settings);
+    const uint32_t points = valid ? h.settings.leaf_angle_points - 1 : 200;
+    const OpResult r = pull_with(w, h, op, scan_reports(w, 10.0 * M_PI / 180.0, points, valid));
+    ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+    EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the handle path's angle)") << valid;
+    EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0) << valid;
+  }
+}
+
+// The scan behind the path (it reads the leaf less open): the pull goes on to the scan's goal.
+TEST(PullOp, TheScansLeafAngleBehindThePathKeepsPulling) {
+  test::GraspWorld w;
+  test::OpHarness h = holding_door(w);
+  PullOp op(h.settings);
+  const double offset = -5.0 * M_PI / 180.0;
+  const OpResult r = pull_with(w, h, op, scan_reports(w, offset, 200));
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the scan's leaf angle)");
+  EXPECT_NEAR(w.q, h.settings.door_done_angle - offset, 2.0 * M_PI / 180.0);
 }
 
 }  // namespace

@@ -76,9 +76,9 @@ void PullOp::unload(OpContext& c) const {
   c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * c.settings.pull_unload * X.linear().col(2);
 }
 
-void PullOp::opened_short_of_goal(OpContext& c, bool door) const {
+void PullOp::opened_short_of_goal(OpContext& c, bool door, const char* angle_source) const {
   c.evidence.goal_reached = true;
-  c.status.reason += door ? ", the door past door_open_angle" : ", the drawer past drawer_open_travel";
+  c.status.reason += door ? std::string(", the door past door_open_angle") + angle_source : ", the drawer past drawer_open_travel";
 }
 
 OpResult PullOp::pull(OpContext& c) {
@@ -98,6 +98,11 @@ OpResult PullOp::pull(OpContext& c) {
     c.evidence.open_travel = 0.0;
     progress_W_ = g.X_WG.translation();
     progress_t_ = c.now;
+    start_t_ = c.now;
+    // The leaf's angle is the scan's against the door closed: a twist took that reference as it
+    // began; without one (a grasped handle turned, or none) the pull takes it now.
+    own_reference_ = std::find(ops.begin(), ops.end(), Operation::kTwist) == ops.end();
+    if (own_reference_) c.out.request_motion_reference = true;
     door_path_.reset(g.X_WG.translation());
     stage_ = Stage::kPulling;
     return OpResult::kRunning;
@@ -111,15 +116,27 @@ OpResult PullOp::pull(OpContext& c) {
   const double yaw = yaw_change(z0_W_, g.X_WG.linear().col(2));
   door_path_.add(g.X_WG.translation());
   const std::optional<double> swept = door_path_.swept_angle(s.door_decision_travel);
-  // The door's angle, once the path is long enough: the path's, and for a handle held firmly (a
-  // lever, a bar: not a knob, which turns in the fingers) the larger of the path's and the
-  // gripper's yaw. The path reads low when the grasp slides along the handle (seen: 35 degrees
-  // with the default door's leaf at 61, the arm then met the leaf at 60 N), while the yaw of a
-  // gripper that no longer pitches lagged the leaf by 3 degrees there. Stopping on the larger
-  // keeps the pull from going on into the leaf.
+  // The door's angle: the scan's leaf angle when door/motion has one on enough points (and, after
+  // a reference this pull requested, only once that reference scan can have been taken). Else,
+  // once the path is long enough: the path's, and for a handle held firmly (a lever, a bar: not a
+  // knob, which turns in the fingers) the larger of the path's and the gripper's yaw. The path
+  // reads low when the grasp slides along the handle (seen: 35 degrees with the default door's
+  // leaf at 61, the arm then met the leaf at 60 N), while the yaw of a gripper that no longer
+  // pitches lagged the leaf by 3 degrees there. Stopping on the larger keeps the pull from going
+  // on into the leaf.
+  const auto& m = c.in.motion;
+  const bool scan_ok = s.leaf_angle_points > 0 && m && m->reference_valid && m->leaf_angle_valid &&
+                       m->leaf_inlier_points >= s.leaf_angle_points &&
+                       (!own_reference_ || c.now - start_t_ >= s.leaf_angle_delay);
+  scan_angle_used_ = scan_ok;
   const bool knob = c.door.type == HandleType::kKnob;
   std::optional<double> door_angle;
-  if (swept) door_angle = knob ? *swept : std::max(*swept, yaw);
+  if (scan_ok) {
+    door_angle = m->leaf_angle;
+  } else if (swept) {
+    door_angle = knob ? *swept : std::max(*swept, yaw);
+  }
+  const char* by = scan_ok ? " (the scan's leaf angle)" : " (the handle path's angle)";
   const double angle = st.object_kind == ObjectKind::kDoor && door_angle ? *door_angle : yaw;
   st.travel = travel;
   st.angle = angle;
@@ -143,17 +160,17 @@ OpResult PullOp::pull(OpContext& c) {
   const bool door = st.object_kind == ObjectKind::kDoor;
   const double goal_fraction = door ? angle / s.door_done_angle : travel / s.drawer_done_travel;
   st.progress = kProgressStart + kProgressSpan * std::clamp(goal_fraction, 0.0, 1.0);
-  // Done only once the path is long enough for door_angle (no door's handle sweeps 35 degrees in
-  // less path than it takes), a knob's on the path alone: its yaw can lead the door (seen: a
-  // knob's gripper yawed 36 degrees on a door at 16, its two point contacts holding no torque
-  // about the vertical).
+  // Done only once door_angle is known (the scan's, or a path long enough for it: no door's
+  // handle sweeps 35 degrees in less path than it takes), a knob's without the yaw: its yaw can
+  // lead the door (seen: a knob's gripper yawed 36 degrees on a door at 16, its two point
+  // contacts holding no torque about the vertical).
   if ((door && door_angle && *door_angle >= s.door_done_angle) ||
       (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_done_travel)) {
     c.evidence.goal_reached = true;
     // Unload here too: left leading the gripper, the equilibrium point goes on pulling through
     // CHECK (seen: 45 N in the check, the handle then pulled out of the fingers).
     unload(c);
-    st.reason = door ? "door turned past door_done_angle" : "drawer past drawer_done_travel";
+    st.reason = door ? std::string("door turned past door_done_angle") + by : "drawer past drawer_done_travel";
     return OpResult::kDone;
   }
   // Stopped short of the goal, the door may still be open enough: the check then calls it done.
@@ -172,7 +189,7 @@ OpResult PullOp::pull(OpContext& c) {
   if (steps_over_limit_ >= s.pull_limit_steps) {
     unload(c);
     st.reason = sense_ == Sense::kPull ? "pull force above force_limit" : "grasped push force above force_limit";
-    if (open_enough) opened_short_of_goal(c, door);
+    if (open_enough) opened_short_of_goal(c, door, by);
     return OpResult::kDone;
   }
   if ((g.X_WG.translation() - progress_W_).norm() >= s.pull_stall_distance) {
@@ -184,7 +201,7 @@ OpResult PullOp::pull(OpContext& c) {
     st.reason = std::string(sense_ == Sense::kPull ? "the pull" : "the grasped push") + " stalled (the gripper did not advance " +
                 std::to_string(static_cast<int>(s.pull_stall_distance * 1000.0)) + " mm in " +
                 std::to_string(static_cast<int>(s.pull_stall_time)) + " s)";
-    if (open_enough) opened_short_of_goal(c, door);
+    if (open_enough) opened_short_of_goal(c, door, by);
     return OpResult::kDone;
   }
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.

@@ -49,6 +49,13 @@ struct PlannerSettings {
   // stop) has still opened the door when its angle or travel is past these (seen with a door goal
   // of 40 degrees: the default door's estimate stalled at 39.3 with the leaf at 47).
   double door_open_angle = 35.0 * M_PI / 180.0;
+  // A door's angle for those two tests is the scan's leaf angle (door/motion) when it is valid
+  // on at least this many scan points, the handle path's otherwise: a grasp slides on its handle
+  // and its path read 34.5 degrees with the leaf at 44.6 (a lever door) and 40 at 33 (a knob).
+  // 0: the path's always. A pull that requests its own reference (no twist before it) waits
+  // leaf_angle_delay for the reference scan before it believes the scan.
+  uint32_t leaf_angle_points = 30;
+  double leaf_angle_delay = 0.5;  // [s]
   double drawer_open_travel = 0.25;
   double pull_speed = 0.04;
   // A pull whose gripper has not moved pull_stall_distance in pull_stall_time is over (the arm's

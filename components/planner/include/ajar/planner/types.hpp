@@ -93,6 +93,11 @@ struct MotionView {
   uint32_t moved_points = 0;
   uint32_t compared_points = 0;
   uint32_t receded_points = 0;  // of moved_points, beams now longer (a surface gone away)
+  // The door leaf's angle against the reference from the scan (DoorMotion.leaf_angle): the
+  // unsigned angle between the closed door's line and the leaf's, both horizontal in W.
+  bool leaf_angle_valid = false;
+  double leaf_angle = 0.0;          // [rad] >= 0
+  uint32_t leaf_inlier_points = 0;  // scan points on the leaf's line
 };
 
 struct Inputs {

@@ -5,8 +5,11 @@
 // arc (a straight push drags the grasp off it: seen 41 N on a knob door at 12 degrees), always a
 // door, the same angle and limits. A lever's door is
 // a door; otherwise door or drawer is decided once after door_decision_travel by the gripper's
-// turn about the vertical (seed 000 VII-A). The door's angle is the angle the handle's path swept
-// (door_path.hpp) once it is long enough, the gripper's yaw before.
+// turn about the vertical (seed 000 VII-A). The door's angle is the scan's leaf angle
+// (door/motion) when it is valid on leaf_angle_points; else, once the handle's path is long
+// enough, the angle it swept (door_path.hpp), for a lever or a bar the larger of that and the
+// gripper's yaw; the gripper's yaw before (status.reason says which decided).
+// A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
 // Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
 // not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
 // the stop level for pull_limit_steps loop steps in a row (one spike is no limit; the equilibrium
@@ -48,13 +51,17 @@ class PullOp {
   uint32_t steps_over_limit_ = 0;                        // consecutive steps at the stop level
   double base_travel_ = 0.0;                             // [m] the base backed away so far
   bool base_moving_ = false;                             // the last step commanded base motion
+  double start_t_ = 0.0;                                 // [s] when the pull began
+  bool own_reference_ = false;                           // it requested door/motion's reference
+  bool scan_angle_used_ = false;                         // the last step's angle was the scan's
 
   OpResult pull(OpContext& c);
   void follow_with_base(OpContext& c);
   // The equilibrium point to just ahead of the measured gripper (pull_unload along the pull).
   void unload(OpContext& c) const;
   // A pull stopped short of its goal past door_open_angle / drawer_open_travel: the goal counts.
-  void opened_short_of_goal(OpContext& c, bool door) const;
+  // angle_source: " (the scan's leaf angle)" or " (the handle path's angle)", for status.reason.
+  void opened_short_of_goal(OpContext& c, bool door, const char* angle_source) const;
 };
 
 }  // namespace ajar::planner

@@ -124,7 +124,21 @@ void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   }
   const MotionCount c = motion_.compare(s.ranges(), layout, body);
   LeafAngle leaf;
-  if (c.reference_valid && pose && leaf_.has_closed_line()) leaf = leaf_.measure(s.ranges(), layout, *pose, body);
+  if (c.reference_valid && pose && leaf_.has_closed_line()) {
+    leaf = leaf_.measure(s.ranges(), layout, *pose, body);
+    // What the leaf estimate sees, once a second of scans and whenever its validity changes: the
+    // one place to look when a door's angle comes from the handle's path instead.
+    if (leaf.valid != leaf_was_valid_ || ++leaf_scans_since_log_ >= kLeafLogEveryScans) {
+      if (leaf.valid) {
+        ctx_.log().info("door/motion leaf at {:.1f} deg ({} points on it, {} moved)", leaf.angle * 180.0 / M_PI,
+                        leaf.inliers, leaf.candidates);
+      } else {
+        ctx_.log().info("door/motion leaf not seen: {}", leaf.why);
+      }
+      leaf_was_valid_ = leaf.valid;
+      leaf_scans_since_log_ = 0;
+    }
+  }
   ajar::msg::DoorMotion m;
   m.header(s.header());
   m.reference_valid(c.reference_valid);

@@ -66,6 +66,9 @@ class PerceptionNode : public runtime::Node {
   std::unique_ptr<DoorDetector> detector_;
   DoorMotionDetector motion_;
   LeafAngleEstimator leaf_;  // the leaf's angle against the reference (guarded by mutex_)
+  bool leaf_was_valid_ = false;       // the last leaf estimate's validity (its log, guarded by mutex_)
+  int leaf_scans_since_log_ = 0;
+  static constexpr int kLeafLogEveryScans = 8;  // about a second at the scan's 7.5 Hz
   runtime::Duration sim_latency_{};
   std::shared_ptr<runtime::Writer<ajar::msg::DoorObservationPubSubType>> observation_writer_;
   std::shared_ptr<runtime::Writer<ajar::msg::DoorMotionPubSubType>> motion_writer_;

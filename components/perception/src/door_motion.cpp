@@ -244,7 +244,28 @@ LeafAngle LeafAngleEstimator::measure(const std::vector<float>& ranges, const Sc
     out.why = "leaf line too short: " + std::to_string(hi - lo) + " m";
     return out;
   }
-  if (gap > params_.off_line / std::max(std::sin(angle), min_sin) + params_.max_hinge_gap) {
+  // A leaf's points begin near its hinge, past the stretch still within off_line of the closed
+  // line; an arm or a gripper floats free of the hinge its line would have. When the hinge is
+  // beyond the scan's view, the leaf can be seen only from the view's edge on: the gap is then
+  // measured from where the leaf's line leaves the view (seen on knob doors: the hinge 0.8 m
+  // beside a handle the robot stands before, the leaf seen to 0.2-0.4 m short of it, its angle
+  // right to a degree).
+  const double c = std::cos(X_WS.yaw), sn = std::sin(X_WS.yaw);
+  const auto to_S = [&](const Eigen::Vector2d& p_W) {
+    return Eigen::Vector2d(c * (p_W.x() - X_WS.x) + sn * (p_W.y() - X_WS.y), -sn * (p_W.x() - X_WS.x) + c * (p_W.y() - X_WS.y));
+  };
+  const Eigen::Vector2d h_S = to_S(hinge);
+  const double bearing = std::atan2(h_S.y(), h_S.x());
+  const double view_max = layout.angle_min + static_cast<double>(ranges.size() - 1) * layout.angle_increment;
+  double unseen = 0.0;  // [m] of the leaf's line from the hinge to the view's edge
+  if (bearing < layout.angle_min || bearing > view_max) {
+    const double edge = bearing < layout.angle_min ? layout.angle_min : view_max;
+    const PlaneLine edge_ray{Eigen::Vector2d(X_WS.x, X_WS.y), Eigen::Vector2d(std::cos(X_WS.yaw + edge), std::sin(X_WS.yaw + edge))};
+    const auto exit = intersection(fit->line, edge_ray, min_sin);
+    if (exit && (*exit - edge_ray.point).dot(edge_ray.direction) > 0.0) unseen = (*exit - hinge).norm();
+  }
+  const double still = params_.off_line / std::max(std::sin(angle), min_sin);  // not yet off the closed line
+  if (gap > std::max(unseen, still) + params_.max_hinge_gap) {
     out.why = "the line's points begin " + std::to_string(gap) + " m from its hinge: not a leaf";
     return out;
   }

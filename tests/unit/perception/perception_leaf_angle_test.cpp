@@ -68,7 +68,7 @@ struct Scene {
   Vector2d arm_shift = Vector2d::Zero();  // the gripper off the handle (a slip, a twist)
 };
 
-std::vector<float> scan(const Scene& sc, unsigned seed) {
+std::vector<float> scan(const Scene& sc, unsigned seed, const ScanLayout& layout = kLayout) {
   std::vector<Segment> segs{{{1.0, -3.0}, {1.0, -0.45}}, {{1.0, 0.45}, {1.0, 3.0}}, {{3.0, -3.0}, {3.0, 3.0}},
                             {kHinge, kHinge + kLeaf * leaf_dir(sc.angle, sc.sense)}};
   std::vector<Disc> discs;
@@ -82,7 +82,7 @@ std::vector<float> scan(const Scene& sc, unsigned seed) {
   std::mt19937 gen(seed);
   std::vector<float> r(kBeams);
   for (int i = 0; i < kBeams; ++i) {
-    const double a = kLayout.angle_min + i * kLayout.angle_increment;
+    const double a = layout.angle_min + i * layout.angle_increment;
     const Vector2d u(std::cos(a), std::sin(a));
     double t = std::numeric_limits<double>::infinity();
     for (const auto& s : segs) t = std::min(t, ray_segment(u, s));
@@ -160,3 +160,45 @@ TEST(LeafAngle, TheBodyMaskIsLeftOut) {
 }
 
 }  // namespace
+
+// The hinge out of the scanner's view (a robot before the handle, the hinge 0.8 m beside it): the
+// leaf is seen only up to the edge of the view, 0.3 m short of its hinge, and its angle holds.
+// Unmasked, the forearm's line (its hinge out of view too) would win: its points end well short
+// of the view's edge, the leaf's reach it.
+TEST(LeafAngle, AHingeOutOfViewStillGivesTheLeaf) {
+  const ScanLayout narrow{-0.15, 1.0 / 640.0, 0.3, 6.0};  // the view begins 0.15 m right of the hinge's line
+  for (const int sense : {1, -1}) {
+    for (const double deg : {20.0, 35.0}) {
+      // The forearm masked as the node masks it (the TCP and a point back along the approach).
+      const auto forearm = [](double angle, int sense) {
+        const Vector2d g = handle(angle, sense) + Vector2d(-0.04, 0.0);
+        BodyInScan body;
+        body.segments.push_back({g.x(), g.y(), 0.5, 0.05});
+        body.radius = 0.07;
+        return body;
+      };
+      LeafAngleEstimator est;
+      ASSERT_TRUE(est.set_reference(scan(Scene{}, 1, narrow), narrow, {}, forearm(0.0, sense), kDesignated))
+          << est.closed_why();
+      const LeafAngle a = est.measure(scan(Scene{deg * kDeg, sense}, 2, narrow), narrow, {}, forearm(deg * kDeg, sense));
+      ASSERT_TRUE(a.valid) << "sense " << sense << ", " << deg << " deg: " << a.why;
+      EXPECT_NEAR(a.angle / kDeg, deg, 1.5) << "sense " << sense << ": " << a.inliers << " inliers of " << a.candidates << "; leaf through (" << a.leaf.point.transpose() << ") along (" << a.leaf.direction.transpose() << "), closed (" << a.closed.point.transpose() << ") along (" << a.closed.direction.transpose() << ")";
+    }
+  }
+}
+
+// The same view without the forearm's mask: the forearm's line has its hinge out of view too, but
+// its points end short of the view's edge; it is not taken for the leaf (no angle, or the leaf's).
+TEST(LeafAngle, AnUnmaskedForearmIsNotTakenForALeafWhoseHingeIsOutOfView) {
+  const ScanLayout narrow{-0.15, 1.0 / 640.0, 0.3, 6.0};
+  for (const int sense : {1, -1}) {
+    for (const double deg : {20.0, 35.0}) {
+      LeafAngleEstimator est;
+      ASSERT_TRUE(est.set_reference(scan(Scene{}, 1, narrow), narrow, {}, BodyInScan{}, kDesignated));
+      const LeafAngle a = est.measure(scan(Scene{deg * kDeg, sense}, 2, narrow), narrow, {});
+      EXPECT_TRUE(!a.valid || std::abs(a.angle / kDeg - deg) <= 1.5)
+          << "sense " << sense << ", " << deg << " deg: " << a.angle / kDeg << " deg, leaf through ("
+          << a.leaf.point.transpose() << ") along (" << a.leaf.direction.transpose() << ")";
+    }
+  }
+}

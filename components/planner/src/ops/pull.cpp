@@ -104,6 +104,7 @@ OpResult PullOp::pull(OpContext& c) {
     own_reference_ = std::find(ops.begin(), ops.end(), Operation::kTwist) == ops.end();
     if (own_reference_) c.out.request_motion_reference = true;
     door_path_.reset(g.X_WG.translation());
+    leaf_anchor_.reset();
     stage_ = Stage::kPulling;
     return OpResult::kRunning;
   }
@@ -130,13 +131,26 @@ OpResult PullOp::pull(OpContext& c) {
                        (!own_reference_ || c.now - start_t_ >= s.leaf_angle_delay);
   scan_angle_used_ = scan_ok;
   const bool knob = c.door.type == HandleType::kKnob;
+  std::optional<double> path_angle;
+  if (swept) path_angle = knob ? *swept : std::max(*swept, yaw);
+  // Once the scan has seen the leaf in this pull, a scan that misses it (the arm across the
+  // beams, the leaf at the view's edge) does not hand the angle back to the path: the angle is
+  // the last leaf angle plus what the path turned since. The path's own angle can be far off
+  // (seen: a knob door's path at 36 degrees with the leaf at 19, while the leaf, seen a moment
+  // before at 18.9, was missed for one scan).
+  const double path_now = path_angle ? *path_angle : yaw;
+  if (scan_ok) leaf_anchor_ = LeafAnchor{m->leaf_angle, path_now};
   std::optional<double> door_angle;
   if (scan_ok) {
     door_angle = m->leaf_angle;
-  } else if (swept) {
-    door_angle = knob ? *swept : std::max(*swept, yaw);
+  } else if (leaf_anchor_) {
+    door_angle = leaf_anchor_->leaf + std::max(0.0, path_now - leaf_anchor_->path);
+  } else {
+    door_angle = path_angle;
   }
-  const char* by = scan_ok ? " (the scan's leaf angle)" : " (the handle path's angle)";
+  const char* by = scan_ok ? " (the scan's leaf angle)"
+                   : leaf_anchor_ ? " (the last leaf angle and the path since)"
+                                  : " (the handle path's angle)";
   const double angle = st.object_kind == ObjectKind::kDoor && door_angle ? *door_angle : yaw;
   st.travel = travel;
   st.angle = angle;

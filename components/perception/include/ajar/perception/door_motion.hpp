@@ -133,7 +133,8 @@ struct LeafAngle {
 /// in the reference) and whose points lie more than off_line off the closed line: RANSAC over
 /// those for the line with the most inliers whose intersection with the closed line (the hinge)
 /// is between min_hinge_distance and max_hinge_distance from the designated point's foot on the
-/// closed line, and whose inliers reach to within max_hinge_gap of that hinge. The robot's arm and gripper in the
+/// closed line, and whose inliers reach to within max_hinge_gap of that hinge when the hinge is in
+/// the scan's view (beyond it, the leaf is seen up to the view's edge only). The robot's arm and gripper in the
 /// scan are outliers to it (they fit no line through the hinge) and, with `body`, left out.
 ///
 /// Points are placed in W by the scan's pose (`X_WS`, the scan frame S's position and yaw), so

@@ -8,7 +8,8 @@
 // turn about the vertical (seed 000 VII-A). The door's angle is the scan's leaf angle
 // (door/motion) when it is valid on leaf_angle_points; else, once the handle's path is long
 // enough, the angle it swept (door_path.hpp), for a lever or a bar the larger of that and the
-// gripper's yaw; the gripper's yaw before (status.reason says which decided).
+// gripper's yaw; the gripper's yaw before (status.reason says which decided). Once the leaf was
+// seen, a scan that misses it gives the last leaf angle plus what the path turned since.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
 // Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
 // not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
@@ -21,6 +22,8 @@
 // plane by base_door_clearance; up to base_follow_max, and it stops when the operation ends.
 // status.travel [m], status.angle [rad] since the pull began; status.object_kind.
 #pragma once
+
+#include <optional>
 
 #include "ajar/planner/controllers.hpp"
 #include "ajar/planner/door_path.hpp"
@@ -54,6 +57,11 @@ class PullOp {
   double start_t_ = 0.0;                                 // [s] when the pull began
   bool own_reference_ = false;                           // it requested door/motion's reference
   bool scan_angle_used_ = false;                         // the last step's angle was the scan's
+  struct LeafAnchor {
+    double leaf = 0.0;  // [rad] the last valid leaf angle of door/motion in this pull
+    double path = 0.0;  // [rad] the handle path's angle (the gripper's yaw before one) then
+  };
+  std::optional<LeafAnchor> leaf_anchor_;                // the door's angle goes on from it
 
   OpResult pull(OpContext& c);
   void follow_with_base(OpContext& c);

@@ -163,9 +163,10 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
     error = "planner parameter force_stop_margin must be below force_limit";
     return false;
   }
-  if (s.door_open_angle > s.door_done_angle || s.drawer_open_travel > s.drawer_done_travel) {
-    error = "planner parameters door_open_angle_deg / drawer_open_travel (what counts as open) must not exceed "
-            "door_done_angle_deg / drawer_done_travel (the goal the pull aims at)";
+  if (s.door_open_angle > s.door_done_angle || s.leaf_open_angle > s.leaf_done_angle ||
+      s.drawer_open_travel > s.drawer_done_travel) {
+    error = "planner parameters door_open_angle_deg / leaf_open_angle / drawer_open_travel (what counts as open) "
+            "must not exceed door_done_angle_deg / leaf_done_angle / drawer_done_travel (the goal the pull aims at)";
     return false;
   }
   if (s.slip_force >= s.force_limit) {

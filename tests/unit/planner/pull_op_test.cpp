@@ -335,9 +335,10 @@ TEST(PullOp, TheScansLeafAngleDecidesWhenValid) {
   const double offset = 10.0 * M_PI / 180.0;
   const OpResult r = pull_with(w, h, op, scan_reports(w, offset, 200));
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the scan's leaf angle)");
-  EXPECT_NEAR(w.q, h.settings.door_done_angle - offset, 2.0 * M_PI / 180.0);
+  EXPECT_EQ(h.status.reason, "door turned past leaf_done_angle (the scan's leaf angle)");
+  EXPECT_NEAR(w.q, h.settings.leaf_done_angle - offset, 2.0 * M_PI / 180.0);
   EXPECT_NEAR(h.status.angle, w.q + offset, 1e-9);
+  EXPECT_GT(h.settings.leaf_done_angle, h.settings.door_done_angle);  // the scan aims past the path's goal
   // No twist before this pull: it asked for door/motion's reference as it began.
   ASSERT_FALSE(h.history.empty());
   EXPECT_TRUE(h.history.front().request_motion_reference);
@@ -365,8 +366,8 @@ TEST(PullOp, TheScansLeafAngleBehindThePathKeepsPulling) {
   const double offset = -5.0 * M_PI / 180.0;
   const OpResult r = pull_with(w, h, op, scan_reports(w, offset, 200));
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the scan's leaf angle)");
-  EXPECT_NEAR(w.q, h.settings.door_done_angle - offset, 2.0 * M_PI / 180.0);
+  EXPECT_EQ(h.status.reason, "door turned past leaf_done_angle (the scan's leaf angle)");
+  EXPECT_NEAR(w.q, h.settings.leaf_done_angle - offset, 2.0 * M_PI / 180.0);
 }
 
 // The scan saw the leaf 12 degrees behind the path (a knob turning in the fingers), then missed
@@ -390,10 +391,10 @@ TEST(PullOp, AMissedLeafKeepsTheLastLeafAngleNotThePathsAlone) {
   };
   const OpResult r = pull_with(w, h, op, edit);
   ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past door_done_angle (the last leaf angle and the path since)");
+  EXPECT_EQ(h.status.reason, "door turned past leaf_done_angle (the last leaf angle and the path since)");
   EXPECT_NEAR(leaf_last, lost_at + behind, 1.0 * M_PI / 180.0);
   // Done when leaf_last + (path now - path then) reached the goal: the world 12 degrees past it.
-  EXPECT_NEAR(w.q, h.settings.door_done_angle - behind, 2.0 * M_PI / 180.0);
+  EXPECT_NEAR(w.q, h.settings.leaf_done_angle - behind, 2.0 * M_PI / 180.0);
 }
 
 }  // namespace

@@ -76,9 +76,10 @@ void PullOp::unload(OpContext& c) const {
   c.ep.translation() += (sense_ == Sense::kPull ? 1.0 : -1.0) * c.settings.pull_unload * X.linear().col(2);
 }
 
-void PullOp::opened_short_of_goal(OpContext& c, bool door, const char* angle_source) const {
+void PullOp::opened_short_of_goal(OpContext& c, bool door, bool by_leaf, const char* angle_source) const {
   c.evidence.goal_reached = true;
-  c.status.reason += door ? std::string(", the door past door_open_angle") + angle_source : ", the drawer past drawer_open_travel";
+  c.status.reason += door ? std::string(by_leaf ? ", the door past leaf_open_angle" : ", the door past door_open_angle") + angle_source
+                          : ", the drawer past drawer_open_travel";
 }
 
 OpResult PullOp::pull(OpContext& c) {
@@ -148,6 +149,9 @@ OpResult PullOp::pull(OpContext& c) {
   } else {
     door_angle = path_angle;
   }
+  const bool by_leaf = scan_ok || leaf_anchor_.has_value();
+  const double done_angle = by_leaf ? s.leaf_done_angle : s.door_done_angle;
+  const double open_angle = by_leaf ? s.leaf_open_angle : s.door_open_angle;
   const char* by = scan_ok ? " (the scan's leaf angle)"
                    : leaf_anchor_ ? " (the last leaf angle and the path since)"
                                   : " (the handle path's angle)";
@@ -172,23 +176,23 @@ OpResult PullOp::pull(OpContext& c) {
     st.object_kind = yaw > s.door_decision_angle || curved ? ObjectKind::kDoor : ObjectKind::kDrawer;
   }
   const bool door = st.object_kind == ObjectKind::kDoor;
-  const double goal_fraction = door ? angle / s.door_done_angle : travel / s.drawer_done_travel;
+  const double goal_fraction = door ? angle / done_angle : travel / s.drawer_done_travel;
   st.progress = kProgressStart + kProgressSpan * std::clamp(goal_fraction, 0.0, 1.0);
   // Done only once door_angle is known (the scan's, or a path long enough for it: no door's
   // handle sweeps 35 degrees in less path than it takes), a knob's without the yaw: its yaw can
   // lead the door (seen: a knob's gripper yawed 36 degrees on a door at 16, its two point
   // contacts holding no torque about the vertical).
-  if ((door && door_angle && *door_angle >= s.door_done_angle) ||
+  if ((door && door_angle && *door_angle >= done_angle) ||
       (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_done_travel)) {
     c.evidence.goal_reached = true;
     // Unload here too: left leading the gripper, the equilibrium point goes on pulling through
     // CHECK (seen: 45 N in the check, the handle then pulled out of the fingers).
     unload(c);
-    st.reason = door ? std::string("door turned past door_done_angle") + by : "drawer past drawer_done_travel";
+    st.reason = door ? std::string(by_leaf ? "door turned past leaf_done_angle" : "door turned past door_done_angle") + by : "drawer past drawer_done_travel";
     return OpResult::kDone;
   }
   // Stopped short of the goal, the door may still be open enough: the check then calls it done.
-  const bool open_enough = (door && door_angle && *door_angle >= s.door_open_angle) ||
+  const bool open_enough = (door && door_angle && *door_angle >= open_angle) ||
                            (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
   if (travel < s.probe_travel && c.force_norm() > s.probe_force) {
     unload(c);
@@ -203,7 +207,7 @@ OpResult PullOp::pull(OpContext& c) {
   if (steps_over_limit_ >= s.pull_limit_steps) {
     unload(c);
     st.reason = sense_ == Sense::kPull ? "pull force above force_limit" : "grasped push force above force_limit";
-    if (open_enough) opened_short_of_goal(c, door, by);
+    if (open_enough) opened_short_of_goal(c, door, by_leaf, by);
     return OpResult::kDone;
   }
   if ((g.X_WG.translation() - progress_W_).norm() >= s.pull_stall_distance) {
@@ -215,7 +219,7 @@ OpResult PullOp::pull(OpContext& c) {
     st.reason = std::string(sense_ == Sense::kPull ? "the pull" : "the grasped push") + " stalled (the gripper did not advance " +
                 std::to_string(static_cast<int>(s.pull_stall_distance * 1000.0)) + " mm in " +
                 std::to_string(static_cast<int>(s.pull_stall_time)) + " s)";
-    if (open_enough) opened_short_of_goal(c, door, by);
+    if (open_enough) opened_short_of_goal(c, door, by_leaf, by);
     return OpResult::kDone;
   }
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.

@@ -9,7 +9,9 @@
 // (door/motion) when it is valid on leaf_angle_points; else, once the handle's path is long
 // enough, the angle it swept (door_path.hpp), for a lever or a bar the larger of that and the
 // gripper's yaw; the gripper's yaw before (status.reason says which decided). Once the leaf was
-// seen, a scan that misses it gives the last leaf angle plus what the path turned since.
+// seen, a scan that misses it gives the last leaf angle plus what the path turned since. The
+// leaf's angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
+// door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
 // Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
 // not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
@@ -68,8 +70,9 @@ class PullOp {
   // The equilibrium point to just ahead of the measured gripper (pull_unload along the pull).
   void unload(OpContext& c) const;
   // A pull stopped short of its goal past door_open_angle / drawer_open_travel: the goal counts.
-  // angle_source: " (the scan's leaf angle)" or " (the handle path's angle)", for status.reason.
-  void opened_short_of_goal(OpContext& c, bool door, const char* angle_source) const;
+  // by_leaf: the leaf's angle decided (leaf_open_angle, else door_open_angle); angle_source: how
+  // the angle was had, for status.reason.
+  void opened_short_of_goal(OpContext& c, bool door, bool by_leaf, const char* angle_source) const;
 };
 
 }  // namespace ajar::planner

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include "ajar/planner/ops/pull.hpp"
 #include "op_harness.hpp"
@@ -370,31 +371,38 @@ TEST(PullOp, TheScansLeafAngleBehindThePathKeepsPulling) {
   EXPECT_NEAR(w.q, h.settings.leaf_done_angle - offset, 2.0 * M_PI / 180.0);
 }
 
-// The scan saw the leaf 12 degrees behind the path (a knob turning in the fingers), then missed
-// it from 15 degrees on: the pull goes on from the last leaf angle plus what the path turned
-// since, and is not done when the path alone says door_done_angle.
+// The scan saw the leaf 12 degrees behind the path, then missed it from 15 degrees on: the pull
+// goes on from the last leaf angle plus what the path turned since, and is not done when the
+// path alone says door_done_angle. A knob's (its path reads high) aims at leaf_done_angle, a
+// pull handle's (its path reads low) at door_done_angle.
 TEST(PullOp, AMissedLeafKeepsTheLastLeafAngleNotThePathsAlone) {
-  test::GraspWorld w;
-  test::OpHarness h = holding_door(w);
-  PullOp op(h.settings);
-  const double behind = -12.0 * M_PI / 180.0, lost_at = 15.0 * M_PI / 180.0;
-  double leaf_last = 0.0;
-  const auto edit = [&](Inputs& in) {
-    MotionView m;
-    m.reference_valid = true;
-    const double leaf = std::max(0.0, w.q + behind);
-    m.leaf_angle_valid = w.q < lost_at;
-    m.leaf_angle = m.leaf_angle_valid ? leaf : 0.0;
-    m.leaf_inlier_points = 200;
-    if (m.leaf_angle_valid) leaf_last = leaf;
-    in.motion = m;
-  };
-  const OpResult r = pull_with(w, h, op, edit);
-  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_EQ(h.status.reason, "door turned past leaf_done_angle (the last leaf angle and the path since)");
-  EXPECT_NEAR(leaf_last, lost_at + behind, 1.0 * M_PI / 180.0);
-  // Done when leaf_last + (path now - path then) reached the goal: the world 12 degrees past it.
-  EXPECT_NEAR(w.q, h.settings.leaf_done_angle - behind, 2.0 * M_PI / 180.0);
+  for (const HandleType type : {HandleType::kKnob, HandleType::kPull}) {
+    test::GraspWorld w;
+    test::OpHarness h = holding_door(w);
+    h.door.type = type;
+    PullOp op(h.settings);
+    const double behind = -12.0 * M_PI / 180.0, lost_at = 15.0 * M_PI / 180.0;
+    double leaf_last = 0.0;
+    const auto edit = [&](Inputs& in) {
+      MotionView m;
+      m.reference_valid = true;
+      const double leaf = std::max(0.0, w.q + behind);
+      m.leaf_angle_valid = w.q < lost_at;
+      m.leaf_angle = m.leaf_angle_valid ? leaf : 0.0;
+      m.leaf_inlier_points = 200;
+      if (m.leaf_angle_valid) leaf_last = leaf;
+      in.motion = m;
+    };
+    const bool knob = type == HandleType::kKnob;
+    const OpResult r = pull_with(w, h, op, edit);
+    ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+    EXPECT_EQ(h.status.reason, std::string(knob ? "door turned past leaf_done_angle" : "door turned past door_done_angle") +
+                                   " (the last leaf angle and the path since)");
+    EXPECT_NEAR(leaf_last, lost_at + behind, 1.0 * M_PI / 180.0);
+    // Done when leaf_last + (path now - path then) reached the goal: the world 12 degrees past it.
+    const double goal = knob ? h.settings.leaf_done_angle : h.settings.door_done_angle;
+    EXPECT_NEAR(w.q, goal - behind, 2.0 * M_PI / 180.0) << (knob ? "knob" : "pull handle");
+  }
 }
 
 }  // namespace

@@ -57,11 +57,11 @@ struct PlannerSettings {
   uint32_t leaf_angle_points = 30;
   double leaf_angle_delay = 0.5;  // [s]
   // The goal and what counts as open when the scan's leaf angle decides (it is within 1.5 degrees
-  // of the leaf): past the evaluation's 35 degrees by a margin a closer or a door that swings
-  // back a little after the release does not eat (seen: knob doors done at the scan's 35 were
-  // at 35.3 and 35.9 degrees at most, and fell back to 33-34).
-  double leaf_done_angle = 40.0 * M_PI / 180.0;
-  double leaf_open_angle = 37.0 * M_PI / 180.0;
+  // of the leaf): past the evaluation's 35 degrees by a margin (seen: knob doors done at the
+  // scan's 35 were at 35.3-35.9 degrees at most). Not much more: a push door at 41 degrees had
+  // the gripper backing off into its frame at 92 N (at 36, 38 N).
+  double leaf_done_angle = 38.0 * M_PI / 180.0;
+  double leaf_open_angle = 36.0 * M_PI / 180.0;
   double drawer_open_travel = 0.25;
   double pull_speed = 0.04;
   // A pull whose gripper has not moved pull_stall_distance in pull_stall_time is over (the arm's

@@ -11,7 +11,8 @@
 // gripper's yaw; the gripper's yaw before (status.reason says which decided). Once the leaf was
 // seen, a scan that misses it gives the last leaf angle plus what the path turned since. The
 // leaf's angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
-// door_done_angle and door_open_angle.
+// door_done_angle and door_open_angle; the last leaf angle carried on by the path aims at the
+// leaf's goal on a knob (its path reads high) and at the path's on other handles (theirs reads low).
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
 // Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
 // not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at

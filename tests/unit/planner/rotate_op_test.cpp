@@ -55,6 +55,25 @@ TEST(RotateOp, TheOtherSideTurnsTheFreeEndUp) {
   EXPECT_GT(h.ep.translation().z(), 1.0);
 }
 
+// The observation the turn starts from was taken with the hand on the lever and calls it a bar:
+// its grasp point in the middle, both tips as far from it (the right one a hair nearer). The
+// pivot is the tip farther from the gripper, which holds the free end, never the free end itself.
+TEST(RotateOp, ALeverSeenAsABarInTheHandStillTurnsAboutThePivotAwayFromTheGripper) {
+  OpHarness h = grasped_lever(1);
+  h.door.grasp_point_W = Eigen::Vector3d(0.70, 0.0100, 1.0);  // mid-bar: 6.00 cm to the left tip, 5.98 to the right
+  h.door.tip_left_W = Eigen::Vector3d(0.70, 0.07, 1.0);
+  h.door.tip_right_W = Eigen::Vector3d(0.70, -0.0498, 1.0);
+  FreeWorld w;
+  w.X_WG = h.ep;  // the gripper holds the lever 4 cm from its free (left) end
+  RotateOp op(RotateOp::Handle::kLever);
+  const Eigen::Vector3d pivot = h.door.tip_right_W;
+  const double r0 = (h.ep.translation() - pivot).norm();
+  ASSERT_EQ(h.run(w, op, 10.0), OpResult::kDone) << h.status.reason;
+  const Eigen::Vector3d v = h.ep.translation() - pivot;
+  EXPECT_NEAR(v.norm(), r0, 1e-9);  // on the arc about the right tip
+  EXPECT_LT(v.z(), -0.05);          // the free end went well down (0.08 m from the pivot, 70 degrees)
+}
+
 TEST(RotateOp, AKnobTurnsAboutItsCentreCounterClockwiseSeenFromTheRobot) {
   OpHarness h;
   h.door = test::door_view(HandleType::kKnob, Eigen::Vector3d(0.70, 0.0, 1.0));

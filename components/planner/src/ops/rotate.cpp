@@ -43,9 +43,14 @@ OpResult RotateOp::step(OpContext& c) {
       pivot_W_ = c.door.knob_center_W;
       sense_ = side;  // +: counter-clockwise seen along -n
     } else {
-      // The pivot is the tip farther from the grasp point (the grasp is near the free end).
-      const double dl = (c.door.tip_left_W - c.door.grasp_point_W).norm();
-      const double dr = (c.door.tip_right_W - c.door.grasp_point_W).norm();
+      // The pivot is the tip farther from the gripper, which holds the lever near its free end.
+      // Not from the observation's grasp point: an observation taken with the hand on the lever
+      // can call it a bar, grasped in its middle, both tips as far (seen: the turn then went
+      // about the free end, the gripper turned 65 degrees in place, the lever stayed at 0 and
+      // its door was reported LOCKED).
+      const Eigen::Vector3d tcp = c.gripper().X_WG.translation();
+      const double dl = (c.door.tip_left_W - tcp).norm();
+      const double dr = (c.door.tip_right_W - tcp).norm();
       pivot_W_ = dl > dr ? c.door.tip_left_W : c.door.tip_right_W;
       const Eigen::Vector3d v = c.ep.translation() - pivot_W_;
       const double down_sign = n.cross(v).dot(up_W()) < 0.0 ? 1.0 : -1.0;

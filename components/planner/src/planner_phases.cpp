@@ -44,6 +44,12 @@ void Planner::do_perceive(const Inputs& in, double now) {
       }
       return;
     }
+  } else if (!variants_.empty() && in.observation->type != door_.type) {
+    // The variants were made for the handle type first seen; a later look that names another
+    // (the hand, or the arm coming home, on the handle: a lever read as a bar grasped in its
+    // middle or as a knob in 1 of 4 looks) would hand the operations geometry of another
+    // handle. The task goes on with the last observation of its own type.
+    last_observation_stamp_ = in.observation->stamp;
   } else {
     door_ = *in.observation;
     door_.normal_W.normalize();

@@ -115,6 +115,34 @@ TEST(PlannerCore, ARetryTakesAnObservationMadeWithTheArmHome) {
   }
 }
 
+// Back home for a retry, perception names the handle another type (a pull handle read as a knob,
+// its grasp point 5 cm off): the task goes on with the last observation of the type its variants
+// were made for, and opens the door.
+TEST(PlannerCore, ARetryIgnoresAnObservationOfAnotherHandleType) {
+  Planner p(test::grasp_world_settings());
+  GraspWorld w;
+  const DoorView first = door_view(HandleType::kPull, w.handle0);
+  bool slipped = false, other_seen = false;
+  run(p, w, first, goal(Direction::kPull), 90.0, [&](double t, Inputs& in, const Planner& pl) {
+    in.observation->stamp = t;  // a camera: every frame a new observation
+    if (!slipped && pl.phase() == Phase::kOpen && pl.status().travel > 0.08) {
+      slipped = true;
+      w.grasped = false;
+      w.q = 0.0;
+      in.events.push_back(EventKind::kSlip);
+    }
+    if (slipped && pl.phase() == Phase::kPerceive) {
+      in.observation->type = HandleType::kKnob;
+      in.observation->grasp_point_W = first.grasp_point_W + Eigen::Vector3d(0.0, 0.05, 0.0);
+      other_seen = true;
+    }
+  });
+  ASSERT_TRUE(other_seen);
+  EXPECT_EQ(p.door().type, HandleType::kPull);
+  EXPECT_NEAR((p.door().grasp_point_W - first.grasp_point_W).norm(), 0.0, 1e-9);
+  EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+}
+
 TEST(PlannerCore, SlipRetriesAreBounded) {
   PlannerSettings s = test::grasp_world_settings();
   s.max_attempts = 2;

@@ -50,6 +50,7 @@ class Planner {
   PatternSource& patterns() { return *patterns_; }
   void set_patterns(std::unique_ptr<PatternSource> p) { patterns_ = std::move(p); }
   const std::vector<Variant>& variants() const { return variants_; }
+  const DoorView& door() const { return door_; }  // the observation the task goes on with
   const Pose& equilibrium() const { return ep_; }
   bool running() const { return task::active(status_.phase); }
 

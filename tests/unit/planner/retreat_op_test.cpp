@@ -97,5 +97,23 @@ TEST(RetreatOp, ABumpOnTheWayHomeStopsTheEquilibriumPointOffTheDoor) {
   EXPECT_NEAR((h.ep.translation() - (gripper + h.settings.back_off * h.door.normal_W)).norm(), 0.0, 1e-9);
 }
 
+// A bump while backing off (the frame of a door pushed open): the back-off ends there, the
+// equilibrium point where the gripper is, not pressed on into it.
+TEST(RetreatOp, ABumpBackingOffEndsTheBackOffWhereTheGripperIs) {
+  FreeWorld w;
+  OpHarness h = at_the_handle(w);
+  RetreatOp op(true);
+  Steps s;
+  for (int i = 0; i < 500 && op.stage() != RetreatOp::Stage::kBackOff; ++i) s = retreat(h, w, op, test::start_pose(), h.dt);
+  ASSERT_EQ(op.stage(), RetreatOp::Stage::kBackOff);
+  for (int i = 0; i < 5; ++i) s = retreat(h, w, op, test::start_pose(), h.dt);  // a few steps on the way back
+  ASSERT_EQ(s.last, Result::kRunning);
+  w.force_W = Eigen::Vector3d(h.settings.force_limit, 0, 0);
+  s = retreat(h, w, op, test::start_pose(), h.dt);
+  EXPECT_EQ(s.last, Result::kBackedOff);
+  EXPECT_EQ(op.stage(), RetreatOp::Stage::kHome);
+  EXPECT_NEAR((h.ep.translation() - w.X_WG.translation()).norm(), 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace ajar::planner

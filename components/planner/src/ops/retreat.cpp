@@ -32,7 +32,14 @@ RetreatOp::Result RetreatOp::step(OpContext& c, const Pose& X_home_W) {
       }
       return Result::kRunning;
     case Stage::kBackOff:
-      if (!step_towards(c.ep, back_off_, s.retreat_speed, s.coarse_angular_speed, c.dt)) return Result::kRunning;
+      // A bump backing off (a push door's frame, after a push that took the gripper into the
+      // doorway: seen 92 N): the equilibrium point stops where the gripper is, and the back-off
+      // is over there.
+      if (c.force_norm() > c.stop_force()) {
+        c.ep = g.X_WG;
+      } else if (!step_towards(c.ep, back_off_, s.retreat_speed, s.coarse_angular_speed, c.dt)) {
+        return Result::kRunning;
+      }
       stage_ = Stage::kHome;
       c.status.sub_operation = "initial_pose";
       return Result::kBackedOff;

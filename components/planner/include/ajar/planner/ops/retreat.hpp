@@ -3,8 +3,9 @@
 // the measured gripper (unloading a handle pressed hard, without a jump), the gripper opens and
 // release_settle_time passes, the gripper backs off retreat_distance (out of a grasp along its
 // own approach axis, which follows the handle as the door turns; else straight away from the
-// door), then it goes to the home pose. A bump on the way home (|F| at the stop level) stops the
-// equilibrium point where the gripper is, back_off off the door.
+// door), then it goes to the home pose. A bump backing off (|F| at the stop level) ends the back-
+// off where the gripper is; a bump on the way home stops the equilibrium point where the gripper
+// is, back_off off the door.
 // The planner decides what each step's result means for the task (planner.cpp, do_retreat).
 #pragma once
 

@@ -371,10 +371,10 @@ TEST(PullOp, TheScansLeafAngleBehindThePathKeepsPulling) {
   EXPECT_NEAR(w.q, h.settings.leaf_done_angle - offset, 2.0 * M_PI / 180.0);
 }
 
-// The scan saw the leaf 12 degrees behind the path, then missed it from 15 degrees on: the pull
-// goes on from the last leaf angle plus what the path turned since, and is not done when the
-// path alone says door_done_angle. A knob's (its path reads high) aims at leaf_done_angle, a
-// pull handle's (its path reads low) at door_done_angle.
+// The scan saw the leaf 12 degrees behind the path, then missed it from 15 degrees on. A knob's
+// pull (its path reads high) goes on from the last leaf angle plus what the path turned since, to
+// leaf_done_angle, not done when the path alone says door_done_angle; a pull handle's (its path
+// reads low) goes back to the path and its goal.
 TEST(PullOp, AMissedLeafKeepsTheLastLeafAngleNotThePathsAlone) {
   for (const HandleType type : {HandleType::kKnob, HandleType::kPull}) {
     test::GraspWorld w;
@@ -396,12 +396,13 @@ TEST(PullOp, AMissedLeafKeepsTheLastLeafAngleNotThePathsAlone) {
     const bool knob = type == HandleType::kKnob;
     const OpResult r = pull_with(w, h, op, edit);
     ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-    EXPECT_EQ(h.status.reason, std::string(knob ? "door turned past leaf_done_angle" : "door turned past door_done_angle") +
-                                   " (the last leaf angle and the path since)");
+    EXPECT_EQ(h.status.reason, knob ? "door turned past leaf_done_angle (the last leaf angle and the path since)"
+                                    : "door turned past door_done_angle (the handle path's angle)");
     EXPECT_NEAR(leaf_last, lost_at + behind, 1.0 * M_PI / 180.0);
-    // Done when leaf_last + (path now - path then) reached the goal: the world 12 degrees past it.
-    const double goal = knob ? h.settings.leaf_done_angle : h.settings.door_done_angle;
-    EXPECT_NEAR(w.q, goal - behind, 2.0 * M_PI / 180.0) << (knob ? "knob" : "pull handle");
+    // A knob: done when leaf_last + (path now - path then) reached the leaf's goal, the world 12
+    // degrees past it. A pull handle: at the path's goal (the world's angle here).
+    if (knob) EXPECT_NEAR(w.q, h.settings.leaf_done_angle - behind, 2.0 * M_PI / 180.0);
+    else EXPECT_NEAR(w.q, h.settings.door_done_angle, 2.0 * M_PI / 180.0);
   }
 }
 

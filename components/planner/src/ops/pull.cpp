@@ -135,32 +135,32 @@ OpResult PullOp::pull(OpContext& c) {
   std::optional<double> path_angle;
   if (swept) path_angle = knob ? *swept : std::max(*swept, yaw);
   // Once the scan has seen the leaf in this pull, a scan that misses it (the arm across the
-  // beams, the leaf at the view's edge) does not hand the angle back to the path: the angle is
-  // the last leaf angle plus what the path turned since. The path's own angle can be far off
-  // (seen: a knob door's path at 36 degrees with the leaf at 19, while the leaf, seen a moment
-  // before at 18.9, was missed for one scan).
+  // beams, the leaf at the view's edge) does not hand a knob's angle back to the path: the angle
+  // is the last leaf angle plus what the path turned since, to the leaf's goal. A knob turns in
+  // the fingers and its path reads high (seen: a knob door's path at 36 degrees with the leaf at
+  // 19, while the leaf, seen a moment before at 18.9, was missed for one scan). A lever's or a
+  // bar's grasp slides along the handle and its path reads low, the last leaf angle (noisy, once
+  // 21 then 14 degrees in two scans) high: theirs goes back to the path and its goal (seen with
+  // the leaf carried on: the default door to 59 degrees at a goal of 40, the arm meeting the leaf
+  // at 51 N; a lever door to 35.0 at a goal of 35).
   const double path_now = path_angle ? *path_angle : yaw;
   if (scan_ok) leaf_anchor_ = LeafAnchor{m->leaf_angle, path_now};
+  const bool carried = !scan_ok && leaf_anchor_.has_value() && knob;
   std::optional<double> door_angle;
   if (scan_ok) {
     door_angle = m->leaf_angle;
-  } else if (leaf_anchor_) {
+  } else if (carried) {
     door_angle = leaf_anchor_->leaf + std::max(0.0, path_now - leaf_anchor_->path);
   } else {
     door_angle = path_angle;
   }
-  // The goal: the leaf's (past the judge's 35 degrees by a margin) while the scan sees the leaf.
-  // Once it is lost, the path carries the angle on, and the path errs by the grasp: a knob turns
-  // in the fingers and its path reads high (the leaf's goal keeps the margin), a lever's or a
-  // bar's grasp slides along the handle and reads low (seen: the default door's leaf lost at 15
-  // degrees, the pull went on to 59 with a goal of 40 and met the leaf at 51 N), so theirs stops
-  // at the path's goal.
-  const bool by_leaf = scan_ok || (leaf_anchor_.has_value() && knob);
+  // The goal: the leaf's (past the judge's 35 degrees by a margin) while the leaf decides.
+  const bool by_leaf = scan_ok || carried;
   const double done_angle = by_leaf ? s.leaf_done_angle : s.door_done_angle;
   const double open_angle = by_leaf ? s.leaf_open_angle : s.door_open_angle;
   const char* by = scan_ok ? " (the scan's leaf angle)"
-                   : leaf_anchor_ ? " (the last leaf angle and the path since)"
-                                  : " (the handle path's angle)";
+                   : carried ? " (the last leaf angle and the path since)"
+                             : " (the handle path's angle)";
   const double angle = st.object_kind == ObjectKind::kDoor && door_angle ? *door_angle : yaw;
   st.travel = travel;
   st.angle = angle;

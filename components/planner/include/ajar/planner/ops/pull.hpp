@@ -8,11 +8,11 @@
 // turn about the vertical (seed 000 VII-A). The door's angle is the scan's leaf angle
 // (door/motion) when it is valid on leaf_angle_points; else, once the handle's path is long
 // enough, the angle it swept (door_path.hpp), for a lever or a bar the larger of that and the
-// gripper's yaw; the gripper's yaw before (status.reason says which decided). Once the leaf was
-// seen, a scan that misses it gives the last leaf angle plus what the path turned since. The
-// leaf's angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
-// door_done_angle and door_open_angle; the last leaf angle carried on by the path aims at the
-// leaf's goal on a knob (its path reads high) and at the path's on other handles (theirs reads low).
+// gripper's yaw; the gripper's yaw before (status.reason says which decided). On a knob (its path
+// reads high), once the leaf was seen, a scan that misses it gives the last leaf angle plus what
+// the path turned since; other handles' paths read low and go back to the path. The leaf's
+// angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
+// door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
 // Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
 // not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at

@@ -198,6 +198,7 @@ ajar::config::Trial run_trial(const TrialSpec& s) {
   bool stopped = false;
   {
     Observer observer(deployment, s.domain);
+    observer.count_forces_until(s.sim_time_limit);  // the judge's window: what comes while stopping differs
     observer.start();
     // The trace: `ajar record` of the task topics, a process of its own beside the launch (it is
     // not in the lockstep: a sample it misses is missing from the trace only).

@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -198,6 +199,11 @@ class Observer {
 
   ajar::runtime::NodeContext& context() { return *ctx_; }
 
+  /// Forces stamped after `t` [s of sim time] leave RunRecord::max_force and status_max_force as
+  /// they were (call before start): a run stopped at a sim-time limit goes on for a moment of
+  /// wall time while it is stopped, and what it did then differs from run to run.
+  void count_forces_until(double t) { forces_until_ = t; }
+
   /// Also records RunRecord::trails of the topics that carry the closed loop (call before start).
   /// Each is one more reader the world waits for: for tests that compare runs. The 1 kHz device
   /// topics are left out (they cost the most); ft/wrench_world shows a change in them at once.
@@ -245,6 +251,7 @@ class Observer {
     });
     wrench_ = ctx_->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
         "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+          if (seconds(w.header().stamp()) > forces_until_) return;
           const auto& f = w.wrench().force();
           const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());
           box_.update([&] { record_.max_force = std::max(record_.max_force, n); });
@@ -256,7 +263,9 @@ class Observer {
     status_ = ctx_->make_reader<msg::TaskStatusPubSubType>("task/status", "state", [this](const msg::TaskStatus& s) {
       double now = 0;
       box_.update([&] {
-        record_.status_max_force = std::max(record_.status_max_force, s.max_force());
+        if (seconds(s.header().stamp()) <= forces_until_) {
+          record_.status_max_force = std::max(record_.status_max_force, s.max_force());
+        }
         if (!s.outcome().empty()) record_.outcome = s.outcome();
         if (record_.phases.empty() || record_.phases.back().value != s.phase()) {
           record_.phases.push_back({seconds(s.header().stamp()), s.phase()});
@@ -332,6 +341,7 @@ class Observer {
   }
 
   std::unique_ptr<ajar::runtime::NodeContext> ctx_;
+  double forces_until_ = std::numeric_limits<double>::infinity();  // [s] count_forces_until
   SampleBox box_;
   RunRecord record_;
   std::string last_sub_operation_;  // of the latest task/status (under box_)

@@ -11,6 +11,14 @@
 #include "messages.hpp"
 
 namespace ajar::perception {
+namespace {
+
+// The scan frame S in the floor plane: its position and its yaw about the vertical.
+ScanPose floor_pose(const Eigen::Isometry3d& X_WS) {
+  return {X_WS.translation().x(), X_WS.translation().y(), std::atan2(X_WS.linear()(1, 0), X_WS.linear()(0, 0))};
+}
+
+}  // namespace
 
 PerceptionNode::PerceptionNode(runtime::NodeContext& ctx)
     : runtime::Node(ctx),
@@ -107,10 +115,7 @@ void PerceptionNode::on_scan(const sensor_msgs::msg::LaserScan& s) {
   // The scan frame in W (the newest frame's X_WS stamped before the scan), for the leaf's angle.
   const Eigen::Isometry3d* X_WS = frame_X_WS_.before(runtime::from_msg(s.header().stamp()));
   std::optional<ScanPose> pose;
-  if (X_WS) {
-    pose = ScanPose{X_WS->translation().x(), X_WS->translation().y(),
-                    std::atan2(X_WS->linear()(1, 0), X_WS->linear()(0, 0))};
-  }
+  if (X_WS) pose = floor_pose(*X_WS);
   if (reference_request_.take(runtime::from_msg(s.header().stamp()).time_since_epoch().count())) {
     motion_.set_reference(s.ranges(), layout, body);
     leaf_ = LeafAngleEstimator(LeafAngleParams{}, motion_.threshold());
@@ -180,10 +185,8 @@ void PerceptionNode::detect_step(runtime::Time now) {
     // frame's exposure has been taken by now, in any run.
     const HeldScan* held = scans_.at_or_before(runtime::from_msg(work_frame_->stamp()));
     if (held && work_X_WS_) {
-      const Eigen::Isometry3d& X_WS = *work_X_WS_;
-      const double yaw = std::atan2(X_WS.linear()(1, 0), X_WS.linear()(0, 0));
       scan = scan_points_W(held->ranges, held->angle_min, held->angle_increment, held->range_min, held->range_max,
-                           {X_WS.translation().x(), X_WS.translation().y(), yaw});
+                           floor_pose(*work_X_WS_));
     }
     task_id = task_id_;
     in.p_W_designated = p_W_designated_;

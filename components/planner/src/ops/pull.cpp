@@ -130,7 +130,6 @@ OpResult PullOp::pull(OpContext& c) {
   const bool scan_ok = s.leaf_angle_points > 0 && m && m->reference_valid && m->leaf_angle_valid &&
                        m->leaf_inlier_points >= s.leaf_angle_points &&
                        (!own_reference_ || c.now - start_t_ >= s.leaf_angle_delay);
-  scan_angle_used_ = scan_ok;
   const bool knob = c.door.type == HandleType::kKnob;
   std::optional<double> path_angle;
   if (swept) path_angle = knob ? *swept : std::max(*swept, yaw);

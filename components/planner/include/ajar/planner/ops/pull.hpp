@@ -59,7 +59,6 @@ class PullOp {
   bool base_moving_ = false;                             // the last step commanded base motion
   double start_t_ = 0.0;                                 // [s] when the pull began
   bool own_reference_ = false;                           // it requested door/motion's reference
-  bool scan_angle_used_ = false;                         // the last step's angle was the scan's
   struct LeafAnchor {
     double leaf = 0.0;  // [rad] the last valid leaf angle of door/motion in this pull
     double path = 0.0;  // [rad] the handle path's angle (the gripper's yaw before one) then

@@ -292,18 +292,17 @@ std::vector<WorldCase> worlds() {
   return v;
 }
 
-// Camera runs that fail today for reasons measured on 2026-12-16 (issues 13 and 14): they run and
-// print their figures, then are skipped with the reason.
+// Camera runs that fail today for reasons measured on the date given (issues 13 and 14): they run
+// and print their figures, then are skipped with the reason.
 const std::map<std::string, std::string>& camera_known_issues() {
   static const std::map<std::string, std::string> issues = {
-      // Measured 2026-12-21 (130e3a5): the slippery camera case passes since (SUCCESS at 64.3 s, SLIP
-      // seen, 0.663 rad, 41.2 N) and is a Worlds case again.
-      {"drawer", "PARTIAL at 40.5 s with the drawer truly out 0.247 m, 42.1 N: the camera's bar was taken for a "
-                 "lever (a twist and push first), and the grasped pull stalled 3 mm short of drawer_open_travel"},
-      {"blocked", "PARTIAL (mistakes) at 60.1 s, not BLOCKED, with the door stopped at 0.202 rad by the obstacle"},
-      // Measured 2026-12-17 after the perception, multi-host and faults merges (it opened at 55.8 s before).
-      {"lever_pull_tactile_only", "PARTIAL at 61.6 s with the door truly at 0.873 rad: the pull stalled at 59.1 s and "
-                                  "the gripper's path swept only 33 degrees about its circle (the grasp turned on the lever)"},
+      // Measured 2026-12-24 (36b88ad): blocked (BLOCKED at 18.0 s, the door stopped at 0.250 rad,
+      // 29.0 N) and lever_pull_tactile_only (SUCCESS at 28.8 s, 0.593 rad, 24.6 N) pass since and
+      // are Worlds cases again; so is slippery since 2026-12-21.
+      {"drawer", "BLOCKED at 25.6 s with the drawer truly out 0.329 m (open by the evaluation's 25 cm), 27.3 N: "
+                 "the camera's bar was taken for a lever, so the pull took it for a door and went on to the "
+                 "drawer's end stop (the gripper yawed 10-19 degrees and its path curved, radius 0.71 m at "
+                 "0.2 m of travel: neither tells this drawer from a door)"},
   };
   return issues;
 }
@@ -325,8 +324,10 @@ std::vector<WorldCase> all_cases() {
     if (!perfect_worlds.count(w.name)) continue;
     WorldCase perfect = w;
     if (w.name == "knob_pull") {
-      // Measured 2026-12-16 (issue 14); the camera run of the same world opens it (0.350 rad).
-      perfect.known_issue = "PARTIAL at 23.0 s with the door at 0.272 rad (min_open 0.3)";
+      // Measured 2026-12-24 (36b88ad): SUCCESS at 20.1 s, the door at 0.320 rad at most (it was
+      // PARTIAL at 0.272 on 2026-12-16). Without the camera there is no scan, so no leaf angle.
+      perfect.success_open_issue =
+          "without the camera's scan the pull ends at 35 degrees of the knob's path, the door at 0.32 rad";
     }
     perfect.name += "_perfect_perception";
     perfect.eyes = Eyes::kPerfect;

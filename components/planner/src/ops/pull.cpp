@@ -89,7 +89,6 @@ OpResult PullOp::pull(OpContext& c) {
   if (stage_ == Stage::kStart) {
     p0_W_ = g.X_WG.translation();
     z0_W_ = g.X_WG.linear().col(2);
-    force0_W_ = c.in.wrench ? c.in.wrench->force_W : Eigen::Vector3d::Zero();
     controller_.reset();
     // A turned knob is held turned (seen: one latching again half a second into the pull). Not a
     // lever: held so, the default lever door's grasp was forced down off its lever at 11 degrees,
@@ -202,12 +201,13 @@ OpResult PullOp::pull(OpContext& c) {
   // Stopped short of the goal, the door may still be open enough: the check then calls it done.
   const bool open_enough = (door && door_angle && *door_angle >= open_angle) ||
                            (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
-  // The probe weighs the force the pull or push added, |F - F0| with F0 the wrench as it began:
-  // a lever held turned presses on the fingers before it (its spring at the lever's stop, 0.8-2
-  // N m/rad at up to 1.1 rad, is 14-31 N at a grasp 7-10 cm out), so |F| alone passed
-  // probe_force within the first millimetre on doors that open. Not only the force along the
-  // motion: against a locked lever door that stayed under 20 N while |F| went on to 48 N.
-  const double added = c.in.wrench ? (c.in.wrench->force_W - force0_W_).norm() : 0.0;
+  // The probe weighs the force against the motion only (along the approach axis z_G at the start:
+  // the door held back pulls the gripper towards it on a pull, pushes it back on a push). A lever
+  // held turned presses on the fingers too, across the motion: its spring at the lever's stop
+  // (0.8-2 N m/rad, 1.1 rad at most) is 14-31 N at a grasp 7-10 cm out, so |F| alone passed
+  // probe_force within the first millimetre on doors that open.
+  const double along_z = c.in.wrench ? c.in.wrench->force_W.dot(z0_W_) : 0.0;
+  const double opposing = sense_ == Sense::kPull ? along_z : -along_z;
   // Met early, the force is a stop or latch (stiff: no more travel), or a heavy door's inertia (a
   // 28 kg leaf is 14 kg at its handle: seen pushed 5 mm at 20 N within 0.1 s, its push refused
   // and the door reported LOCKED). So the probe holds for probe_hold: the equilibrium point stops
@@ -217,32 +217,27 @@ OpResult PullOp::pull(OpContext& c) {
   // (probe_give more travel) and the pull resumes; a stop does not, and the direction is refused.
   // (Also asking the force to fall to half of probe_force before the pull resumes was tried on
   // three heavy lever push doors: two of three then failed, one at 66 N.)
-  // The motion's direction: back along z_G on a pull, forward on a push.
-  const Eigen::Vector3d forward = sense_ == Sense::kPull ? Eigen::Vector3d(-z0_W_) : z0_W_;
-  if (!probe_passed_ && !probe_hold_start_ && travel < s.probe_travel && added > s.probe_force) {
+  if (!probe_passed_ && !probe_hold_start_ && travel < s.probe_travel && opposing > s.probe_force) {
     probe_hold_start_ = c.now;
     probe_hold_travel_ = travel;
-    probe_hold_p_W_ = g.X_WG.translation();
   }
   if (probe_hold_start_) {
-    // Given way along the motion, not any way: against a locked lever door the grasp went 8 mm
-    // with the lever at its stop and the pull went on to 48 N.
-    const double gone = (g.X_WG.translation() - probe_hold_p_W_).dot(forward);
-    if (gone >= s.probe_give) {
+    if (travel - probe_hold_travel_ >= s.probe_give) {
       probe_hold_start_.reset();
       probe_passed_ = true;  // it moves: the force stop and the stall guard the rest
     } else if (c.now - *probe_hold_start_ >= s.probe_hold) {
       unload(c);
       c.evidence.direction_refused = true;
       char why[160];
-      std::snprintf(why, sizeof why, "the door does not %s (%.0f N added within %.0f mm, %.0f mm more in %.1f s)",
-                    sense_ == Sense::kPull ? "come this way" : "go this way", added, probe_hold_travel_ * 1000.0,
-                    gone * 1000.0, s.probe_hold);
+      std::snprintf(why, sizeof why, "the door does not %s (%.0f N against it within %.0f mm, %.0f mm more in %.1f s)",
+                    sense_ == Sense::kPull ? "come this way" : "go this way", opposing, probe_hold_travel_ * 1000.0,
+                    (travel - probe_hold_travel_) * 1000.0, s.probe_hold);
       st.reason = why;
       return OpResult::kDone;
-    } else if (added > s.probe_force) {
+    } else if (opposing > s.probe_force) {
       // Back along the motion: towards the door on a pull, away from it on a push.
-      c.ep.translation() -= std::min(s.probe_yield_gain * (added - s.probe_force) * c.dt, s.pull_unload) * forward;
+      const Eigen::Vector3d back = sense_ == Sense::kPull ? z0_W_ : Eigen::Vector3d(-z0_W_);
+      c.ep.translation() += std::min(s.probe_yield_gain * (opposing - s.probe_force) * c.dt, s.pull_unload) * back;
     }
   }
   steps_over_limit_ = c.force_norm() > c.stop_force() ? steps_over_limit_ + 1 : 0;

@@ -86,10 +86,7 @@ struct PlannerSettings {
   // that moves probe_give more [m] meanwhile gives way (a heavy leaf's inertia); one that does
   // not is refused.
   double probe_hold = 0.3;
-  // Past a latch's play (0.003 rad: 2.4 mm at 0.8 m) and the grasp's give at probe_force (seen
-  // at 3 mm: a locked lever door "gave way", pulled on to 43 N); a 14 kg leaf at 20 N moves 8 mm
-  // in 0.12 s.
-  double probe_give = 0.008;
+  double probe_give = 0.003;
   // [m/(N s)] meanwhile the equilibrium point gives back this fast per newton over probe_force
   // (at an arm's 1500-2500 N/m, a quarter of the excess or less per 20 ms step).
   double probe_yield_gain = 0.005;

@@ -14,7 +14,7 @@
 // angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
 // door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
-// Probe: when the force added since the start, |F - F0|, passes probe_force within
+// Probe: when probe_force against the motion (along the starting approach axis) comes within
 // probe_travel, the equilibrium point stops advancing for probe_hold, giving back while the force
 // is above probe_force; a door that gives way (probe_give more travel) is pulled on, else the
 // pull is done (evidence.direction_refused: the door does not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
@@ -54,7 +54,6 @@ class PullOp {
   DoorPath door_path_;                                   // the handle's path (the door's angle)
   Eigen::Vector3d p0_W_ = Eigen::Vector3d::Zero();       // [m] measured TCP at the start
   Eigen::Vector3d z0_W_ = Eigen::Vector3d::UnitZ();      // approach axis z_G at the start
-  Eigen::Vector3d force0_W_ = Eigen::Vector3d::Zero();  // [N] the wrench's force at the start
   Eigen::Vector3d progress_W_ = Eigen::Vector3d::Zero(); // [m] where the gripper last advanced
   double progress_t_ = 0.0;                              // [s] and when
   uint32_t steps_over_limit_ = 0;                        // consecutive steps at the stop level
@@ -64,7 +63,6 @@ class PullOp {
   bool own_reference_ = false;                           // it requested door/motion's reference
   std::optional<double> probe_hold_start_;               // [s] the probe holds since
   double probe_hold_travel_ = 0.0;                       // [m] the travel then
-  Eigen::Vector3d probe_hold_p_W_ = Eigen::Vector3d::Zero();  // [m] and the gripper
   bool probe_passed_ = false;                            // the door gave way under the probe
   struct LeafAnchor {
     double leaf = 0.0;  // [rad] the last valid leaf angle of door/motion in this pull

@@ -50,13 +50,6 @@ class GraspWorld {
   double K = 1500.0;      // [N/m] arm translational stiffness
   double K_rot = 15.0;    // [N m/rad] handle against gripper rotation
   double resist = 4.0;    // [N] door friction at the handle
-  // [N] on the gripper while it holds the handle, whatever the door does: a lever held turned
-  // presses up on the fingers with its spring.
-  Eigen::Vector3d held_load_W = Eigen::Vector3d::Zero();
-  // [kg] the leaf's mass at the handle (its inertia over the handle's radius squared): 0, the
-  // door follows the arm at once (quasi-static); else it is accelerated by the arm's spring.
-  double mass = 0.0;
-  double speed = 0.0;  // [m/s] of the handle along its path, when mass > 0
   double q = 0.0;         // door angle [rad] or drawer travel [m]
   // The arm's reach: an equilibrium point nearer the robot than this x is held at it (the arm
   // driver keeps the last reachable q_eq), so the gripper stops while the planner pulls on.
@@ -103,29 +96,16 @@ class GraspWorld {
     TactileView t;
     WrenchView w;
     if (grasped && !slippery) {
-      const double r = drawer ? 1.0 : (handle0 - hinge).norm();  // path length per unit of q
-      if (mass > 0.0 && !locked) {
-        const int n = 20;
-        for (int i = 0; i < n; ++i) {
-          const double f_t = K * (ep.translation() - handle(q)).dot(tangent(q));
-          const double friction = std::abs(speed) > 1e-6 ? (speed > 0 ? resist : -resist)
-                                                         : std::clamp(f_t, -resist, resist);
-          speed += (f_t - friction) / mass * dt / n;
-          if (q <= 0.0 && speed < 0.0) speed = 0.0;  // against the frame
-          q = std::max(0.0, q + speed * dt / n / r);
-        }
-      } else {
-        for (int i = 0; i < 5; ++i) {
-          const double f_t = K * (ep.translation() - handle(q)).dot(tangent(q));
-          if (!locked && std::abs(f_t) > resist) {
-            const double move = (std::abs(f_t) - resist) / K * (f_t > 0 ? 1 : -1);
-            q = std::max(0.0, q + move / r);
-          }
+      for (int i = 0; i < 5; ++i) {
+        const double f_t = K * (ep.translation() - handle(q)).dot(tangent(q));
+        if (!locked && std::abs(f_t) > resist) {
+          const double move = (std::abs(f_t) - resist) / K * (f_t > 0 ? 1 : -1);
+          q = std::max(0.0, q + (drawer ? move : move / (handle0 - hinge).norm()));
         }
       }
       X_WG = ep;
       X_WG.translation() = handle(q);
-      w.force_W = K * (handle(q) - ep.translation()) + held_load_W;
+      w.force_W = K * (handle(q) - ep.translation());
       const double yaw_g = std::atan2(X_WG.linear()(1, 2), X_WG.linear()(0, 2)) -
                            std::atan2(R0.linear()(1, 2), R0.linear()(0, 2));
       const double mismatch = handle_yaw() - yaw_g;

@@ -54,55 +54,6 @@ TEST(PullOp, ALeverIsOnADoorFromTheStart) {
   EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
 }
 
-// A lever held at its stop presses up on the fingers with its spring (up to 31 N across the
-// random worlds' levers). That is no door refusing the motion: the probe weighs the force along
-// the pull or push only, and the door opens either way it swings.
-TEST(PullOp, ALeverHeldTurnedPressingOnTheFingersIsNoRefusal) {
-  for (const bool away : {false, true}) {
-    GraspWorld w;
-    w.opens_away = away;
-    w.held_load_W = Eigen::Vector3d(0.0, 0.0, 25.0);
-    OpHarness h = holding(w, HandleType::kLever);
-    PullOp op(h.settings, away ? PullOp::Sense::kPush : PullOp::Sense::kPull);
-    ASSERT_EQ(h.run(w, op, 60.0), OpResult::kDone) << h.status.reason;
-    EXPECT_FALSE(h.evidence.direction_refused) << (away ? "push: " : "pull: ") << h.status.reason;
-    EXPECT_GT(w.q, 10.0 * M_PI / 180.0) << (away ? "push: " : "pull: ") << h.status.reason;
-  }
-}
-
-// A heavy leaf (28 kg, 1.1 m: 14 kg at its handle) pushed after a refused pull, which left the
-// equilibrium point pull_unload into the door: the spring's force passes probe_force at once,
-// within the first millimetres, while the leaf gathers speed. The probe holds, the leaf gives
-// way, and the push goes on; without the hold it was refused (seen: 20 N within 5 mm, reported
-// LOCKED).
-TEST(PullOp, AHeavyDoorGivesWayUnderTheProbeAndIsPushedOpen) {
-  GraspWorld w;
-  w.opens_away = true;
-  w.mass = 14.0;
-  w.K = 2500.0;  // [N/m] the arm along the approach axis
-  OpHarness h = holding(w, HandleType::kLever);
-  h.ep.translation() += h.settings.pull_unload * h.ep.linear().col(2);
-  PullOp op(h.settings, PullOp::Sense::kPush);
-  double max_opposing = 0.0;
-  const OpResult r = h.run(w, op, 60.0, [&](const PullOp&) { max_opposing = std::max(max_opposing, w.max_force); });
-  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
-  EXPECT_FALSE(h.evidence.direction_refused) << h.status.reason;
-  EXPECT_GT(max_opposing, h.settings.probe_force);  // the probe was met
-  EXPECT_NEAR(w.q, h.settings.door_done_angle, 3.0 * M_PI / 180.0) << h.status.reason;
-}
-
-// The same load on a door that does not come: the force against the pull still refuses it.
-TEST(PullOp, ALeverHeldTurnedOnADoorThatDoesNotComeIsStillRefused) {
-  GraspWorld w;
-  w.locked = true;
-  w.held_load_W = Eigen::Vector3d(0.0, 0.0, 25.0);
-  OpHarness h = holding(w, HandleType::kLever);
-  PullOp op(h.settings);
-  ASSERT_EQ(h.run(w, op, 10.0), OpResult::kDone) << h.status.reason;
-  EXPECT_TRUE(h.evidence.direction_refused) << h.status.reason;
-  EXPECT_LT(h.status.travel, h.settings.probe_travel);
-}
-
 // A knob turns in the fingers: the gripper keeps its yaw (no torque on the grasp) while the handle
 // runs on its circle about the hinge. The path's curvature still says door.
 TEST(PullOp, AGraspThatDoesNotTurnWithTheDoorIsStillADoorByItsPath) {

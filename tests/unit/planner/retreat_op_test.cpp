@@ -108,8 +108,7 @@ TEST(RetreatOp, ABumpBackingOffEndsTheBackOffWhereTheGripperIs) {
   ASSERT_EQ(op.stage(), RetreatOp::Stage::kBackOff);
   for (int i = 0; i < 5; ++i) s = retreat(h, w, op, test::start_pose(), h.dt);  // a few steps on the way back
   ASSERT_EQ(s.last, Result::kRunning);
-  // Under the stop level, over retreat_bump_force: released, the gripper should touch nothing.
-  w.force_W = Eigen::Vector3d(0.5 * (h.settings.retreat_bump_force + h.settings.force_limit - h.settings.force_stop_margin), 0, 0);
+  w.force_W = Eigen::Vector3d(h.settings.force_limit, 0, 0);
   s = retreat(h, w, op, test::start_pose(), h.dt);
   EXPECT_EQ(s.last, Result::kBackedOff);
   EXPECT_EQ(op.stage(), RetreatOp::Stage::kHome);

@@ -106,8 +106,6 @@ OpResult PullOp::pull(OpContext& c) {
     if (own_reference_) c.out.request_motion_reference = true;
     door_path_.reset(g.X_WG.translation());
     leaf_anchor_.reset();
-    probe_hold_start_.reset();
-    probe_passed_ = false;
     stage_ = Stage::kPulling;
     return OpResult::kRunning;
   }
@@ -201,44 +199,14 @@ OpResult PullOp::pull(OpContext& c) {
   // Stopped short of the goal, the door may still be open enough: the check then calls it done.
   const bool open_enough = (door && door_angle && *door_angle >= open_angle) ||
                            (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
-  // The probe weighs the force against the motion only (along the approach axis z_G at the start:
-  // the door held back pulls the gripper towards it on a pull, pushes it back on a push). A lever
-  // held turned presses on the fingers too, across the motion: its spring at the lever's stop
-  // (0.8-2 N m/rad, 1.1 rad at most) is 14-31 N at a grasp 7-10 cm out, so |F| alone passed
-  // probe_force within the first millimetre on doors that open.
-  const double along_z = c.in.wrench ? c.in.wrench->force_W.dot(z0_W_) : 0.0;
-  const double opposing = sense_ == Sense::kPull ? along_z : -along_z;
-  // Met early, the force is a stop or latch (stiff: no more travel), or a heavy door's inertia (a
-  // 28 kg leaf is 14 kg at its handle: seen pushed 5 mm at 20 N within 0.1 s, its push refused
-  // and the door reported LOCKED). So the probe holds for probe_hold: the equilibrium point stops
-  // advancing and gives back along the motion while the force against it is above probe_force,
-  // so the door is held at probe_force, no more (held at the lead the arm had, the force went on
-  // to 42 N against a stop, and a grasp slid). A door that gives way goes on under that force
-  // (probe_give more travel) and the pull resumes; a stop does not, and the direction is refused.
-  // (Also asking the force to fall to half of probe_force before the pull resumes was tried on
-  // three heavy lever push doors: two of three then failed, one at 66 N.)
-  if (!probe_passed_ && !probe_hold_start_ && travel < s.probe_travel && opposing > s.probe_force) {
-    probe_hold_start_ = c.now;
-    probe_hold_travel_ = travel;
-  }
-  if (probe_hold_start_) {
-    if (travel - probe_hold_travel_ >= s.probe_give) {
-      probe_hold_start_.reset();
-      probe_passed_ = true;  // it moves: the force stop and the stall guard the rest
-    } else if (c.now - *probe_hold_start_ >= s.probe_hold) {
-      unload(c);
-      c.evidence.direction_refused = true;
-      char why[160];
-      std::snprintf(why, sizeof why, "the door does not %s (%.0f N against it within %.0f mm, %.0f mm more in %.1f s)",
-                    sense_ == Sense::kPull ? "come this way" : "go this way", opposing, probe_hold_travel_ * 1000.0,
-                    (travel - probe_hold_travel_) * 1000.0, s.probe_hold);
-      st.reason = why;
-      return OpResult::kDone;
-    } else if (opposing > s.probe_force) {
-      // Back along the motion: towards the door on a pull, away from it on a push.
-      const Eigen::Vector3d back = sense_ == Sense::kPull ? z0_W_ : Eigen::Vector3d(-z0_W_);
-      c.ep.translation() += std::min(s.probe_yield_gain * (opposing - s.probe_force) * c.dt, s.pull_unload) * back;
-    }
+  if (travel < s.probe_travel && c.force_norm() > s.probe_force) {
+    unload(c);
+    c.evidence.direction_refused = true;
+    char why[120];
+    std::snprintf(why, sizeof why, "the door does not %s (%.0f N within %.0f mm)",
+                  sense_ == Sense::kPull ? "come this way" : "go this way", c.force_norm(), travel * 1000.0);
+    st.reason = why;
+    return OpResult::kDone;
   }
   steps_over_limit_ = c.force_norm() > c.stop_force() ? steps_over_limit_ + 1 : 0;
   if (steps_over_limit_ >= s.pull_limit_steps) {
@@ -261,8 +229,7 @@ OpResult PullOp::pull(OpContext& c) {
   }
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.
   const bool runaway = (c.ep.translation() - g.X_WG.translation()).norm() > s.pull_runaway_distance;
-  const bool hold = runaway || probe_hold_start_.has_value();
-  const double speed = hold ? 0.0 : sense_ == Sense::kPull ? s.pull_speed : -s.push_speed;
+  const double speed = runaway ? 0.0 : sense_ == Sense::kPull ? s.pull_speed : -s.push_speed;
   c.ep = controller_.update(c.ep, g.X_WG, c.in.wrench, c.in.tactile, c.strategy, c.dt, speed);
   return OpResult::kRunning;
 }

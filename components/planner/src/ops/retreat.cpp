@@ -34,10 +34,8 @@ RetreatOp::Result RetreatOp::step(OpContext& c, const Pose& X_home_W) {
     case Stage::kBackOff:
       // A bump backing off (a push door's frame, after a push that took the gripper into the
       // doorway: seen 92 N): the equilibrium point stops where the gripper is, and the back-off
-      // is over there. Released, the gripper touches nothing it should push: the bump is
-      // retreat_bump_force, well under the stop level (seen at 40 N: 45.2 N before the stop took,
-      // the wrench filtered and the arm coming on at retreat_speed).
-      if (c.force_norm() > s.retreat_bump_force) {
+      // is over there.
+      if (c.force_norm() > c.stop_force()) {
         c.ep = g.X_WG;
       } else if (!step_towards(c.ep, back_off_, s.retreat_speed, s.coarse_angular_speed, c.dt)) {
         return Result::kRunning;

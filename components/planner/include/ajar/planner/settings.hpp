@@ -82,14 +82,6 @@ struct PlannerSettings {
   // friction; a stop or a latch 3 mm away, stiff).
   double probe_force = 20.0;    // [N]
   double probe_travel = 0.015;  // [m]
-  // Met, the probe holds this long [s], the force against the motion kept at probe_force; a door
-  // that moves probe_give more [m] meanwhile gives way (a heavy leaf's inertia); one that does
-  // not is refused.
-  double probe_hold = 0.3;
-  double probe_give = 0.003;
-  // [m/(N s)] meanwhile the equilibrium point gives back this fast per newton over probe_force
-  // (at an arm's 1500-2500 N/m, a quarter of the excess or less per 20 ms step).
-  double probe_yield_gain = 0.005;
   double ft_position_gain = 0.003;
   double tactile_position_gain = 0.003;
   double ft_orientation_gain = 0.5;
@@ -148,7 +140,6 @@ struct PlannerSettings {
   double check_travel = 0.05;
   double retreat_distance = 0.10;
   double retreat_speed = 0.06;          // [m/s] backing off after the release
-  double retreat_bump_force = 20.0;     // [N] |F| that ends the back-off where the gripper is
   double release_settle_time = 0.5;     // [s] after opening the gripper, before backing off
   uint32_t max_attempts = 3;
   bool keep_holding_after_success = false;

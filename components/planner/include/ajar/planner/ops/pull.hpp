@@ -14,10 +14,8 @@
 // angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
 // door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
-// Probe: when probe_force against the motion (along the starting approach axis) comes within
-// probe_travel, the equilibrium point stops advancing for probe_hold, giving back while the force
-// is above probe_force; a door that gives way (probe_give more travel) is pulled on, else the
-// pull is done (evidence.direction_refused: the door does not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
+// Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
+// not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
 // the stop level for pull_limit_steps loop steps in a row (one spike is no limit; the equilibrium
 // point unloads pull_unload ahead of the gripper), or a stall (the gripper did not advance
 // pull_stall_distance in pull_stall_time). The equilibrium point stops running ahead of a gripper
@@ -61,9 +59,6 @@ class PullOp {
   bool base_moving_ = false;                             // the last step commanded base motion
   double start_t_ = 0.0;                                 // [s] when the pull began
   bool own_reference_ = false;                           // it requested door/motion's reference
-  std::optional<double> probe_hold_start_;               // [s] the probe holds since
-  double probe_hold_travel_ = 0.0;                       // [m] the travel then
-  bool probe_passed_ = false;                            // the door gave way under the probe
   struct LeafAnchor {
     double leaf = 0.0;  // [rad] the last valid leaf angle of door/motion in this pull
     double path = 0.0;  // [rad] the handle path's angle (the gripper's yaw before one) then

@@ -88,6 +88,7 @@ ajar::msg::DoorObservation to_message(const Observation& o, const std::string& t
   m.knob_center_W(point(o.knob_center_W));
   m.processing_time(o.processing_time);
   m.frame_sequence(frame_sequence);
+  m.fixture(o.found ? o.fixture : "unknown");
   return m;
 }
 

@@ -118,6 +118,7 @@ DoorView from_msg(const ajar::msg::DoorObservation& o) {
   const Eigen::Vector3d a = vec(o.approach_W());
   d.approach_W = a.norm() > 1e-6 ? a.normalized() : Eigen::Vector3d(-d.normal_W);
   d.knob_center_W = vec(o.knob_center_W());
+  d.fixture = o.fixture() == "door" ? ObjectKind::kDoor : o.fixture() == "drawer" ? ObjectKind::kDrawer : ObjectKind::kUnknown;
   return d;
 }
 

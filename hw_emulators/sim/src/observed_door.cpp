@@ -11,6 +11,7 @@ ajar::msg::DoorObservation observed_door(const DoorGeometry& g, const std::strin
   o.task_id(task_id);
   o.status(C::FOUND);
   o.strategy(strategy);
+  o.fixture(g.fixture);
   o.door_normal_W().x(-1.0);
   o.door_offset(g.robot_x);  // plane n . p + offset = 0 with the face at x = -robot_x in W
   const double x = -g.robot_x - g.standoff, y0 = -g.robot_y, z = g.height;

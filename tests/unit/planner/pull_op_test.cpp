@@ -54,6 +54,61 @@ TEST(PullOp, ALeverIsOnADoorFromTheStart) {
   EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
 }
 
+// Perception's fixture decides door or drawer before any travel: a drawer front seen holding a
+// handle taken for a lever is pulled as a drawer (to drawer_done_travel), not as a lever's door.
+TEST(PullOp, AFixtureSeenAsADrawerIsPulledAsADrawerWhateverTheHandle) {
+  GraspWorld w;
+  w.drawer = true;
+  OpHarness h = holding(w, HandleType::kLever);
+  h.door.fixture = ObjectKind::kDrawer;
+  PullOp op(h.settings);
+  h.step(w, op);  // sets up
+  h.step(w, op);
+  EXPECT_EQ(h.status.object_kind, ObjectKind::kDrawer);
+  ASSERT_EQ(h.run(w, op, 60.0), OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "drawer past drawer_done_travel");
+  EXPECT_NEAR(w.q, h.settings.drawer_done_travel, 0.01);
+}
+
+TEST(PullOp, AFixtureSeenAsADoorIsADoorFromTheStart) {
+  GraspWorld w;
+  OpHarness h = holding(w, HandleType::kKnob);
+  h.door.fixture = ObjectKind::kDoor;
+  PullOp op(h.settings);
+  h.step(w, op);  // sets up
+  h.step(w, op);
+  EXPECT_EQ(h.status.object_kind, ObjectKind::kDoor);
+  EXPECT_LT(h.status.travel, h.settings.door_decision_travel);
+}
+
+// A lever turned before the pull is held turned until the latch is clear (probe_travel out): the
+// loops give no way about the approach axis there, and do beyond (a lever's spring turned back
+// past its latch angle re-latches the door; held all the way, a grasp is forced off its lever).
+TEST(PullOp, ATurnedLeverIsHeldTurnedUntilProbeTravelThenLetGo) {
+  GraspWorld w;
+  OpHarness h = holding(w, HandleType::kLever);
+  h.variant.ops = {Operation::kGrasp, Operation::kRotateLever, Operation::kPull};
+  h.strategy = Strategy::kFtOnly;
+  PullOp op(h.settings);
+  const Eigen::Vector3d z0 = h.ep.linear().col(2);
+  const Eigen::Vector3d x0 = h.ep.linear().col(0);
+  const auto turn_about_z = [&]() {  // the equilibrium point's turn about the approach axis [rad]
+    const Eigen::Vector3d x = h.ep.linear().col(0);
+    return std::atan2(x0.cross(x).dot(z0), x0.dot(x));
+  };
+  // The lever's spring: 0.5 N m about the approach axis on the sensor, all along.
+  const auto spring = [](Inputs& in) { in.wrench->torque_W += 0.5 * in.gripper->X_WG.linear().col(2); };
+  double turn_inside = 0.0;
+  OpResult r = OpResult::kRunning;
+  for (int i = 0; i < 3000 && r == OpResult::kRunning && h.status.travel < 0.1; ++i) {
+    r = h.step(w, op, spring);
+    if (h.status.travel < h.settings.probe_travel) turn_inside = std::max(turn_inside, std::abs(turn_about_z()));
+  }
+  ASSERT_GE(h.status.travel, 0.1) << h.status.reason;
+  EXPECT_LT(turn_inside, 1e-6);
+  EXPECT_GT(std::abs(turn_about_z()), 1.0 * M_PI / 180.0);
+}
+
 // A knob turns in the fingers: the gripper keeps its yaw (no torque on the grasp) while the handle
 // runs on its circle about the hinge. The path's curvature still says door.
 TEST(PullOp, AGraspThatDoesNotTurnWithTheDoorIsStillADoorByItsPath) {
@@ -80,6 +135,55 @@ TEST(PullOp, ADoorThatDoesNotComeEndsThePullAtTheProbeForce) {
   EXPECT_NE(h.status.reason.find("the door does not come this way"), std::string::npos) << h.status.reason;
   EXPECT_LT(w.max_force, h.settings.probe_force + 5.0);
   EXPECT_LT(h.status.travel, h.settings.probe_travel);
+}
+
+// The refused pull lets the spring go at the measured gripper, not pull_unload ahead of it: the
+// other direction takes over still holding the handle and must not start against a load into the
+// door (a heavy leaf's inertia then reads as a stop within probe_travel). The orientation stays
+// the equilibrium point's: it holds a turned handle turned.
+TEST(PullOp, ARefusedPullLeavesTheEquilibriumPointAtTheGripper) {
+  GraspWorld w;
+  w.locked = true;
+  OpHarness h = holding(w);
+  PullOp op(h.settings);
+  // The gripper measured 5 degrees behind the equilibrium point about its approach axis, as a
+  // turned handle's spring holds it back.
+  const auto lagging = [](Inputs& in) {
+    in.gripper->X_WG.linear() = in.gripper->X_WG.linear() * Eigen::AngleAxisd(-5.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  };
+  OpResult r = OpResult::kRunning;
+  Pose ep_before = h.ep;
+  for (int i = 0; i < 500 && r == OpResult::kRunning; ++i) {
+    ep_before = h.ep;
+    r = h.step(w, op, lagging);
+  }
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  ASSERT_TRUE(h.evidence.direction_refused);
+  EXPECT_LT((h.ep.translation() - h.last_in.gripper->X_WG.translation()).norm(), 1e-9);
+  // Its orientation stays where it was, holding the handle turned, not the gripper's.
+  EXPECT_LT(Eigen::AngleAxisd(h.ep.linear().transpose() * ep_before.linear()).angle(), 1e-9);
+  EXPECT_GT(Eigen::AngleAxisd(h.ep.linear().transpose() * h.last_in.gripper->X_WG.linear()).angle(), 1.0 * M_PI / 180.0);
+}
+
+// A grasped push taking over from a refused pull starts with the pull's load still on the sensor,
+// along the push: that is no refusal, the probe reads only the force against the motion.
+TEST(PullOp, AForceAlongTheMotionIsNoRefusal) {
+  GraspWorld w;
+  w.opens_away = true;
+  OpHarness h = holding(w);
+  h.variant = make_variant(HandleType::kPull, Direction::kPush, 0);
+  PullOp op(h.settings, PullOp::Sense::kPush);
+  int steps = 0;
+  OpResult r = OpResult::kRunning;
+  for (; steps < 3000 && r == OpResult::kRunning; ++steps) {
+    r = h.step(w, op, [&](Inputs& in) {
+      // 26 N along +z_G (the push's way) for the first 0.3 s, as a decaying pull leaves it.
+      if (steps < 15) in.wrench->force_W += 26.0 * in.gripper->X_WG.linear().col(2);
+    });
+  }
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_FALSE(h.evidence.direction_refused) << h.status.reason;
+  EXPECT_TRUE(h.evidence.goal_reached) << h.status.reason;
 }
 
 // A knob's grasp whose yaw leads the door three times over (seen: its point contacts hold no

@@ -90,11 +90,9 @@ OpResult PullOp::pull(OpContext& c) {
     p0_W_ = g.X_WG.translation();
     z0_W_ = g.X_WG.linear().col(2);
     controller_.reset();
-    // A turned knob is held turned (seen: one latching again half a second into the pull). Not a
-    // lever: held so, the default lever door's grasp was forced down off its lever at 11 degrees,
-    // while the loops giving way about the approach axis open it.
     const auto& ops = c.variant.ops;
-    controller_.hold_turn(std::find(ops.begin(), ops.end(), Operation::kRotateKnob) != ops.end());
+    knob_turned_ = std::find(ops.begin(), ops.end(), Operation::kRotateKnob) != ops.end();
+    lever_turned_ = std::find(ops.begin(), ops.end(), Operation::kRotateLever) != ops.end();
     st.object_kind = ObjectKind::kUnknown;
     c.evidence.open_travel = 0.0;
     progress_W_ = g.X_WG.translation();
@@ -110,6 +108,13 @@ OpResult PullOp::pull(OpContext& c) {
     return OpResult::kRunning;
   }
   const double travel = (g.X_WG.translation() - p0_W_).norm();
+  // A turned knob is held turned all the way (seen: one latching again half a second into the
+  // pull). A turned lever only until the latch is clear, probe_travel out: held further, the
+  // default lever door's grasp was forced down off its lever at 11 degrees, while the loops giving
+  // way about the approach axis open it; not held at all, a lever's spring turned it back past
+  // its latch angle within 0.4 s, while the pull was refused and the push after it began (seen:
+  // 47 to 37 degrees, latched again, the door reported LOCKED).
+  controller_.hold_turn(knob_turned_ || (lever_turned_ && travel < s.probe_travel));
   // Seed 000's measure: the gripper's turn about the vertical (the approach axis projected on
   // the floor), not the whole relative rotation, which also holds the compliant twist of the
   // grasp about the handle. It decides door or drawer. The door's angle, once the handle's path
@@ -170,6 +175,11 @@ OpResult PullOp::pull(OpContext& c) {
   // drawer, decided once after door_decision_travel by the gripper's turn. (A knob keeps the turn
   // test: its grasp turns about the knob, so the gripper's yaw lags the door and the pull would
   // go on past the 35 degrees; seen: the knob slipped out and the retry hit 83 N.)
+  // Perception's fixture first, when it saw one: the plane above the handle tells a leaf from a
+  // drawer front before any travel, and is what the handle's shape cannot say (seen: a knob door's
+  // path too straight at door_decision_travel, taken for a drawer and "opened" at 16 degrees by
+  // drawer_done_travel; a drawer's bar taken for a lever, pulled as a door to its end stop).
+  if (st.object_kind == ObjectKind::kUnknown && c.door.fixture != ObjectKind::kUnknown) st.object_kind = c.door.fixture;
   if (st.object_kind == ObjectKind::kUnknown && (c.door.type == HandleType::kLever || sense_ == Sense::kPush))
     st.object_kind = ObjectKind::kDoor;
   // The path decides as well as the turn: a grasped knob turns in the fingers, so its gripper's yaw
@@ -199,12 +209,24 @@ OpResult PullOp::pull(OpContext& c) {
   // Stopped short of the goal, the door may still be open enough: the check then calls it done.
   const bool open_enough = (door && door_angle && *door_angle >= open_angle) ||
                            (st.object_kind == ObjectKind::kDrawer && travel >= s.drawer_open_travel);
-  if (travel < s.probe_travel && c.force_norm() > s.probe_force) {
-    unload(c);
+  // The probe reads the force against this direction only (the wrench on the gripper opposing
+  // its motion along z_G), not |F|: a grasped push that takes over from a refused pull starts
+  // with the pull's load still decaying, a force along the push (seen: 26 N left from the pull,
+  // read by |F| as the push refused within 3 mm, a knob push door reported LOCKED).
+  const Eigen::Vector3d motion_W = (sense_ == Sense::kPull ? -1.0 : 1.0) * g.X_WG.linear().col(2);
+  const double resisting = c.in.wrench ? -c.in.wrench->force_W.dot(motion_W) : 0.0;
+  if (travel < s.probe_travel && resisting > s.probe_force) {
+    // The spring lets go along the way, at the measured gripper: not pull_unload ahead of it,
+    // into the door, where the other direction, which takes over still holding the handle, would
+    // start against the spring's load (seen: a 14 kg lever push door's grasped push met 20 N at
+    // once, read the leaf's inertia as a stop and called the door LOCKED). Its orientation stays:
+    // it holds the handle turned (seen: set to the gripper's, a knob 4 degrees past its latch
+    // angle slipped back, latched again, and the push after it met the strike at 29 N).
+    c.ep.translation() = g.X_WG.translation();
     c.evidence.direction_refused = true;
     char why[120];
-    std::snprintf(why, sizeof why, "the door does not %s (%.0f N within %.0f mm)",
-                  sense_ == Sense::kPull ? "come this way" : "go this way", c.force_norm(), travel * 1000.0);
+    std::snprintf(why, sizeof why, "the door does not %s (%.0f N against it within %.0f mm)",
+                  sense_ == Sense::kPull ? "come this way" : "go this way", resisting, travel * 1000.0);
     st.reason = why;
     return OpResult::kDone;
   }

@@ -63,6 +63,9 @@ struct DoorView {
   Eigen::Vector3d grasp_point_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d approach_W = Eigen::Vector3d::UnitX();  // unit, direction the gripper moves to grasp
   Eigen::Vector3d knob_center_W = Eigen::Vector3d::Zero();
+  // What perception saw holding the handle (door/observation's fixture): a door leaf, a drawer
+  // front, or kUnknown when it could not tell (the plane above the handle out of view).
+  ObjectKind fixture = ObjectKind::kUnknown;
 };
 
 // tactile/features, reduced. Forces [N] (m00 sums); angles [rad].

@@ -18,6 +18,7 @@ struct DoorGeometry {
   double height = 1.0;                    // [m] handle axis above the floor
   double standoff = 0.06;                 // [m] handle axis in front of the door face
   double length = 0.12;                   // [m] lever or bar length
+  std::string fixture = "unknown";        // door/observation's fixture: "door", "drawer", "unknown"
 };
 
 // FOUND, confidence 1; a lever's grasp point at alpha = 0.3 of its length from the free end

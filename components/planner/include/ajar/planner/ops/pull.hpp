@@ -3,8 +3,8 @@
 // operation PUSHES a grasped handle (a knob, a pull handle or a lever turned up, on a door that
 // opens away): forward along +z_G at push_speed, the same loops keeping the grasp on the handle's
 // arc (a straight push drags the grasp off it: seen 41 N on a knob door at 12 degrees), always a
-// door, the same angle and limits. A lever's door is
-// a door; otherwise door or drawer is decided once after door_decision_travel by the gripper's
+// door, the same angle and limits. Door or drawer is perception's fixture when it saw one; else a
+// lever's door is a door; otherwise door or drawer is decided once after door_decision_travel by the gripper's
 // turn about the vertical (seed 000 VII-A). The door's angle is the scan's leaf angle
 // (door/motion) when it is valid on leaf_angle_points; else, once the handle's path is long
 // enough, the angle it swept (door_path.hpp), for a lever or a bar the larger of that and the
@@ -14,8 +14,10 @@
 // angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
 // door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
-// Done also when probe_force comes within probe_travel (evidence.direction_refused: the door does
-// not open this way). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
+// A handle turned before is held turned (the loops give no way about z_G): a knob all along, a
+// lever until probe_travel out, where the latch is clear.
+// Done also when probe_force against the motion (the wrench opposing it along z_G, not |F|) comes within probe_travel (evidence.direction_refused: the door does
+// not open this way; the equilibrium point at the measured gripper, so the other direction starts unloaded). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
 // the stop level for pull_limit_steps loop steps in a row (one spike is no limit; the equilibrium
 // point unloads pull_unload ahead of the gripper), or a stall (the gripper did not advance
 // pull_stall_distance in pull_stall_time). The equilibrium point stops running ahead of a gripper
@@ -59,6 +61,8 @@ class PullOp {
   bool base_moving_ = false;                             // the last step commanded base motion
   double start_t_ = 0.0;                                 // [s] when the pull began
   bool own_reference_ = false;                           // it requested door/motion's reference
+  bool knob_turned_ = false;                             // the variant turned a knob before
+  bool lever_turned_ = false;                            // ... or a lever
   struct LeafAnchor {
     double leaf = 0.0;  // [rad] the last valid leaf angle of door/motion in this pull
     double path = 0.0;  // [rad] the handle path's angle (the gripper's yaw before one) then

@@ -163,6 +163,7 @@ bool LeafAngleEstimator::set_reference(const std::vector<float>& ranges, const S
   designated_W_ = designated_W;
   reference_.resize(ranges.size());
   closed_.reset();
+  hinge_W_.reset();
   std::vector<Eigen::Vector2d> all, near;
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     reference_[i] = valid(ranges[i], layout) ? ranges[i] : std::numeric_limits<float>::quiet_NaN();
@@ -193,7 +194,7 @@ bool LeafAngleEstimator::set_reference(const std::vector<float>& ranges, const S
 }
 
 LeafAngle LeafAngleEstimator::measure(const std::vector<float>& ranges, const ScanLayout& layout, const ScanPose& X_WS,
-                                      const BodyInScan& body) const {
+                                      const BodyInScan& body) {
   LeafAngle out;
   if (!closed_ || ranges.size() != reference_.size()) {
     out.why = closed_ ? "the scan's beams differ from the reference's" : closed_why_;
@@ -265,10 +266,16 @@ LeafAngle LeafAngleEstimator::measure(const std::vector<float>& ranges, const Sc
     if (exit && (*exit - edge_ray.point).dot(edge_ray.direction) > 0.0) unseen = (*exit - hinge).norm();
   }
   const double still = params_.off_line / std::max(std::sin(angle), min_sin);  // not yet off the closed line
-  if (gap > std::max(unseen, still) + params_.max_hinge_gap) {
+  const bool reaches_hinge = gap <= std::max(unseen, still) + params_.max_hinge_gap;
+  // Seen on a knob pull door: the leaf right to 0.3 degrees up to 15, then its points began 0.5 m
+  // from the hinge (the arm across the part near it) and the pull went on by the handle's path,
+  // which read 38 degrees with the leaf at 30.
+  const bool known_hinge = hinge_W_ && (hinge - *hinge_W_).norm() <= params_.hinge_tolerance;
+  if (!reaches_hinge && !known_hinge) {
     out.why = "the line's points begin " + std::to_string(gap) + " m from its hinge: not a leaf";
     return out;
   }
+  if (reaches_hinge && angle >= params_.min_hinge_fix_angle) hinge_W_ = hinge;
   out.angle = angle;
   out.valid = true;
   return out;

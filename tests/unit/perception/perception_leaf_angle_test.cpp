@@ -66,11 +66,13 @@ struct Scene {
   int sense = 1;
   bool arm = true;
   Vector2d arm_shift = Vector2d::Zero();  // the gripper off the handle (a slip, a twist)
+  bool screen = false;  // something between the scanner and the part of the leaf near its hinge
 };
 
 std::vector<float> scan(const Scene& sc, unsigned seed, const ScanLayout& layout = kLayout) {
   std::vector<Segment> segs{{{1.0, -3.0}, {1.0, -0.45}}, {{1.0, 0.45}, {1.0, 3.0}}, {{3.0, -3.0}, {3.0, 3.0}},
                             {kHinge, kHinge + kLeaf * leaf_dir(sc.angle, sc.sense)}};
+  if (sc.screen) segs.push_back({{0.7, -0.6}, {0.7, -0.05}});
   std::vector<Disc> discs;
   const Vector2d h = handle(sc.angle, sc.sense);
   discs.push_back({h, 0.015});  // the handle's knob or lever at scan height
@@ -201,4 +203,34 @@ TEST(LeafAngle, AnUnmaskedForearmIsNotTakenForALeafWhoseHingeIsOutOfView) {
           << a.leaf.point.transpose() << ") along (" << a.leaf.direction.transpose() << ")";
     }
   }
+}
+
+// The part of the leaf near its hinge hidden by the robot's arm (masked as the node masks it, so
+// its own points are left out), as a door opening towards the robot brings it: the leaf's points
+// begin 0.4 m from its hinge. Once a leaf reaching that hinge was seen, a line through it is the
+// leaf; a fresh estimator, which never saw the hinge, says no.
+TEST(LeafAngle, AHingeSeenOnceKeepsTheLeafWhenThePartNearItIsHidden) {
+  Scene hidden{20.0 * kDeg, 1};
+  hidden.arm = false;
+  hidden.screen = true;
+  BodyInScan arm;
+  arm.segments.push_back({0.7, -0.6, 0.7, -0.05});
+  arm.radius = 0.03;
+  {
+    LeafAngleEstimator fresh;
+    ASSERT_TRUE(fresh.set_reference(scan(Scene{}, 1), kLayout, {}, BodyInScan{}, kDesignated));
+    const LeafAngle a = fresh.measure(scan(hidden, 3), kLayout, {}, arm);
+    EXPECT_FALSE(a.valid) << a.angle / kDeg << " deg";
+    EXPECT_NE(a.why.find("from its hinge: not a leaf"), std::string::npos) << a.why;
+  }
+  LeafAngleEstimator est;
+  ASSERT_TRUE(est.set_reference(scan(Scene{}, 1), kLayout, {}, BodyInScan{}, kDesignated));
+  const LeafAngle seen = est.measure(scan(Scene{10.0 * kDeg, 1}, 2), kLayout, {});
+  ASSERT_TRUE(seen.valid) << seen.why;
+  const LeafAngle a = est.measure(scan(hidden, 3), kLayout, {}, arm);
+  ASSERT_TRUE(a.valid) << a.why;
+  EXPECT_NEAR(a.angle / kDeg, 20.0, 1.5);
+  // A new reference forgets the hinge.
+  ASSERT_TRUE(est.set_reference(scan(Scene{}, 1), kLayout, {}, BodyInScan{}, kDesignated));
+  EXPECT_FALSE(est.measure(scan(hidden, 3), kLayout, {}, arm).valid);
 }

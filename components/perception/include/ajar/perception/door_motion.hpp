@@ -109,6 +109,10 @@ struct LeafAngleParams {
   // [m] the leaf's inliers begin this near the hinge, beyond the stretch that has not moved off_line
   // yet (off_line / sin(angle)): a leaf turns about its own hinge, an arm floats free of it.
   double max_hinge_gap = 0.15;
+  // [m] once a leaf reaching its hinge was seen (the gap above) at min_hinge_fix_angle or more, a
+  // line through that hinge, within this, is the leaf even when the part near the hinge is hidden.
+  double hinge_tolerance = 0.05;
+  double min_hinge_fix_angle = 5.0 * 3.14159265358979323846 / 180.0;  // [rad] below, the hinge is ill-posed
   double min_angle = 0.5 * 3.14159265358979323846 / 180.0;  // [rad] below: no hinge to test, not a leaf
   double min_span = 0.10;         // [m] the leaf's inliers span at least this along its line
   std::uint32_t min_closed_inliers = 20;
@@ -135,7 +139,10 @@ struct LeafAngle {
 /// is between min_hinge_distance and max_hinge_distance from the designated point's foot on the
 /// closed line, and whose inliers reach to within max_hinge_gap of that hinge when the hinge is in
 /// the scan's view (beyond it, the leaf is seen up to the view's edge only). The robot's arm and gripper in the
-/// scan are outliers to it (they fit no line through the hinge) and, with `body`, left out.
+/// scan are outliers to it (they fit no line through the hinge) and, with `body`, left out. Once a
+/// leaf that reached its hinge was seen at min_hinge_fix_angle or more, that hinge is kept (until
+/// the next reference): a later line through it within hinge_tolerance is the leaf without the
+/// gap test (the arm in front of the part near the hinge, as the door opens towards the robot).
 ///
 /// Points are placed in W by the scan's pose (`X_WS`, the scan frame S's position and yaw), so
 /// the angle holds when the base moves between the scans; with identity poses all is in S.
@@ -148,7 +155,7 @@ class LeafAngleEstimator {
   bool set_reference(const std::vector<float>& ranges, const ScanLayout& layout, const ScanPose& X_WS,
                      const BodyInScan& body, const Eigen::Vector2d& designated_W);
   LeafAngle measure(const std::vector<float>& ranges, const ScanLayout& layout, const ScanPose& X_WS,
-                    const BodyInScan& body = {}) const;
+                    const BodyInScan& body = {});
   bool has_closed_line() const { return closed_.has_value(); }
   const std::string& closed_why() const { return closed_why_; }
 
@@ -159,6 +166,7 @@ class LeafAngleEstimator {
   std::optional<PlaneLine> closed_;
   std::string closed_why_ = "no reference scan";
   Eigen::Vector2d designated_W_ = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector2d> hinge_W_;  // the hinge of the last leaf seen reaching it
 };
 
 /// RANSAC line through `points` (fixed seed), refined by total least squares on its inliers

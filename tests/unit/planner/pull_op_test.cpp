@@ -81,13 +81,17 @@ TEST(PullOp, AFixtureSeenAsADoorIsADoorFromTheStart) {
   EXPECT_LT(h.status.travel, h.settings.door_decision_travel);
 }
 
-// A lever turned before the pull is held turned until the latch is clear (probe_travel out): the
+// A handle turned before the pull is held turned until the latch is clear (probe_travel out): the
 // loops give no way about the approach axis there, and do beyond (a lever's spring turned back
 // past its latch angle re-latches the door; held all the way, a grasp is forced off its lever).
-TEST(PullOp, ATurnedLeverIsHeldTurnedUntilProbeTravelThenLetGo) {
+class TurnedHandle : public ::testing::TestWithParam<HandleType> {};
+
+TEST_P(TurnedHandle, IsHeldTurnedUntilProbeTravelThenLetGo) {
   GraspWorld w;
-  OpHarness h = holding(w, HandleType::kLever);
-  h.variant.ops = {Operation::kGrasp, Operation::kRotateLever, Operation::kPull};
+  const HandleType type = GetParam();
+  OpHarness h = holding(w, type);
+  h.variant.ops = {Operation::kGrasp, type == HandleType::kKnob ? Operation::kRotateKnob : Operation::kRotateLever,
+                   Operation::kPull};
   h.strategy = Strategy::kFtOnly;
   PullOp op(h.settings);
   const Eigen::Vector3d z0 = h.ep.linear().col(2);
@@ -108,6 +112,8 @@ TEST(PullOp, ATurnedLeverIsHeldTurnedUntilProbeTravelThenLetGo) {
   EXPECT_LT(turn_inside, 1e-6);
   EXPECT_GT(std::abs(turn_about_z()), 1.0 * M_PI / 180.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(KnobAndLever, TurnedHandle, ::testing::Values(HandleType::kKnob, HandleType::kLever));
 
 // A knob turns in the fingers: the gripper keeps its yaw (no torque on the grasp) while the handle
 // runs on its circle about the hinge. The path's curvature still says door.

@@ -108,13 +108,14 @@ OpResult PullOp::pull(OpContext& c) {
     return OpResult::kRunning;
   }
   const double travel = (g.X_WG.translation() - p0_W_).norm();
-  // A turned knob is held turned all the way (seen: one latching again half a second into the
-  // pull). A turned lever only until the latch is clear, probe_travel out: held further, the
-  // default lever door's grasp was forced down off its lever at 11 degrees, while the loops giving
-  // way about the approach axis open it; not held at all, a lever's spring turned it back past
-  // its latch angle within 0.4 s, while the pull was refused and the push after it began (seen:
-  // 47 to 37 degrees, latched again, the door reported LOCKED).
-  controller_.hold_turn(knob_turned_ || (lever_turned_ && travel < s.probe_travel));
+  // A turned handle is held turned (no loop correction about the approach axis) until the latch
+  // is clear, probe_travel out; the bolt catches only within the latch's play of closed. Not held,
+  // a knob latched again half a second into a pull, and a lever's spring turned it back past its
+  // latch angle within 0.4 s while the pull was refused and the push after it began (47 to 37
+  // degrees, latched again, the door reported LOCKED). Held further, the default lever door's grasp
+  // was forced down off its lever at 11 degrees, and a knob push door held turned met the force
+  // limit at 29 degrees, while the loops giving way about the approach axis open them.
+  controller_.hold_turn((knob_turned_ || lever_turned_) && travel < s.probe_travel);
   // Seed 000's measure: the gripper's turn about the vertical (the approach axis projected on
   // the floor), not the whole relative rotation, which also holds the compliant twist of the
   // grasp about the handle. It decides door or drawer. The door's angle, once the handle's path

@@ -14,8 +14,8 @@
 // angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
 // door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
-// A handle turned before is held turned (the loops give no way about z_G): a knob all along, a
-// lever until probe_travel out, where the latch is clear.
+// A handle turned before is held turned (the loops give no way about z_G) until probe_travel out,
+// where the latch is clear.
 // Done also when probe_force against the motion (the wrench opposing it along z_G, not |F|) comes within probe_travel (evidence.direction_refused: the door does
 // not open this way; the equilibrium point at the measured gripper, so the other direction starts unloaded). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
 // the stop level for pull_limit_steps loop steps in a row (one spike is no limit; the equilibrium

@@ -104,7 +104,8 @@ set(sensor_msgs_IDL JointState PointField PointCloud2 LaserScan Image)
 set(device_IDL KinectFrame TactileRaw RawWrench ArmState ArmTorqueCommand GripperState
   GripperCommand BaseVelocity)
 set(ajar_IDL CameraFrame TactileFrame TactileFeatures DoorObservation DoorMotion EquilibriumPoint
-  GripperPose TaskGoal TaskStatus SemanticEvent Trigger SimTruth WrenchStatus LockstepReport)
+  GripperPose TaskGoal TaskStatus SemanticEvent Trigger SimTruth WrenchStatus LockstepReport
+  LaunchEvent)
 
 # Which packages each package's IDL may include.
 set(rosgraph_msgs_DEPENDS builtin_interfaces)

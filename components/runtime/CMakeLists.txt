@@ -13,6 +13,7 @@ add_library(ajar_runtime STATIC
   src/node.cpp
   src/graph.cpp
   src/lockstep_reporter.cpp
+  src/standby.cpp
   src/network.cpp
   src/participant_network.cpp)
 target_include_directories(ajar_runtime PUBLIC include)

@@ -6,6 +6,14 @@
 
   sensor        best effort, keep last 5, deadline 200 ms: 30-100 Hz sensor streams
   sensor_1khz   best effort, keep last 20, deadline 50 ms: 1 kHz F/T
+  sensor_1khz_owned  sensor_1khz with EXCLUSIVE ownership: the F/T driver's outputs (ft/wrench,
+                ft/wrench_world, ft/status). Of several drivers writing them (a primary and its
+                standby, README "Swapping components and standby drivers") a reader takes only
+                the strongest alive writer's samples; the strength is the deployment's
+                `ownership_strength` of the component (set by the runtime, not here). Every reader
+                of these topics must use this profile too: DDS matches no EXCLUSIVE writer with a
+                SHARED reader. The 50 ms deadline is also the failover: a reader whose owner
+                missed it takes the next strongest writer's samples.
   control       reliable, keep last 1, deadline 100 ms: 1 kHz arm state and torque commands
                 (reliable: in lockstep a lost sample would stall the world)
   command       reliable, keep last 1, deadline 500 ms, automatic liveliness lease 1 s: planner
@@ -89,6 +97,19 @@
     <data_reader profile_name="sensor_1khz">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="sensor_1khz_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="sensor_1khz_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
     </data_reader>
 

@@ -55,9 +55,9 @@ TEST(FtSensorDriver, RawWrenchComesOutFilteredCompensatedInSensorAndWorldFrames)
   Latest<geometry_msgs::msg::WrenchStamped> wrench, world;
   Latest<ajar::msg::WrenchStatus> status;
   auto wrench_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) { wrench.set(m); });
+      "ft/wrench", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped& m) { wrench.set(m); });
   auto world_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench_world", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) { world.set(m); });
+      "ft/wrench_world", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped& m) { world.set(m); });
   // Reliable reader: matches only if the driver writes with the deployment's "state" binding.
   auto status_reader = participant.make_reader<ajar::msg::WrenchStatusPubSubType>(
       "ft/status", "state", [&](const ajar::msg::WrenchStatus& m) { status.set(m); });
@@ -156,7 +156,7 @@ TEST(FtSensorDriver, NonsenseSamplesAreHeldCountedAndLoggedWithoutACrash) {
   std::atomic<double> largest{0.0};
   std::atomic<uint64_t> outputs{0};
   auto wrench_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) {
+      "ft/wrench", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped& m) {
         const auto& f = m.wrench().force();
         largest = std::max(largest.load(), std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z()));
         ++outputs;
@@ -234,7 +234,7 @@ TEST(FtSensorDriver, ServesEveryRunOnADomainReusedAfterKilledRuns) {
     auto pose_writer = participant.make_writer<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state");
     Latest<geometry_msgs::msg::WrenchStamped> world;
     auto world_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-        "ft/wrench_world", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& m) { world.set(m); });
+        "ft/wrench_world", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped& m) { world.set(m); });
     ChildProcess driver = start("ft_sensor_driver.pbtxt", "ft_sensor_reuse_test_" + std::to_string(run) + ".log", domain);
     ASSERT_TRUE(driver.started());
     ASSERT_TRUE(raw_writer->wait_for_matched(1, 30s)) << driver.log();

@@ -43,7 +43,7 @@ class MonitorNodeTest : public ::testing::Test {
     p_ = ajar::test::test_participant(kDomain, "monitor_node_test");
     status_ = p_->make_writer<msg::TaskStatusPubSubType>("task/status", "state");
     tactile_ = p_->make_writer<msg::TactileFeaturesPubSubType>("tactile/features", "sensor");
-    wrench_ = p_->make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz");
+    wrench_ = p_->make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz_owned");
     pose_ = p_->make_writer<msg::GripperPosePubSubType>("arm/gripper_pose", "state");
     events_ = p_->make_reader<msg::SemanticEventPubSubType>("task/event", "event", [this](const msg::SemanticEvent& e) {
       box_.update([&] { received_.push_back(e); });

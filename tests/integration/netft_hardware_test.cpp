@@ -84,7 +84,7 @@ struct BusRig {
   explicit BusRig(int domain) : participant(options_for(domain)) {
     raw_writer = participant.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
     reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-        "ft/wrench", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& m) { wrench.set(m); });
+        "ft/wrench", "sensor_1khz_owned", [this](const geometry_msgs::msg::WrenchStamped& m) { wrench.set(m); });
   }
   template <class Done>
   bool publish_until(Done&& done) {
@@ -201,7 +201,7 @@ TEST(NetFtHardware, ASilentBoxIsReportedStopsTheOutputsAndIsAskedAgainUntilItStr
   ajar::runtime::Participant participant(options_for(ajar::test::domain::kNetFtSilent));
   WrenchWatch watch;
   auto reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped&) { watch.sample(); });
+      "ft/wrench", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped&) { watch.sample(); });
   reader->on_deadline_missed([&] { watch.deadline_missed(); });
 
   // The driver first: its first requests find no box, which it reports as "no answer yet".

@@ -67,7 +67,7 @@ class PlannerNodeTest : public ::testing::Test {
     goal_ = p_->make_writer<msg::TaskGoalPubSubType>("task/goal", "event");
     observation_ = p_->make_writer<msg::DoorObservationPubSubType>("door/observation", "state");
     pose_ = p_->make_writer<msg::GripperPosePubSubType>("arm/gripper_pose", "state");
-    wrench_ = p_->make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz");
+    wrench_ = p_->make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz_owned");
     tactile_ = p_->make_writer<msg::TactileFeaturesPubSubType>("tactile/features", "sensor");
     event_ = p_->make_writer<msg::SemanticEventPubSubType>("task/event", "event");
     ep_reader_ = p_->make_reader<msg::EquilibriumPointPubSubType>(

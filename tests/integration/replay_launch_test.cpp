@@ -50,7 +50,7 @@ TEST(ReplayLaunch, DriversOnAShippedTracePublishTheirOutputs) {
   Seen seen;
   auto stamp_ok = [](double t) { return t > 0 && t <= kTraceSeconds; };
   auto wrench = participant->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench", "sensor_1khz", [&](const geometry_msgs::msg::WrenchStamped& w) {
+      "ft/wrench", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped& w) {
         const auto& f = w.wrench().force();
         const double t = seconds(w.header().stamp());
         box.update([&] {

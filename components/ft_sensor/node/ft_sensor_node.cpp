@@ -41,9 +41,9 @@ FtSensorNode::FtSensorNode(runtime::NodeContext& ctx) : runtime::Node(ctx), proc
   world_msg_.header().frame_id("world");
   status_msg_.header().frame_id("ft_sensor");
 
-  wrench_writer_ = ctx.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench", "sensor_1khz");
-  world_writer_ = ctx.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz");
-  status_writer_ = ctx.make_writer<ajar::msg::WrenchStatusPubSubType>("ft/status", "sensor_1khz");
+  wrench_writer_ = ctx.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench", "sensor_1khz_owned");
+  world_writer_ = ctx.make_writer<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz_owned");
+  status_writer_ = ctx.make_writer<ajar::msg::WrenchStatusPubSubType>("ft/status", "sensor_1khz_owned");
   pose_reader_ = ctx.make_reader<ajar::msg::GripperPosePubSubType>(
       "arm/gripper_pose", "state", [this](const ajar::msg::GripperPose& p) { on_pose(p); });
   tare_reader_ = ctx.make_reader<ajar::msg::TriggerPubSubType>(

@@ -31,7 +31,7 @@ MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
         tactile_missed_ = false;
       });
   wrench_reader_ = ctx.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+      "ft/wrench_world", "sensor_1khz_owned", [this](const geometry_msgs::msg::WrenchStamped& w) {
         const double t = now_s();
         const auto& f = w.wrench().force();
         const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());

@@ -80,7 +80,7 @@ PlannerNode::PlannerNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
         tactile_at_ = t;
       });
   wrench_reader_ = ctx.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-      "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+      "ft/wrench_world", "sensor_1khz_owned", [this](const geometry_msgs::msg::WrenchStamped& w) {
         if (refused("ft/wrench_world", non_finite_field(w))) return;
         const double t = now_s();
         std::lock_guard<std::mutex> lock(mutex_);

@@ -87,6 +87,29 @@ void check_deployment(const ajar::config::Deployment& d, const std::string& path
   for (const auto& u : d.until_exit_of()) {
     if (!names.count(u)) throw ConfigError(path + ": until_exit_of names unknown component '" + u + "'");
   }
+  // A standby (standby_for) takes over by outranking its primary: same kind, a primary that is not
+  // itself a standby, and a lower strength, or the two would both be owners.
+  for (int i = 0; i < d.components_size(); ++i) {
+    const auto& c = d.components(i);
+    if (c.standby_for().empty()) continue;
+    const std::string where = path + ": component #" + std::to_string(i + 1) + " '" + c.name() + "': standby_for '" +
+                              c.standby_for() + "'";
+    const ajar::config::Component* primary = nullptr;
+    for (const auto& p : d.components()) if (p.name() == c.standby_for()) primary = &p;
+    if (primary == nullptr) throw ConfigError(where + " is not a component of the deployment");
+    if (primary->name() == c.name()) throw ConfigError(where + ": a component cannot be its own standby");
+    if (primary->kind() != c.kind()) {
+      throw ConfigError(where + " is of kind '" + primary->kind() + "', this one of kind '" + c.kind() +
+                        "': a standby runs the same binary as its primary");
+    }
+    if (!primary->standby_for().empty()) throw ConfigError(where + " is itself a standby (one level of standby only)");
+    if (c.ownership_strength() >= primary->ownership_strength()) {
+      throw ConfigError(where + ": ownership_strength " + std::to_string(c.ownership_strength()) +
+                        " must be lower than its primary's (" + std::to_string(primary->ownership_strength()) +
+                        "); give the primary e.g. ownership_strength: 10 and the standby 5");
+    }
+    if (c.spare() || primary->spare()) throw ConfigError(where + ": a standby and its primary run from the start (not spare)");
+  }
   check_network(d, path);
 }
 

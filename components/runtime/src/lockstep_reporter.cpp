@@ -42,6 +42,7 @@ void fill_message(const ComponentProgress& p, uint64_t number, ajar::msg::Lockst
     out.topic(w.topic.substr(0, kMaxTopicChars));
     put_guid(out.guid(), w.guid);
     out.written(w.written);
+    out.ownership_strength(w.ownership_strength);
     put_matches(w.matched_readers, out.readers());  // count: written before the match
     m.writers().push_back(std::move(out));
   }

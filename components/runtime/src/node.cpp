@@ -61,6 +61,7 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
   options.domain_id = domain_override >= 0 ? static_cast<uint32_t>(domain_override) : deployment_.domain_id();
   options.qos_file = deployment_.qos_file().empty() ? "" : resolve_path(deployment_.qos_file());
   options.name = component_name;
+  options.ownership_strength = component_.ownership_strength();
   // Which host this component is on decides its transports, data sharing and discovery.
   options.network = network_plan(deployment_, component_.host(), deployment_path);
   // A component the launch does not start outlives the ones it does: it shares no memory with
@@ -100,7 +101,18 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
   }
 }
 
+void NodeContext::watch_primary() {
+  if (component_.standby_for().empty() || standby_) return;
+  uint32_t primary_strength = 0;
+  for (const auto& c : deployment_.components()) {
+    if (c.name() == component_.standby_for()) primary_strength = c.ownership_strength();
+  }
+  standby_ = std::make_unique<StandbyWatch>(*participant_, name(), component_.standby_for(),
+                                            primary_strength + component_.ownership_strength(), log_);
+}
+
 NodeContext::~NodeContext() {
+  standby_.reset();
   stop_loops();
   participant_->set_progress_hook(nullptr);
   reporter_.reset();
@@ -378,6 +390,7 @@ int run_node(int argc, char** argv, const NodeFactory& factory) {
   std::unique_ptr<Node> node;
   try {
     node = factory(*ctx);  // configure
+    ctx->watch_primary();  // a standby: after the node's writers (they are raised at a takeover)
     ctx->set_state(LifecycleState::kInactive);
     node->on_activate();
     ctx->set_state(LifecycleState::kActive);

@@ -67,7 +67,8 @@ Guid to_guid(const dds::InstanceHandle_t& h) { return to_guid(eprosima::fastrtps
 }  // namespace
 
 bool operator==(const WriterProgress& a, const WriterProgress& b) {
-  return a.written == b.written && a.guid == b.guid && a.matched_readers == b.matched_readers && a.topic == b.topic;
+  return a.written == b.written && a.guid == b.guid && a.ownership_strength == b.ownership_strength &&
+         a.matched_readers == b.matched_readers && a.topic == b.topic;
 }
 bool operator==(const ReaderProgress& a, const ReaderProgress& b) {
   return a.guid == b.guid && a.matched_writers == b.matched_writers && a.topic == b.topic;
@@ -99,10 +100,21 @@ bool WriterBase::write_stamped(void* sample) {
   return writer_->write_w_timestamp(sample, dds::HANDLE_NIL, stamp) == ReturnCode_t::RETCODE_OK;
 }
 
+bool WriterBase::set_ownership_strength(uint32_t strength) {
+  if (strength_.load() == kSharedOwnership) return false;
+  dds::DataWriterQos q = writer_->get_qos();
+  q.ownership_strength().value = strength;
+  if (writer_->set_qos(q) != ReturnCode_t::RETCODE_OK) return false;
+  strength_ = strength;
+  if (participant_ != nullptr) participant_->notify_progress(false);
+  return true;
+}
+
 WriterProgress WriterBase::progress() const {
   WriterProgress p;
   p.topic = topic_;
   p.guid = guid_;
+  p.ownership_strength = strength_.load();
   std::lock_guard<std::mutex> lock(progress_mutex_);
   p.written = written_.load();
   p.matched_readers.assign(matched_readers_.begin(), matched_readers_.end());
@@ -242,7 +254,7 @@ bool load_profiles_once(dds::DomainParticipantFactory& factory, const std::strin
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options)
-    : network_(options.network), log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
+    : network_(options.network), ownership_strength_(options.ownership_strength), log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
   ajar::msgs::register_all_type_objects();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (!options.qos_file.empty() && !load_profiles_once(*factory, options.qos_file)) {
@@ -315,6 +327,13 @@ EndpointsProgress Participant::progress() const {
   return p;
 }
 
+std::vector<WriterBase*> Participant::writers() const {
+  std::lock_guard<std::mutex> lock(endpoints_mutex_);
+  std::vector<WriterBase*> out;
+  for (const WriterBase* w : writers_) out.push_back(const_cast<WriterBase*>(w));
+  return out;
+}
+
 void Participant::forget(const WriterBase* w) {
   std::lock_guard<std::mutex> lock(endpoints_mutex_);
   writers_.erase(w);
@@ -382,17 +401,17 @@ void Participant::attach_writer(WriterBase& w, const std::string& topic_name, co
   w.owner_ = publisher_;
   w.participant_ = this;
   dds::Topic* t = topic(wire_topic_name(topic_name), type);
-  if (network_.data_sharing_domain >= 0 || !network_.share_memory) {
-    // Fast DDS's default QoS shares memory too (AUTO): every endpoint is confined to its host, or
-    // shares none.
-    dds::DataWriterQos q = publisher_->get_default_datawriter_qos();
-    if (profile.empty() || publisher_->get_datawriter_qos_from_profile(profile, q) == ReturnCode_t::RETCODE_OK) {
-      confine_data_sharing(q);
-      w.writer_ = publisher_->create_datawriter(t, q, &w);
+  dds::DataWriterQos q = publisher_->get_default_datawriter_qos();
+  if (profile.empty() || publisher_->get_datawriter_qos_from_profile(profile, q) == ReturnCode_t::RETCODE_OK) {
+    // Fast DDS's default QoS shares memory too (AUTO): on a multi-host deployment every endpoint
+    // is confined to its host, or shares none.
+    if (network_.data_sharing_domain >= 0 || !network_.share_memory) confine_data_sharing(q);
+    // EXCLUSIVE ownership (a driver's outputs): the deployment's strength of this component.
+    if (q.ownership().kind == dds::EXCLUSIVE_OWNERSHIP_QOS) {
+      q.ownership_strength().value = ownership_strength_;
+      w.strength_ = ownership_strength_;
     }
-  } else {
-    w.writer_ = profile.empty() ? publisher_->create_datawriter(t, dds::DATAWRITER_QOS_DEFAULT, &w)
-                                : publisher_->create_datawriter_with_profile(t, profile, &w);
+    w.writer_ = publisher_->create_datawriter(t, q, &w);
   }
   if (w.writer_ == nullptr) {
     throw std::runtime_error("cannot create a writer on '" + topic_name + "' with QoS profile '" + profile +

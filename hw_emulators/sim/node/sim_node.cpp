@@ -255,6 +255,7 @@ void SimNode::on_lockstep_report(const ajar::msg::LockstepReport& m) {
     out.topic = w.topic();
     out.guid = guid(w.guid());
     out.written = w.written();
+    out.ownership_strength = w.ownership_strength();
     for (const auto& r : w.readers()) out.matched_readers.emplace_back(guid(r.guid()), r.count());
     p.endpoints.writers.push_back(std::move(out));
   }

@@ -35,10 +35,58 @@ struct Party {
 LockstepBarrier::LockstepBarrier(std::vector<std::string> components) : names_(std::move(components)) {}
 
 bool LockstepBarrier::update(runtime::ComponentProgress report) {
-  if (std::find(names_.begin(), names_.end(), report.component) == names_.end()) return false;
-  std::string name = report.component;
-  latest_[name] = std::move(report);
+  const bool member = std::find(names_.begin(), names_.end(), report.component) != names_.end();
+  if (!member) {
+    latest_[report.component] = std::move(report);
+    return false;
+  }
+  const std::vector<std::string> before = outranked();
+  latest_[report.component] = std::move(report);
+  // Whoever stops being outranked now (this member, or another whose stronger rival this one was)
+  // owes only what it writes from now on.
+  for (const auto& name : before) {
+    if (is_outranked(name)) continue;
+    for (const auto& w : latest_[name].endpoints.writers) owed_after_[w.guid] = w.written;
+  }
   return true;
+}
+
+bool LockstepBarrier::replace(const std::string& from, const std::string& to) {
+  auto it = std::find(names_.begin(), names_.end(), from);
+  if (it == names_.end()) return false;
+  if (std::find(names_.begin(), names_.end(), to) != names_.end()) {
+    names_.erase(it);
+  } else {
+    *it = to;
+  }
+  latest_.erase(from);
+  return true;
+}
+
+bool LockstepBarrier::is_outranked(const std::string& name) const {
+  const auto me = latest_.find(name);
+  if (me == latest_.end()) return false;
+  for (const auto& w : me->second.endpoints.writers) {
+    if (w.ownership_strength == runtime::kSharedOwnership) continue;
+    for (const auto& other_name : names_) {
+      if (other_name == name) continue;
+      const auto other = latest_.find(other_name);
+      if (other == latest_.end()) continue;
+      for (const auto& o : other->second.endpoints.writers) {
+        if (o.topic == w.topic && o.ownership_strength != runtime::kSharedOwnership &&
+            o.ownership_strength > w.ownership_strength) {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+std::vector<std::string> LockstepBarrier::outranked() const {
+  std::vector<std::string> out;
+  for (const auto& n : names_) if (is_outranked(n)) out.push_back(n);
+  return out;
 }
 
 int64_t LockstepBarrier::earliest_wake() const {
@@ -76,6 +124,7 @@ bool LockstepBarrier::check(int64_t t_ns, const EndpointsProgress& world, bool l
       if (fail(name + ": no report yet (not started, or not in this domain)")) return false;
       continue;
     }
+    if (is_outranked(name)) continue;  // a standby while its primary lives, or a dead primary
     const auto& p = it->second;
     if (!p.active && fail(name + ": not active yet")) return false;
     if (p.busy > 0 && fail(name + ": " + std::to_string(p.busy) + " job(s) in flight on its worker threads")) return false;
@@ -99,8 +148,10 @@ bool LockstepBarrier::check(int64_t t_ns, const EndpointsProgress& world, bool l
             }
             continue;
           }
-          if (w.written > *before_match && *taken < w.written &&
-              fail(*reader_party.name + " has not taken " + std::to_string(w.written - std::max(*taken, *before_match)) +
+          const auto after = owed_after_.find(w.guid);
+          const uint64_t not_owed = std::max(*before_match, after == owed_after_.end() ? 0 : after->second);
+          if (w.written > not_owed && *taken < w.written &&
+              fail(*reader_party.name + " has not taken " + std::to_string(w.written - std::max(*taken, not_owed)) +
                    " sample(s) of " + w.topic + " from " + *writer_party.name)) {
             return false;
           }

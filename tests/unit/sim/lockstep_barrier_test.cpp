@@ -196,4 +196,112 @@ TEST(LockstepBarrier, AKilledComponentPausesTheWorldAndItsRestartRejoins) {
   g.world.writers[0].written = 8;
   EXPECT_FALSE(b.ready(8 * kMs, g.world, false));
 }
+
+// A hot standby (README "Swapping components and standby drivers"): "ft_sensor" (strength 10) and
+// "ft_sensor_standby" (5) both read hw/ft/raw and write ft/wrench with EXCLUSIVE ownership; the
+// planner's reader takes only the strongest writer's samples. The standby (reader 22, writer 23)
+// is outranked: the world does not wait for it. The primary is killed before taking sample 7:
+// the world pauses (as without a standby) until the standby, told by the launch, raises its
+// strength to 15; then the dead primary is outranked, and the world goes on without it, owed by
+// the standby only what it writes from then on.
+TEST(LockstepBarrier, AStandbyThatTakesOverLetsTheWorldGoOnWithoutItsDeadPrimary) {
+  Graph g;
+  g.driver.endpoints.writers[0].ownership_strength = 10;
+  ComponentProgress standby;
+  standby.component = "ft_sensor_standby";
+  standby.active = true;
+  standby.endpoints.readers.push_back({"hw/ft/raw", guid(22), {{guid(1), 0}}});
+  standby.endpoints.writers.push_back({"ft/wrench", guid(23), 0, {{guid(4), 0}}, 5});
+  g.world.writers[0].matched_readers.push_back({guid(22), 0});
+  g.planner.endpoints.readers[0].matched_writers.push_back({guid(23), 0});
+  LockstepBarrier b({"ft_sensor", "ft_sensor_standby", "planner"});
+  b.update(g.driver);
+  b.update(standby);
+  b.update(g.planner);
+  ASSERT_TRUE(b.ready(0, g.world, true)) << b.waiting_for(0, g.world, true).front();
+  EXPECT_EQ(b.outranked(), std::vector<std::string>{"ft_sensor_standby"});
+
+  // Steps 1-6: both drivers answer; the planner takes the primary's samples only (DDS ownership),
+  // and the world does not wait for it to take the standby's, nor for the standby at all.
+  g.world.writers[0].written = 6;
+  g.driver.endpoints.readers[0].matched_writers[0].second = 6;
+  g.driver.endpoints.writers[0].written = 6;
+  standby.endpoints.writers[0].written = 4;  // the standby is behind: it is not waited for
+  g.planner.endpoints.readers[0].matched_writers[0].second = 6;
+  b.update(g.driver);
+  b.update(standby);
+  b.update(g.planner);
+  EXPECT_TRUE(b.ready(6 * kMs, g.world, false)) << b.waiting_for(6 * kMs, g.world, false).front();
+
+  // Sample 7: the primary is killed before taking it. The world pauses, as without a standby.
+  g.world.writers[0].written = 7;
+  standby.endpoints.readers[0].matched_writers[0].second = 7;
+  standby.endpoints.writers[0].written = 7;
+  b.update(standby);
+  EXPECT_FALSE(b.ready(7 * kMs, g.world, false));
+  const auto why = b.waiting_for(7 * kMs, g.world, false);
+  ASSERT_FALSE(why.empty());
+  EXPECT_NE(why.front().find("ft_sensor has not taken"), std::string::npos) << why.front();
+
+  // The launch says ft_sensor exited; the standby raises its writer to 10 + 5 = 15 and reports.
+  standby.endpoints.writers[0].ownership_strength = 15;
+  b.update(standby);
+  EXPECT_EQ(b.outranked(), std::vector<std::string>{"ft_sensor"});
+  // Its 7 samples written while outranked were never taken by the planner: not owed.
+  EXPECT_TRUE(b.ready(7 * kMs, g.world, false)) << b.waiting_for(7 * kMs, g.world, false).front();
+
+  // Step 8: the standby's sample is owed to the planner now, the dead primary's reader is not.
+  g.world.writers[0].written = 8;
+  standby.endpoints.readers[0].matched_writers[0].second = 8;
+  standby.endpoints.writers[0].written = 8;
+  b.update(standby);
+  EXPECT_FALSE(b.ready(8 * kMs, g.world, false));
+  EXPECT_NE(b.waiting_for(8 * kMs, g.world, false).front().find("planner has not taken 1 sample(s) of ft/wrench from ft_sensor_standby"),
+            std::string::npos)
+      << b.waiting_for(8 * kMs, g.world, false).front();
+  g.planner.endpoints.readers[0].matched_writers[1].second = 8;
+  b.update(g.planner);
+  EXPECT_TRUE(b.ready(8 * kMs, g.world, false)) << b.waiting_for(8 * kMs, g.world, false).front();
+
+  // The primary restarted (new GUIDs) at its own strength 10 < 15: outranked, the standby stays the owner.
+  ComponentProgress reborn;
+  reborn.component = "ft_sensor";
+  reborn.active = true;
+  reborn.endpoints.readers.push_back({"hw/ft/raw", guid(32), {{guid(1), 0}}});
+  reborn.endpoints.writers.push_back({"ft/wrench", guid(33), 0, {}, 10});
+  b.update(reborn);
+  EXPECT_EQ(b.outranked(), std::vector<std::string>{"ft_sensor"});
+  EXPECT_TRUE(b.ready(8 * kMs, g.world, false)) << b.waiting_for(8 * kMs, g.world, false).front();
+}
+
+// A swap (`ajar swap perception --with perception_colour`): the world waits for the new member
+// from the announcement on (its report, kept aside before, counts at once), no longer for the old.
+TEST(LockstepBarrier, ASwapReplacesAMemberByAnotherEntry) {
+  Graph g;
+  LockstepBarrier b({"ft_sensor", "planner"});
+  b.update(g.driver);
+  b.update(g.planner);
+  ComponentProgress spare = g.planner;
+  spare.component = "planner_b";
+  spare.active = false;  // not active yet: waited for once swapped in
+  spare.endpoints.readers[0].guid = guid(44);
+  g.driver.endpoints.writers[0].matched_readers.push_back({guid(44), 0});
+  b.update(g.driver);
+  EXPECT_FALSE(b.update(spare)) << "not a member before the swap";
+  EXPECT_TRUE(b.ready(0, g.world, true));
+  EXPECT_FALSE(b.replace("nobody", "planner_b"));
+  ASSERT_TRUE(b.replace("planner", "planner_b"));
+  EXPECT_EQ(b.components(), (std::vector<std::string>{"ft_sensor", "planner_b"}));
+  EXPECT_FALSE(b.ready(0, g.world, true));
+  EXPECT_NE(b.waiting_for(0, g.world, true).front().find("planner_b: not active yet"), std::string::npos);
+  spare.active = true;
+  b.update(spare);
+  // The old planner's reader of ft/wrench no longer counts; the new one's does.
+  g.driver.endpoints.writers[0].written = 1;
+  b.update(g.driver);
+  EXPECT_FALSE(b.ready(0, g.world, true));
+  spare.endpoints.readers[0].matched_writers[0].second = 1;
+  b.update(spare);
+  EXPECT_TRUE(b.ready(0, g.world, true)) << b.waiting_for(0, g.world, true).front();
+}
 }  // namespace

@@ -29,6 +29,7 @@
 #include "ajar/runtime/config.hpp"
 #include "ajar/runtime/lockstep_reporter.hpp"
 #include "ajar/runtime/participant.hpp"
+#include "ajar/runtime/standby.hpp"
 #include "ajar/runtime/time.hpp"
 
 namespace spdlog { class logger; }
@@ -131,6 +132,9 @@ class NodeContext {
   LifecycleState state() const { return state_.load(); }
 
   // Used by run_node.
+  /// A standby (deployment standby_for): watches the launch for its primary's end and then takes
+  /// over (standby.hpp). Called once the node's writers exist; nothing for other components.
+  void watch_primary();
   void set_state(LifecycleState s);
   void start_loops();
   void stop_loops();
@@ -174,6 +178,7 @@ class NodeContext {
   std::atomic<uint32_t> busy_{0};
   std::atomic<uint64_t> generation_{0};  // bumped by every change of what lockstep_state() says
   std::unique_ptr<LockstepReporter> reporter_;  // after participant_: destroyed before it
+  std::unique_ptr<StandbyWatch> standby_;
   std::mutex listener_mutex_;
   std::function<void()> progress_listener_;
   std::atomic<bool> active_{false};

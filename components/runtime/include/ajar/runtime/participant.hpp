@@ -58,6 +58,9 @@ struct ParticipantOptions {
   // Transports, data-sharing domain and discovery from the deployment's hosts (network.hpp);
   // applied over the profile. The default changes nothing.
   NetworkPlan network;
+  // The strength of every writer whose profile has EXCLUSIVE ownership (the deployment's
+  // Component.ownership_strength).
+  uint32_t ownership_strength = 0;
 };
 
 /// Wire name of a topic: "rt/" + name (ROS 2 convention). Names already prefixed are kept.
@@ -92,6 +95,12 @@ class WriterBase : public EndpointStatus, protected dds::DataWriterListener {
   /// Left out of the lockstep reports (the clock, the reports themselves).
   void set_lockstep_exempt() { exempt_ = true; }
   bool lockstep_exempt() const { return exempt_; }
+  /// EXCLUSIVE ownership: its strength now; kSharedOwnership for a SHARED writer.
+  uint32_t ownership_strength() const { return strength_.load(); }
+  /// A standby taking over (NodeContext): a new strength, sent to the readers with the writer's
+  /// QoS (DDS OwnershipStrength is mutable); readers take its samples from the next one on when
+  /// it is now the strongest. False for a SHARED writer or when Fast DDS refuses it.
+  bool set_ownership_strength(uint32_t strength);
 
  protected:
   // Counted before the write, so a reader that matches during the write is never owed a sample
@@ -118,6 +127,7 @@ class WriterBase : public EndpointStatus, protected dds::DataWriterListener {
   Guid guid_{};
   std::atomic<uint64_t> written_{0};
   bool exempt_ = false;
+  std::atomic<uint32_t> strength_{kSharedOwnership};
   mutable std::mutex progress_mutex_;
   std::map<Guid, uint64_t> matched_readers_;  // reader -> written_ when it matched
 };
@@ -367,6 +377,8 @@ class Participant {
   const NetworkPlan& network() const { return network_; }
   /// Every endpoint's progress but the exempt ones.
   EndpointsProgress progress() const;
+  /// Every writer of this participant (a standby raises the strength of its exclusive ones).
+  std::vector<WriterBase*> writers() const;
   void forget(const WriterBase* w);
   void forget(const ReaderBase* r);
 
@@ -388,6 +400,7 @@ class Participant {
   std::function<void(bool)> progress_hook_;
   std::function<int64_t()> sim_now_, next_step_;  // set before any endpoint exists
   NetworkPlan network_;
+  uint32_t ownership_strength_ = 0;
   std::shared_ptr<spdlog::logger> log_;
   uint32_t domain_id_ = 0;
   std::string qos_file_;

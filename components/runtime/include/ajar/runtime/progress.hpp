@@ -16,11 +16,17 @@ namespace ajar::runtime {
 /// A DDS endpoint's GUID: 12 bytes of participant prefix, 4 of entity id.
 using Guid = std::array<uint8_t, 16>;
 
+/// WriterProgress::ownership_strength of a writer with SHARED ownership (every reader takes its samples).
+constexpr uint32_t kSharedOwnership = std::numeric_limits<uint32_t>::max();
+
 struct WriterProgress {
   std::string topic;
   Guid guid{};
   uint64_t written = 0;  // = the RTPS sequence number of the last sample
   std::vector<std::pair<Guid, uint64_t>> matched_readers;  // reader, samples written before it matched
+  // EXCLUSIVE ownership: its strength (readers take only the strongest writer's samples);
+  // kSharedOwnership for a SHARED writer.
+  uint32_t ownership_strength = kSharedOwnership;
 };
 
 struct ReaderProgress {

@@ -209,7 +209,7 @@ class Observer {
   /// topics are left out (they cost the most); ft/wrench_world shows a change in them at once.
   void record_trails() {
     trail<device::msg::GripperStatePubSubType>("hw/gripper/state", "sensor", [](const auto& m) { return seconds(m.stamp()); });
-    trail<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz",
+    trail<geometry_msgs::msg::WrenchStampedPubSubType>("ft/wrench_world", "sensor_1khz_owned",
                                                        [](const auto& m) { return seconds(m.header().stamp()); });
     trail<ajar::msg::GripperPosePubSubType>("arm/gripper_pose", "state", [](const auto& m) { return seconds(m.header().stamp()); });
     trail<ajar::msg::EquilibriumPointPubSubType>("arm/equilibrium_point", "command",
@@ -250,7 +250,7 @@ class Observer {
       });
     });
     wrench_ = ctx_->make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
-        "ft/wrench_world", "sensor_1khz", [this](const geometry_msgs::msg::WrenchStamped& w) {
+        "ft/wrench_world", "sensor_1khz_owned", [this](const geometry_msgs::msg::WrenchStamped& w) {
           if (seconds(w.header().stamp()) > forces_until_) return;
           const auto& f = w.wrench().force();
           const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + f.z() * f.z());

@@ -1,4 +1,5 @@
 #include "launcher.hpp"
+#include "launch_bus.hpp"
 #include "remote_end.hpp"
 
 #include <fcntl.h>
@@ -42,7 +43,10 @@ struct Child {
   Clock::time_point restart_at{};
   bool restart_pending = false;
   bool stop_last = false;    // the discovery server: stopped after the others (stop_all)
+  bool swapped_out = false;  // replaced by `ajar swap`: its end is expected, not restarted
 };
+
+namespace K = ajar::msg::LaunchEvent_Constants;
 
 // How long the discovery server outlives the other components at the end [ms]: enough for it to
 // pass their departures on (a few datagrams), short enough not to delay the end.
@@ -250,6 +254,10 @@ int launch(const LaunchOptions& given) {
       std::cout << "[launch] " << comp.name() << " is external (started by a test or a tool, not here)\n";
       continue;
     }
+    if (comp.spare()) {
+      std::cout << "[launch] " << comp.name() << " is a spare (started by `ajar swap NAME --with " << comp.name() << "`)\n";
+      continue;
+    }
     Child c;
     c.config = comp;
     const std::string exe = bin + "/ajar_" + comp.kind();
@@ -311,11 +319,82 @@ int launch(const LaunchOptions& given) {
   }
 
   RemoteEnd remote_end(deployment, options);  // after the first spawns: see spawn()
+  std::unique_ptr<LaunchBus> bus;
+  try {
+    bus = std::make_unique<LaunchBus>(deployment, options);
+  } catch (const std::exception& e) {
+    std::cout << "[launch] cannot announce on launch/events (" << e.what()
+              << "): no standby takes over, `ajar swap` is not served\n";
+  }
+  auto announce = [&](uint8_t kind, const std::string& component, const std::string& other, const std::string& detail,
+                      uint64_t request_id = 0, bool wait_acked = false) {
+    if (bus) bus->announce(kind, component, other, detail, request_id, wait_acked);
+  };
+  for (const auto& c : children) announce(K::STARTED, c.config.name(), "", "pid " + std::to_string(c.pid));
+  // A component whose standby runs here (deployment standby_for): its end is not the launch's.
+  auto has_running_standby = [&](const std::string& name) {
+    for (const auto& c : children) {
+      if (c.config.standby_for() == name && c.pid > 0) return true;
+    }
+    return false;
+  };
   const double duration = options.duration_s > 0 ? options.duration_s : deployment.duration_seconds();
   const auto end_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration));
   auto is_terminal = [&](const std::string& name) {
     for (const auto& u : deployment.until_exit_of()) if (u == name) return true;
     return false;
+  };
+
+  // `ajar swap FROM --with TO` (launch/control): TO, a deployment entry not running (a spare),
+  // starts in FROM's place. SWAP is announced first and acknowledged by every reader, so the
+  // lockstep world waits for TO from then on (and no longer for FROM), the monitor takes the
+  // change of writers as planned; then TO starts and FROM is stopped (SIGTERM).
+  auto handle_swap = [&](const ajar::msg::LaunchEvent& request) {
+    const std::string from = request.name().to_string(), to = request.other().to_string();
+    const uint64_t id = request.request_id();
+    auto refuse = [&](const std::string& why) {
+      std::cout << "[launch] swap " << from << " --with " << to << " refused: " << why << '\n';
+      announce(K::SWAP_REFUSED, from, to, why, id);
+    };
+    const ajar::config::Component* from_c = nullptr;
+    const ajar::config::Component* to_c = nullptr;
+    for (const auto& comp : deployment.components()) {
+      if (comp.name() == from) from_c = &comp;
+      if (comp.name() == to) to_c = &comp;
+    }
+    if (from_c == nullptr) return refuse("no component '" + from + "' in " + options.deployment);
+    if (!options.host.empty() && !from_c->host().empty() && from_c->host() != options.host) return;  // its host answers
+    if (to_c == nullptr) return refuse("no component '" + to + "' in " + options.deployment + " (add it, spare: true)");
+    if (to_c->host() != from_c->host()) return refuse("'" + to + "' is on host '" + to_c->host() + "', '" + from + "' on '" + from_c->host() + "'");
+    if (is_terminal(from)) return refuse("'" + from + "' ends the run (until_exit_of): it cannot be swapped");
+    if (to_c->external()) return refuse("'" + to + "' is external (started by a tool, not by the launch)");
+    Child* running = nullptr;
+    for (auto& c : children) {
+      if (c.config.name() == to && c.pid > 0) return refuse("'" + to + "' is already running");
+      if (c.config.name() == from && c.pid > 0 && !c.swapped_out) running = &c;
+    }
+    if (running == nullptr) return refuse("'" + from + "' is not running here");
+    Child next;
+    next.config = *to_c;
+    const std::string exe = bin + "/ajar_" + to_c->kind();
+    if (access(exe.c_str(), X_OK) != 0) return refuse("no executable " + exe + " for kind '" + to_c->kind() + "'");
+    next.argv = {exe, "--deployment", deployment_path, "--component", to};
+    if (options.domain >= 0) {
+      next.argv.push_back("--domain");
+      next.argv.push_back(std::to_string(options.domain));
+    }
+    for (const auto& a : to_c->args()) next.argv.push_back(a);
+    announce(K::SWAP, from, to, "starting " + to + ", stopping " + from, id, true);
+    running->swapped_out = true;
+    kill(running->pid, SIGTERM);
+    std::cout << "[launch] swap: stopping " << from << " (pid " << running->pid << ")\n";
+    if (!spawn(next)) {
+      std::cout << "[launch] swap: cannot start " << to << ": " << std::strerror(errno) << '\n';
+      return;
+    }
+    std::cout << "[launch] swap: started " << to << " (" << to_c->kind() << ", pid " << next.pid << ") in place of " << from << '\n';
+    announce(K::STARTED, to, from, "pid " + std::to_string(next.pid) + ", in place of " + from);
+    children.push_back(std::move(next));
   };
 
   int result = 0;
@@ -336,7 +415,10 @@ int launch(const LaunchOptions& given) {
     for (auto& c : children) {
       if (c.restart_pending && Clock::now() >= c.restart_at) {
         c.restart_pending = false;
-        if (spawn(c)) std::cout << "[launch] restarted " << c.config.name() << " (pid " << c.pid << ", restart " << c.restarts << ")\n";
+        if (spawn(c)) {
+          std::cout << "[launch] restarted " << c.config.name() << " (pid " << c.pid << ", restart " << c.restarts << ")\n";
+          announce(K::STARTED, c.config.name(), "", "pid " + std::to_string(c.pid) + ", restart " + std::to_string(c.restarts));
+        }
       }
       if (c.pid <= 0) continue;
       int status = 0;
@@ -345,6 +427,12 @@ int launch(const LaunchOptions& given) {
       c.pid = -1;
       const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
       std::cout << "[launch] " << c.config.name() << " " << describe(status) << '\n';
+      // First of all: a standby takes over on this (standby.hpp), the world may go on.
+      announce(K::EXITED, c.config.name(), "", c.swapped_out ? "swapped out, " + describe(status) : describe(status));
+      if (c.swapped_out) {
+        c.finished = true;
+        continue;
+      }
       const auto& policy = c.config.restart();
       const bool wants_restart = policy.mode() == ajar::config::RestartPolicy::ALWAYS ||
                                  (policy.mode() == ajar::config::RestartPolicy::ON_FAILURE && !ok);
@@ -371,6 +459,10 @@ int launch(const LaunchOptions& given) {
         continue;
       }
       c.finished = true;
+      if (!ok && has_running_standby(c.config.name())) {
+        std::cout << "[launch] " << c.config.name() << " failed; its standby takes over (standby_for)\n";
+        continue;
+      }
       if (!ok && !c.config.optional()) {
         std::cout << "[launch] required component " << c.config.name() << " failed: stopping all\n";
         result = 1;
@@ -379,6 +471,7 @@ int launch(const LaunchOptions& given) {
       }
     }
     if (failed || ended) break;
+    for (ajar::msg::LaunchEvent request; bus && bus->next_request(request);) handle_swap(request);
     bool all_done = true;
     for (auto& c : children) all_done &= c.finished;
     if (all_done) { std::cout << "[launch] every component has ended\n"; break; }

@@ -7,6 +7,7 @@
 
 #include "inspect.hpp"
 #include "launcher.hpp"
+#include "swap.hpp"
 #include "verbs.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,15 @@ int main(int argc, char** argv) {
   l->add_option("--host", launch.host, "run only the components of this host");
   l->add_option("--duration", launch.duration_s, "stop after this many seconds");
   l->add_option("--domain", launch.domain, "DDS domain, overriding the deployment's");
+
+  ajar::cli::SwapOptions swap;
+  auto* s = app.add_subcommand("swap", "replace a running component of `ajar launch` by another deployment entry (a spare)");
+  s->add_option("name", swap.name, "the running component")->required();
+  s->add_option("--with", swap.with, "the deployment entry that takes its place")->required();
+  s->add_option("--deployment", swap.deployment, "the deployment file the launch runs")->required();
+  s->add_option("--host", swap.host, "multi-host deployment: the host this runs on");
+  s->add_option("--domain", swap.domain, "DDS domain, as given to ajar launch --domain");
+  s->add_option("--timeout", swap.timeout_s, "seconds to wait for the launch and its answer");
 
   ajar::cli::BusOptions bus;
   if (const char* d = std::getenv("AJAR_DOMAIN")) bus.domain = std::atoi(d);
@@ -43,6 +53,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (l->parsed()) return ajar::cli::launch(launch);
+  if (s->parsed()) return ajar::cli::swap(swap);
   if (t->parsed()) {
     bus.domain_given = topics_domain->count() > 0 || std::getenv("AJAR_DOMAIN") != nullptr;
     return ajar::cli::list_topics(bus);

@@ -23,13 +23,13 @@ StandbyWatch::StandbyWatch(Participant& participant, std::string self, std::stri
 }
 
 void StandbyWatch::on_event(const ajar::msg::LaunchEvent& e) {
-  if (e.kind() != K::EXITED || e.component() != primary_ || taken_over_.exchange(true)) return;
+  if (e.kind() != K::EXITED || e.name() != primary_ || taken_over_.exchange(true)) return;
   // Told first (the monitor accepts the change of writer it announces), then the raise.
   ajar::msg::LaunchEvent t;
   t.kind(K::TAKEOVER);
-  t.component(self_);
+  t.name(self_);
   t.other(primary_);
-  t.detail(primary_ + " " + e.detail() + "; " + self_ + " owns its topics at strength " + std::to_string(takeover_strength_));
+  t.detail(primary_ + " " + e.detail().to_string() + "; " + self_ + " owns its topics at strength " + std::to_string(takeover_strength_));
   writer_->publish(t);
   size_t raised = 0;
   for (WriterBase* w : participant_.writers()) {
@@ -40,7 +40,7 @@ void StandbyWatch::on_event(const ajar::msg::LaunchEvent& e) {
       log_->error("taking over from '{}': cannot raise the ownership strength of {}'s writer", primary_, w->topic());
     }
   }
-  log_->warn("'{}' {}: taking over its topics ({} exclusive writer(s) now at strength {})", primary_, e.detail(), raised,
+  log_->warn("'{}' {}: taking over its topics ({} exclusive writer(s) now at strength {})", primary_, e.detail().to_string(), raised,
              takeover_strength_);
 }
 

@@ -59,6 +59,11 @@ SimNode::SimNode(ajar::runtime::NodeContext& ctx) : Node(ctx) {
     reports_ = ctx.make_reader<ajar::msg::LockstepReportPubSubType>(
         "sim/lockstep", "lockstep", [this](const ajar::msg::LockstepReport& m) { on_lockstep_report(m); });
     reports_->set_lockstep_exempt();
+    // `ajar swap` (launch/events SWAP): whom the world waits for changes. Not in the lockstep:
+    // the launch is no member.
+    launch_events_ = ctx.make_reader<ajar::msg::LaunchEventPubSubType>(
+        ajar::runtime::kLaunchEventsTopic, "event", [this](const ajar::msg::LaunchEvent& e) { on_launch_event(e); });
+    launch_events_->set_lockstep_exempt();
     ctx.set_progress_listener([this] { wake_stepper(); });
     // The world judges the reports; it does not wait for itself (its own endpoints are read
     // directly), and a report written inside its own publications would only cost time.
@@ -101,7 +106,8 @@ std::vector<std::string> SimNode::lockstep_components() const {
   std::vector<std::string> names(params_.lockstep_components().begin(), params_.lockstep_components().end());
   if (!names.empty()) return names;
   for (const auto& c : ctx_.deployment().components()) {
-    if (c.name() == ctx_.name() || c.outside_lockstep()) continue;
+    // A spare is not running until `ajar swap` starts it in another's place (on_launch_event).
+    if (c.name() == ctx_.name() || c.outside_lockstep() || c.spare()) continue;
     names.push_back(c.name());
   }
   return names;
@@ -238,6 +244,20 @@ void SimNode::on_torque_command(const device::msg::ArmTorqueCommand& m) {
   if (params_.lockstep()) wake_stepper();
 }
 
+void SimNode::on_launch_event(const ajar::msg::LaunchEvent& e) {
+  if (e.kind() != ajar::msg::LaunchEvent_Constants::SWAP) return;
+  bool replaced = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    replaced = barrier_->replace(e.name().to_string(), e.other().to_string());
+  }
+  if (replaced) {
+    ctx_.log().warn("lockstep: {} swapped for {} at sim time {:.3f} s: the world waits for {} from now on",
+                    e.name().to_string(), e.other().to_string(), ajar::runtime::to_seconds(sim_stamp()), e.other().to_string());
+  }
+  wake_stepper();
+}
+
 void SimNode::on_lockstep_report(const ajar::msg::LockstepReport& m) {
   ajar::runtime::ComponentProgress p;
   p.component = m.name();
@@ -290,7 +310,16 @@ void SimNode::on_lockstep_report(const ajar::msg::LockstepReport& m) {
       }
       processes_[p.component] = {process, now};
     }
+    const auto outranked_before = barrier_->outranked();
     if (!barrier_->update(std::move(p))) return;
+    const auto outranked_now = barrier_->outranked();
+    if (outranked_now != outranked_before) {
+      // A standby took over (README "Swapping components and standby drivers").
+      std::string names;
+      for (const auto& n : outranked_now) names += (names.empty() ? "" : ", ") + n;
+      ctx_.log().warn("lockstep: outranked (not waited for) at sim time {:.3f} s: {}", ajar::runtime::to_seconds(sim_stamp()),
+                      names.empty() ? "none" : names);
+    }
   }
   if (first) ctx_.log().info("lockstep: {} reports", m.name());
   if (rejoined) {

@@ -50,6 +50,7 @@
 #include <set>
 #include <thread>
 
+#include "ajar/LaunchEventPubSubTypes.h"
 #include "ajar/LockstepReportPubSubTypes.h"
 #include "ajar/runtime/node.hpp"
 #include "ajar/sim/lockstep_barrier.hpp"
@@ -80,6 +81,7 @@ class SimNode : public ajar::runtime::Node {
   void run_lockstep();
   void on_torque_command(const device::msg::ArmTorqueCommand& m);
   void on_lockstep_report(const ajar::msg::LockstepReport& m);
+  void on_launch_event(const ajar::msg::LaunchEvent& e);
   void wake_stepper();
   // Lockstep, under mutex_: one half step if the barrier lets it (returns whether it moved).
   bool advance_locked();
@@ -106,6 +108,7 @@ class SimNode : public ajar::runtime::Node {
   std::shared_ptr<ajar::runtime::Reader<device::msg::GripperCommandPubSubType>> gripper_cmd_;
   std::shared_ptr<ajar::runtime::Reader<device::msg::BaseVelocityPubSubType>> base_cmd_;
   std::shared_ptr<ajar::runtime::Reader<ajar::msg::LockstepReportPubSubType>> reports_;
+  std::shared_ptr<ajar::runtime::Reader<ajar::msg::LaunchEventPubSubType>> launch_events_;
 
   // Commands from DDS listener threads, and the world itself: stepped under this mutex by the
   // lockstep stepper thread, or by the real-time physics thread.

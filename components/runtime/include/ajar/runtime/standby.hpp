@@ -2,7 +2,7 @@
 // it takes over on (README "Swapping components and standby drivers").
 //
 //   in   launch/events  ajar::msg::LaunchEvent ["event"]: EXITED of the primary = take over
-//   out  launch/events  ajar::msg::LaunchEvent ["event"]: TAKEOVER (component = this one,
+//   out  launch/events  ajar::msg::LaunchEvent ["event"]: TAKEOVER (name = this one,
 //                       other = its primary), before its first owned sample
 //
 // The standby runs as its primary does, on the same inputs; its writers with EXCLUSIVE ownership

@@ -218,6 +218,25 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   endforeach()
 endif()
 
+# --- swapping components and standby drivers (issue 15): domains 220-221 (swap_standby_test.cpp)
+# A standby F/T driver taking over from a killed primary, and `ajar swap` of perception strategies
+# mid-task: one door opening each, with the e2e group (resource lock ajar_e2e).
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
+   AND TARGET ajar_tactile AND TARGET ajar_ft_sensor AND TARGET ajar_camera AND TARGET ajar_perception)
+  add_executable(swap_standby_test swap_standby_test.cpp)
+  target_link_libraries(swap_standby_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer ajar_sim_observed_door
+    GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(swap_standby_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(swap_standby_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(swap_standby_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor
+    ajar_camera ajar_perception)
+  foreach(name Standby.TheFtSensorKilledMidPullItsStandbyTakesOverAndTheDoorOpens Swap.PerceptionSwappedMidTaskTheDoorStillOpens)
+    add_test(NAME ${name} COMMAND swap_standby_test --gtest_filter=${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS "e2e;swap")
+  endforeach()
+endif()
+
 # --- restart policy of `ajar launch` (issue 15): kLaunchRestart; seconds, with the integration tests.
 if(TARGET ajar_talker)
   ajar_add_gtest(launch_restart_test SOURCES launch_restart_test.cpp LABELS integration)

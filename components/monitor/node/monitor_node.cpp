@@ -89,8 +89,34 @@ MonitorNode::MonitorNode(runtime::NodeContext& ctx) : runtime::Node(ctx) {
               {"arm/equilibrium_point (planner)", ep_reader_, 0, {}},
               {"door/motion (perception)", motion_reader_, 0, {}},
               {"camera/scan (camera)", scan_reader_, 0, {}}};
+  launch_reader_ = ctx.make_reader<ajar::msg::LaunchEventPubSubType>(
+      runtime::kLaunchEventsTopic, "event", [this](const ajar::msg::LaunchEvent& e) { on_launch_event(e); });
+  launch_reader_->set_lockstep_exempt();  // the launch is no lockstep member
   ctx.add_periodic("monitor", std::chrono::milliseconds(10),
                    [this](runtime::Time now, runtime::Duration) { step(now); });
+}
+
+void MonitorNode::on_launch_event(const ajar::msg::LaunchEvent& e) {
+  namespace K = ajar::msg::LaunchEvent_Constants;
+  std::string replaced, what;
+  if (e.kind() == K::SWAP) {
+    replaced = e.name().to_string();
+    what = "swap of " + replaced + " for " + e.other().to_string();
+  } else if (e.kind() == K::TAKEOVER) {
+    replaced = e.other().to_string();
+    what = e.name().to_string() + " (standby) took over from " + replaced;
+  } else {
+    return;
+  }
+  std::string kind;
+  for (const auto& c : ctx_.deployment().components()) {
+    if (c.name() == replaced) kind = c.kind();
+  }
+  if (kind.empty()) return;
+  const double until = now_s() + kHandoverWindow;
+  std::lock_guard<std::mutex> lock(mutex_);
+  handover_[kind] = {until, what};
+  ctx_.log().info("announced: {}: a change of the {} streams' writers until {:.3f} s is not a loss", what, kind, until);
 }
 
 void MonitorNode::step(runtime::Time now) {
@@ -115,8 +141,26 @@ void MonitorNode::step(runtime::Time now) {
   const bool task_running = in.status && active(in.status->phase);
   // A writer that was matched and is gone during a task: its component stopped or died. One of a
   // new GUID on a stream whose writer was known: its component was restarted (see the header).
+  std::map<std::string, std::pair<double, std::string>> handover;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    handover = handover_;
+  }
   for (Watched& w : watched_) {
     const size_t m = w.reader->matched();
+    const auto paren = w.label.rfind('(');
+    const std::string kind = paren == std::string::npos ? "" : w.label.substr(paren + 1, w.label.size() - paren - 2);
+    if (auto h = handover.find(kind); h != handover.end() && runtime::to_seconds(now) <= h->second.first) {
+      // Announced (a swap, a standby's takeover): whatever the writers do now is the handover.
+      std::set<runtime::Guid> now_matched;
+      for (const auto& [guid, taken] : w.reader->progress().matched_writers) now_matched.insert(guid);
+      if (task_running && now_matched != w.writers) {
+        ctx_.log().info("{}: writers changed during the announced {}: not a loss", w.label, h->second.second);
+      }
+      w.writers = now_matched;
+      w.peak_matched = m;
+      continue;
+    }
     if (m < w.peak_matched && m == 0 && task_running) in.liveliness_lost.push_back(w.label + " writer gone");
     w.peak_matched = m == 0 ? 0 : std::max(w.peak_matched, m);
     std::set<runtime::Guid> now_matched;

@@ -24,11 +24,19 @@
 // a restart that took longer than the lease (not seen: the old writer is gone by then).
 // A monitor restarted by the launch (NodeContext::restarts() > 0) has not watched the task
 // meanwhile: it reports COMPONENT_LOST naming itself on the first active task it sees.
+// Announced changes are not losses (README "Swapping components and standby drivers"):
+//   launch/events          ajar::msg::LaunchEvent       [event]       SWAP (`ajar swap X --with Y`)
+//                          or TAKEOVER (a standby Y of X took over): for kHandoverWindow of the
+//                          node's clock the streams of X's kind (the label's "(kind)") may change
+//                          writers, be left or replaced, without a COMPONENT_LOST; logged instead.
+//                          In lockstep the world waits while Y starts, so the change comes within
+//                          the window in sim time whatever the wall time.
 #pragma once
 
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -37,6 +45,7 @@
 #include "ajar/DoorMotionPubSubTypes.h"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
+#include "ajar/LaunchEventPubSubTypes.h"
 #include "ajar/SemanticEventPubSubTypes.h"
 #include "ajar/TactileFeaturesPubSubTypes.h"
 #include "ajar/TaskStatusPubSubTypes.h"
@@ -59,6 +68,8 @@ class MonitorNode final : public runtime::Node {
     std::set<runtime::Guid> writers;  // writers seen during the current task
   };
   void step(runtime::Time now);
+  void on_launch_event(const ajar::msg::LaunchEvent& e);
+  static constexpr double kHandoverWindow = 2.0;  // [s] of the node's clock
   void publish(const Event& e, runtime::Time now);
   double now_s() { return runtime::to_seconds(ctx_.clock().now()); }
 
@@ -67,6 +78,8 @@ class MonitorNode final : public runtime::Node {
   std::shared_ptr<runtime::ReaderBase> status_reader_, tactile_reader_, wrench_reader_, motion_reader_,
       gripper_reader_, ep_reader_, scan_reader_;
   std::vector<Watched> watched_;
+  std::shared_ptr<runtime::ReaderBase> launch_reader_;
+  std::map<std::string, std::pair<double, std::string>> handover_;  // kind -> (until [s], what was announced)
 
   std::mutex mutex_;
   std::optional<TaskView> status_;

@@ -120,16 +120,16 @@ void expect_the_door_opened(const ajar::test::RunRecord& fig, int code) {
   EXPECT_EQ(code, 0) << "the launch should end with the planner's code for a task done";
 }
 
-// Waits until the planner's phase is `phase` and `after` s of sim time more have passed.
+// Waits until the planner has entered `phase` and `after` s of sim time more have passed (or the
+// task ended); `at`: when it entered it, -1 if it never did.
 bool wait_for_phase(ajar::test::Observer& observer, int phase, double after, double& at) {
   return observer.wait(
       [&](const ajar::test::RunRecord& r) {
-        if (r.phases.empty()) return false;
-        const auto& last = r.phases.back();
-        if (last.value == S::DONE || last.value == S::FAILED) return true;
-        if (last.value != phase) return at >= 0 && r.sim_now >= at + after;
-        if (at < 0) at = last.t;
-        return r.sim_now >= at + after;
+        for (const auto& p : r.phases) {
+          if (p.value == phase && at < 0) at = p.t;
+        }
+        if (!r.phases.empty() && (r.phases.back().value == S::DONE || r.phases.back().value == S::FAILED)) return true;
+        return at >= 0 && r.sim_now >= at + after;
       },
       400s);
 }
@@ -206,7 +206,17 @@ TEST(Standby, TheFtSensorKilledMidPullItsStandbyTakesOverAndTheDoorOpens) {
       if (was == samples[i].taken_before.end() || was->second != taken) writer[i] = guid;
     }
   }
-  const ajar::runtime::Guid primary_writer = writer[before_kill > 2 ? before_kill - 2 : 0];
+  // The primary: the writer of most samples before the kill.
+  std::map<ajar::runtime::Guid, size_t> before_counts;
+  for (size_t i = 0; i < before_kill && i < writer.size(); ++i) ++before_counts[writer[i]];
+  ajar::runtime::Guid primary_writer{};
+  size_t most = 0;
+  for (const auto& [g, n] : before_counts) {
+    if (g != ajar::runtime::Guid{} && n > most) {
+      most = n;
+      primary_writer = g;
+    }
+  }
   long last_primary = -1, first_standby = -1;
   for (size_t i = 0; i + 1 < samples.size(); ++i) {
     if (writer[i] == primary_writer) last_primary = static_cast<long>(i);

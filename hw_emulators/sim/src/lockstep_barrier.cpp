@@ -149,6 +149,11 @@ bool LockstepBarrier::check(int64_t t_ns, const EndpointsProgress& world, bool l
             continue;
           }
           const auto after = owed_after_.find(w.guid);
+          // A standby that took over: a reader owes it nothing until it has taken one of its new
+          // samples. Its DDS owner changes when the raised strength reaches it (discovery
+          // traffic, not the data's path) or its deadline passes the dead owner by; a sample that
+          // came before that was dropped by DDS and will never be taken.
+          if (after != owed_after_.end() && *taken <= after->second) continue;
           const uint64_t not_owed = std::max(*before_match, after == owed_after_.end() ? 0 : after->second);
           if (w.written > not_owed && *taken < w.written &&
               fail(*reader_party.name + " has not taken " + std::to_string(w.written - std::max(*taken, not_owed)) +

@@ -250,18 +250,27 @@ TEST(LockstepBarrier, AStandbyThatTakesOverLetsTheWorldGoOnWithoutItsDeadPrimary
   // Its 7 samples written while outranked were never taken by the planner: not owed.
   EXPECT_TRUE(b.ready(7 * kMs, g.world, false)) << b.waiting_for(7 * kMs, g.world, false).front();
 
-  // Step 8: the standby's sample is owed to the planner now, the dead primary's reader is not.
+  // Step 8: the planner's DDS reader has not seen the raised strength yet and drops the standby's
+  // sample 8: not owed (it would never be taken), the world goes on.
   g.world.writers[0].written = 8;
   standby.endpoints.readers[0].matched_writers[0].second = 8;
   standby.endpoints.writers[0].written = 8;
   b.update(standby);
-  EXPECT_FALSE(b.ready(8 * kMs, g.world, false));
-  EXPECT_NE(b.waiting_for(8 * kMs, g.world, false).front().find("planner has not taken 1 sample(s) of ft/wrench from ft_sensor_standby"),
-            std::string::npos)
-      << b.waiting_for(8 * kMs, g.world, false).front();
-  g.planner.endpoints.readers[0].matched_writers[1].second = 8;
-  b.update(g.planner);
   EXPECT_TRUE(b.ready(8 * kMs, g.world, false)) << b.waiting_for(8 * kMs, g.world, false).front();
+  // Step 9: the planner took it: from now on the standby's samples are owed to it.
+  g.planner.endpoints.readers[0].matched_writers[1].second = 9;
+  b.update(g.planner);
+  g.world.writers[0].written = 10;
+  standby.endpoints.readers[0].matched_writers[0].second = 10;
+  standby.endpoints.writers[0].written = 10;
+  b.update(standby);
+  EXPECT_FALSE(b.ready(10 * kMs, g.world, false));
+  EXPECT_NE(b.waiting_for(10 * kMs, g.world, false).front().find("planner has not taken 1 sample(s) of ft/wrench from ft_sensor_standby"),
+            std::string::npos)
+      << b.waiting_for(10 * kMs, g.world, false).front();
+  g.planner.endpoints.readers[0].matched_writers[1].second = 10;
+  b.update(g.planner);
+  EXPECT_TRUE(b.ready(10 * kMs, g.world, false)) << b.waiting_for(10 * kMs, g.world, false).front();
 
   // The primary restarted (new GUIDs) at its own strength 10 < 15: outranked, the standby stays the owner.
   ComponentProgress reborn;
@@ -271,7 +280,7 @@ TEST(LockstepBarrier, AStandbyThatTakesOverLetsTheWorldGoOnWithoutItsDeadPrimary
   reborn.endpoints.writers.push_back({"ft/wrench", guid(33), 0, {}, 10});
   b.update(reborn);
   EXPECT_EQ(b.outranked(), std::vector<std::string>{"ft_sensor"});
-  EXPECT_TRUE(b.ready(8 * kMs, g.world, false)) << b.waiting_for(8 * kMs, g.world, false).front();
+  EXPECT_TRUE(b.ready(10 * kMs, g.world, false)) << b.waiting_for(10 * kMs, g.world, false).front();
 }
 
 // A swap (`ajar swap perception --with perception_colour`): the world waits for the new member

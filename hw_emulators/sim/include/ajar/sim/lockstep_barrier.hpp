@@ -20,7 +20,10 @@
 // (a hot standby while its primary lives; a dead primary once its standby has raised its
 // strength): it is not waited for at all (its steps, its readers, its samples), since nobody takes
 // its samples and it may be dead. A member that stops being outranked (a standby that took over)
-// owes only the samples it writes from then on: what it wrote while outranked was never taken.
+// owes only the samples it writes from then on (what it wrote while outranked was never taken),
+// and to each reader only once that reader has taken one of them: until a reader's DDS owner has
+// changed (the raised strength comes by discovery traffic) it drops the new owner's samples, and
+// a dropped sample would stall the world for good.
 // So the world that waits for a dead primary goes on once its standby has taken over, and a
 // hot standby is not on the critical path of every step.
 #pragma once

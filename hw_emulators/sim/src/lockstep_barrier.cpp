@@ -66,21 +66,25 @@ bool LockstepBarrier::replace(const std::string& from, const std::string& to) {
 bool LockstepBarrier::is_outranked(const std::string& name) const {
   const auto me = latest_.find(name);
   if (me == latest_.end()) return false;
+  // Every one of its exclusive writers: a standby raises its writers one by one, and while some
+  // are raised and some not, neither it nor its dead primary may be passed over.
+  bool any_exclusive = false;
   for (const auto& w : me->second.endpoints.writers) {
     if (w.ownership_strength == runtime::kSharedOwnership) continue;
+    any_exclusive = true;
+    bool stronger = false;
     for (const auto& other_name : names_) {
-      if (other_name == name) continue;
+      if (other_name == name || stronger) continue;
       const auto other = latest_.find(other_name);
       if (other == latest_.end()) continue;
       for (const auto& o : other->second.endpoints.writers) {
-        if (o.topic == w.topic && o.ownership_strength != runtime::kSharedOwnership &&
-            o.ownership_strength > w.ownership_strength) {
-          return true;
-        }
+        stronger |= o.topic == w.topic && o.ownership_strength != runtime::kSharedOwnership &&
+                    o.ownership_strength > w.ownership_strength;
       }
     }
+    if (!stronger) return false;
   }
-  return false;
+  return any_exclusive;
 }
 
 std::vector<std::string> LockstepBarrier::outranked() const {

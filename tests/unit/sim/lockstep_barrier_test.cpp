@@ -313,4 +313,27 @@ TEST(LockstepBarrier, ASwapReplacesAMemberByAnotherEntry) {
   b.update(spare);
   EXPECT_TRUE(b.ready(0, g.world, true)) << b.waiting_for(0, g.world, true).front();
 }
+// A standby raises its writers one by one: while some are raised and some not, neither it nor its
+// dead primary is outranked (the world would otherwise wait for no F/T driver at all).
+TEST(LockstepBarrier, AStandbyHalfwayThroughItsRaiseOutranksNobody) {
+  ComponentProgress primary, standby;
+  primary.component = "ft_sensor";
+  primary.active = true;
+  primary.endpoints.writers.push_back({"ft/wrench", guid(3), 0, {}, 10});
+  primary.endpoints.writers.push_back({"ft/wrench_world", guid(5), 0, {}, 10});
+  standby.component = "ft_sensor_standby";
+  standby.active = true;
+  standby.endpoints.writers.push_back({"ft/wrench", guid(23), 0, {}, 5});
+  standby.endpoints.writers.push_back({"ft/wrench_world", guid(25), 0, {}, 5});
+  LockstepBarrier b({"ft_sensor", "ft_sensor_standby"});
+  b.update(primary);
+  b.update(standby);
+  EXPECT_EQ(b.outranked(), std::vector<std::string>{"ft_sensor_standby"});
+  standby.endpoints.writers[0].ownership_strength = 15;
+  b.update(standby);
+  EXPECT_TRUE(b.outranked().empty());
+  standby.endpoints.writers[1].ownership_strength = 15;
+  b.update(standby);
+  EXPECT_EQ(b.outranked(), std::vector<std::string>{"ft_sensor"});
+}
 }  // namespace

@@ -15,7 +15,7 @@
 // (both ways) too, so the run cannot begin before discovery has ended.
 //
 // Exclusive ownership (README "Swapping components and standby drivers"): a reader takes only the
-// samples of the strongest writer on a topic whose writers have EXCLUSIVE ownership. A member one
+// samples of the strongest writer on a topic whose writers have EXCLUSIVE ownership. A member each
 // of whose exclusive writers has a stronger writer of another member on its topic is *outranked*
 // (a hot standby while its primary lives; a dead primary once its standby has raised its
 // strength): it is not waited for at all (its steps, its readers, its samples), since nobody takes

@@ -12,8 +12,8 @@
 //   task goes on to SUCCESS with no COMPONENT_LOST, the launch exits 0, the door at least 30
 //   degrees open in sim/truth when SUCCESS is said, at most 45 N.
 // Swap.PerceptionSwappedMidTaskTheDoorStillOpens: the Kinect rendered (320 x 240), camera and
-//   `perception` (geometric); the spare `perception_colour` (strategy colour, spare: true). Once
-//   the planner has left PERCEIVE (the handle found), the test runs
+//   `perception` (geometric); the spare `perception_colour` (strategy colour, spare: true). 1 s of
+//   sim time into GRASP (the handle found, the gripper on its way), the test runs
 //   `ajar swap perception --with perception_colour`; asserted: the swap answered 0, a process
 //   of perception_colour runs and none of perception, the world went on (sim time past the swap),
 //   no COMPONENT_LOST, SUCCESS, the door at least 30 degrees, at most 45 N, the launch exits 0.
@@ -257,9 +257,12 @@ TEST(Swap, PerceptionSwappedMidTaskTheDoorStillOpens) {
   const auto t0 = std::chrono::steady_clock::now();
   ChildProcess launch({bin("ajar"), "launch", deployment, "--domain", std::to_string(kSwapDomain)});
   ASSERT_TRUE(launch.started());
-  // The handle found: the planner has left PERCEIVE for the approach.
-  double approach_at = -1;
-  ASSERT_TRUE(wait_for_phase(observer, S::APPROACH, 0.0, approach_at) && approach_at >= 0) << "the planner never left PERCEIVE";
+  // Mid-task: 1 s of sim time into GRASP (the handle found, the gripper on its way to it), so the
+  // new strategy is the one that sees the pull (its reference scan, the leaf angle).
+  double grasp_at = -1;
+  ASSERT_TRUE(wait_for_phase(observer, S::GRASP, 1.0, grasp_at) && grasp_at >= 0 &&
+              observer.wait([](const ajar::test::RunRecord& r) { return r.phases.back().value == S::GRASP; }, 0ms))
+      << "the planner never reached GRASP, or left it within 1 s";
   const pid_t old_perception = ajar::test::component_child(launch.pid(), "perception");
   ASSERT_GT(old_perception, 0);
   double swapped_at_sim = -1;
@@ -284,7 +287,7 @@ TEST(Swap, PerceptionSwappedMidTaskTheDoorStillOpens) {
   ASSERT_TRUE(ended) << "the launch did not end within 400 s of the swap";
   ASSERT_TRUE(observer.wait_for_final(10s));
   const ajar::test::RunRecord fig = observer.finish();
-  std::printf("SWAP swapped_at_sim=%.3fs (approach at %.3fs) wall=%.1fs\n", swapped_at_sim, approach_at,
+  std::printf("SWAP swapped_at_sim=%.3fs (GRASP at %.3fs) wall=%.1fs\n", swapped_at_sim, grasp_at,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   expect_the_door_opened(fig, code);
 }

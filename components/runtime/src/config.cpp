@@ -86,6 +86,17 @@ void check_deployment(const ajar::config::Deployment& d, const std::string& path
   }
   for (const auto& u : d.until_exit_of()) {
     if (!names.count(u)) throw ConfigError(path + ": until_exit_of names unknown component '" + u + "'");
+    for (const auto& c : d.components()) {
+      if (c.name() == u && c.spare()) {
+        throw ConfigError(path + ": until_exit_of names '" + u + "', a spare (not started by the launch): the run would never end");
+      }
+    }
+  }
+  for (const auto& c : d.components()) {
+    if (c.spare() && c.external()) {
+      throw ConfigError(path + ": component '" + c.name() + "' is spare and external: a spare is started by `ajar swap`, "
+                        "an external one by a tool; give it one of the two");
+    }
   }
   // A standby (standby_for) takes over by outranking its primary: same kind, a primary that is not
   // itself a standby, and a lower strength, or the two would both be owners.

@@ -76,3 +76,32 @@ TEST(RuntimeTime, MessageRoundTrip) {
   EXPECT_NEAR(m.nanosec(), 567u, 1u);
   EXPECT_EQ(ajar::runtime::from_msg(m), t);
 }
+
+// Standby drivers and spares (README "Swapping components and standby drivers"): what the loader
+// refuses, each with the component and what to do.
+TEST(RuntimeConfig, StandbysAndSparesThatCannotWorkAreRefusedSayingWhy) {
+  auto refused = [](const std::string& name, const std::string& text, const std::string& says) {
+    const auto path = write_file(name, text);
+    try {
+      ajar::runtime::load_deployment(path);
+      ADD_FAILURE() << name << ": loaded";
+    } catch (const ajar::runtime::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  const std::string primary = "components { name: \"ft\" kind: \"ft_sensor\" ownership_strength: 10 }\n";
+  refused("standby_unknown.pbtxt", primary + "components { name: \"s\" kind: \"ft_sensor\" standby_for: \"nope\" }\n",
+          "is not a component");
+  refused("standby_kind.pbtxt", primary + "components { name: \"s\" kind: \"tactile\" standby_for: \"ft\" }\n",
+          "a standby runs the same binary");
+  refused("standby_strong.pbtxt",
+          primary + "components { name: \"s\" kind: \"ft_sensor\" ownership_strength: 10 standby_for: \"ft\" }\n",
+          "must be lower than its primary's (10)");
+  refused("spare_end.pbtxt", primary + "components { name: \"p\" kind: \"planner\" spare: true }\nuntil_exit_of: \"p\"\n",
+          "the run would never end");
+  const auto ok = write_file("standby_ok.pbtxt",
+      primary + "components { name: \"s\" kind: \"ft_sensor\" ownership_strength: 5 standby_for: \"ft\" }\n"
+                "components { name: \"q\" kind: \"ft_sensor\" spare: true }\n");
+  const auto d = ajar::runtime::load_deployment(ok);
+  EXPECT_EQ(ajar::runtime::find_component(d, "s", ok).standby_for(), "ft");
+}

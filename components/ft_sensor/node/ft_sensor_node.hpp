@@ -17,7 +17,9 @@
 //   in  ft/tare           ajar::msg::Trigger: request "" or "tare" takes the bias (once the
 //                         filters settle), "clear" drops it; QoS "trigger"
 // Outputs, one per raw sample (1 kHz), stamped with the raw sample's stamp (the device clock:
-// sim time in emulation; the node's Clock when a sample carries no stamp), QoS "sensor_1khz":
+// sim time in emulation; the node's Clock when a sample carries no stamp), QoS "sensor_1khz_owned"
+// (EXCLUSIVE ownership at the deployment's ownership_strength: a standby of this driver takes over,
+// README "Swapping components and standby drivers"):
 //   out ft/wrench         geometry_msgs::msg::WrenchStamped, frame_id "ft_sensor": filtered,
 //                         bias and gripper weight removed, in S, torque about the origin of S
 //   out ft/wrench_world   the same wrench in W (frame_id "world"), torque still about the sensor

@@ -4,7 +4,7 @@
 // Subscribes (default QoS profile in brackets; the deployment may rebind):
 //   task/status            ajar::msg::TaskStatus        [state]       the planner's phase, variant, travel
 //   tactile/features       ajar::msg::TactileFeatures   [sensor]      finger totals [N] (SLIP)
-//   ft/wrench_world        geometry_msgs::WrenchStamped [sensor_1khz] |F| [N], the peak between steps
+//   ft/wrench_world        geometry_msgs::WrenchStamped [sensor_1khz_owned] |F| [N], the peak between steps
 //   door/motion            ajar::msg::DoorMotion        [sensor]      moved scan points
 //   arm/gripper_pose       ajar::msg::GripperPose       [state]       arrival only (the arm is alive)
 //   arm/equilibrium_point  ajar::msg::EquilibriumPoint  [command]     liveliness of the planner only

@@ -7,7 +7,7 @@
 //   door/observation       ajar::msg::DoorObservation  [state]  perception's door and handle, in W
 //   door/motion            ajar::msg::DoorMotion       [sensor] moved scan points vs the reference
 //   tactile/features       ajar::msg::TactileFeatures  [sensor] finger totals [N], theta/phi/rho [rad]
-//   ft/wrench_world        geometry_msgs::WrenchStamped [sensor_1khz] on the gripper, in W, torque
+//   ft/wrench_world        geometry_msgs::WrenchStamped [sensor_1khz_owned] on the gripper, in W, torque
 //                                                      about the sensor origin
 //   arm/gripper_pose       ajar::msg::GripperPose      [state]  measured TCP pose X_WG in W (arm driver)
 //   task/event             ajar::msg::SemanticEvent    [event]  the monitor's exceptions for this task

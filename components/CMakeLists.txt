@@ -14,3 +14,7 @@ ajar_add_part(perception)
 ajar_add_part(arm)
 ajar_add_part(planner)
 ajar_add_part(monitor)
+# The bus over the Foxglove WebSocket protocol (`ajar bridge`): trace's raw readers and schemas.
+if(TARGET ajar_trace_dds)
+  ajar_add_part(bridge)
+endif()

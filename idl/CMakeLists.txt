@@ -134,4 +134,5 @@ ajar_generate_proto(TARGET ajar_config PROTOS
   config/demo.proto
   config/eval.proto
   config/perception_eval.proto
-  config/netft_emulator.proto)
+  config/netft_emulator.proto
+  config/bridge.proto)

@@ -3,7 +3,7 @@
 set(part_decls "")
 set(part_calls "")
 set(part_libs "")
-foreach(part trace sim perception eval)
+foreach(part trace sim perception eval bridge)
   if(TARGET ajar_${part}_cli)
     string(APPEND part_decls "namespace ajar::${part} { void add_cli_verbs(CLI::App& app); }\n")
     string(APPEND part_calls "  ajar::${part}::add_cli_verbs(app);\n")

@@ -58,8 +58,9 @@ add_library(ajar_trace_qos STATIC src/qos_yaml.cpp src/topic_names.cpp)
 target_include_directories(ajar_trace_qos PUBLIC include)
 target_link_libraries(ajar_trace_qos PRIVATE yaml-cpp)
 
-#   ajar_trace_dds     Recorder and Player on Fast DDS (generic CDR payload type)
-add_library(ajar_trace_dds STATIC dds/raw_type.cpp dds/recorder.cpp dds/player.cpp)
+#   ajar_trace_dds     Recorder and Player on Fast DDS (generic CDR payload type, raw readers the
+#                      Foxglove bridge shares)
+add_library(ajar_trace_dds STATIC dds/raw_type.cpp dds/raw_reader.cpp dds/recorder.cpp dds/player.cpp)
 target_include_directories(ajar_trace_dds PUBLIC include)
 target_link_libraries(ajar_trace_dds PUBLIC ajar_mcap ajar_trace_qos ajar_trace_schemas ajar_trace_idl ajar_runtime)
 

@@ -223,3 +223,12 @@ if(TARGET ajar_talker)
   ajar_add_gtest(launch_restart_test SOURCES launch_restart_test.cpp LABELS integration)
   add_dependencies(launch_restart_test ajar ajar_talker)
 endif()
+
+# --- Foxglove bridge (issue 17): kBridgeLive, kBridgeRefusal, data/bridge_live.pbtxt ---------------
+# A Foxglove client (npm @foxglove/ws-protocol, bridge_npm/) against the bridge during a run of the
+# F/T driver on a shipped trace: channels, decoded samples, bad input, a refused arm command, a goal.
+if(TARGET ajar_bridge AND TARGET ajar_ft_sensor AND TARGET ajar_play)
+  ajar_add_gtest(bridge_foxglove_test SOURCES bridge_foxglove_test.cpp LIBS ajar_runtime ajar_msgs
+    LABELS integration bridge)
+  add_dependencies(bridge_foxglove_test ajar ajar_bridge ajar_ft_sensor ajar_play)
+endif()

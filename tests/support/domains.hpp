@@ -107,12 +107,15 @@ inline constexpr int kEvalDeterminismCount = 2;
 inline constexpr int kCliEchoDecode = 143;       // `ajar echo` prints what `ajar trace cat` prints
 inline constexpr int kCliEchoUnknownType = 144;  // `ajar echo` of a type without an IDL schema
 inline constexpr int kRuntimeDataSharing = 145;  // runtime_data_sharing_test
-inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-231
-inline constexpr int kEvalDefaultCount = 82;
+inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-209
+inline constexpr int kEvalDefaultCount = 60;
+// Foxglove bridge (tests/integration/bridge_foxglove_test.cpp), 210-219
+inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglove client during a run
+inline constexpr int kBridgeRefusal = 211;  // `ajar bridge` alone: robot commands refused, nothing on the bus
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 54> kEntries{{
+inline constexpr std::array<Entry, 56> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -167,6 +170,8 @@ inline constexpr std::array<Entry, 54> kEntries{{
     {"ajar echo of an unknown type", kCliEchoUnknownType, 1, "cli_echo_test"},
     {"runtime data sharing off for external participants", kRuntimeDataSharing, 1, "runtime_data_sharing_test"},
     {"ajar eval default trial slots", kEvalDefaultFirst, kEvalDefaultCount, "ajar eval (not a test: its default --domain)"},
+    {"Foxglove client during a run", kBridgeLive, 1, "bridge_foxglove_test", "bridge_live.pbtxt"},
+    {"bridge refuses robot commands", kBridgeRefusal, 1, "bridge_foxglove_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

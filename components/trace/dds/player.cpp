@@ -15,7 +15,7 @@
 
 #include "ajar/trace/idl.hpp"
 #include "ajar/trace/qos_yaml.hpp"
-#include "ajar/trace/raw_type.hpp"
+#include "ajar/trace/raw_reader.hpp"
 #include "ajar/trace/schemas.hpp"
 #include "ajar/trace/topic_names.hpp"
 
@@ -33,19 +33,6 @@ eprosima::fastrtps::Duration_t duration(double s) {
   if (s < 0) return eprosima::fastrtps::c_TimeInfinite;
   const auto sec = static_cast<int32_t>(s);
   return eprosima::fastrtps::Duration_t(sec, static_cast<uint32_t>((s - sec) * 1e9));
-}
-
-void register_raw_type(dds::DomainParticipant* p, const std::string& type, uint32_t max_size) {
-  dds::TypeSupport existing = p->find_type(type);
-  if (!existing.empty()) {
-    if (dynamic_cast<RawPayloadType*>(existing.get()) == nullptr) {
-      throw TraceError("type '" + type + "' is registered as a compiled type on this participant; "
-                       "the player needs a participant of its own");
-    }
-    return;
-  }
-  dds::TypeSupport support(new RawPayloadType(type, max_size));
-  if (support.register_type(p) != ReturnCode_t::RETCODE_OK) throw TraceError("cannot register type '" + type + "'");
 }
 
 // Sleeps until `t` on the steady clock: coarse sleep, then a yield-spin for the last 300 us

@@ -18,4 +18,9 @@ std::string wire_topic_from_name(const std::string& name) {
   return "rt/" + (name.rfind('/', 0) == 0 ? name.substr(1) : name);
 }
 
+bool is_internal_topic(const std::string& wire) {
+  return wire == "ros_discovery_info" || wire.rfind("rq/", 0) == 0 || wire.rfind("rr/", 0) == 0 ||
+         wire.rfind("fastdds_statistics", 0) == 0 || wire.rfind("_fastdds", 0) == 0;
+}
+
 }  // namespace ajar::trace

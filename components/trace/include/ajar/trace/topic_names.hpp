@@ -14,5 +14,8 @@ std::string channel_topic_from_wire(const std::string& wire);
 std::string normalize_topic(const std::string& user);
 // "/hw/ft/raw" or "hw/ft/raw" -> "rt/hw/ft/raw"; "rt/..." kept.
 std::string wire_topic_from_name(const std::string& name);
+// DDS and ROS 2 bookkeeping topics (ros_discovery_info, rq/ rr/ services, Fast DDS statistics):
+// not data, and their types are not ours to decode. `ajar record --all` and the bridge skip them.
+bool is_internal_topic(const std::string& wire);
 
 }  // namespace ajar::trace

@@ -1,0 +1,18 @@
+#!/bin/bash
+# The Foxglove client (client.cjs: @foxglove/ws-protocol, @foxglove/omgidl-serialization) against a
+# running `ajar bridge`. Installs the pinned packages (package-lock.json) into node_modules/ here
+# (git-ignored) when missing; bridge_foxglove_test runs it during a deployment.
+#   tests/integration/bridge_npm/run.sh ws://127.0.0.1:PORT TASK_ID [TIMEOUT_S]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  echo "node and npm are needed (Debian: apt-get install -y nodejs npm)" >&2
+  exit 1
+fi
+for m in @foxglove/ws-protocol @foxglove/omgidl-serialization @foxglove/omgidl-parser ws; do
+  if [ ! -d "$here/node_modules/$m" ]; then
+    (cd "$here" && npm ci --no-audit --no-fund --loglevel=error)
+    break
+  fi
+done
+exec node "$here/client.cjs" "$@"

@@ -17,7 +17,7 @@ namespace ajar::bridge {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
+void on_stop_signal(int) { g_stop.store(true); }  // internal linkage: trace has an extern "C" one
 
 struct BridgeArgs {
   BridgeOptions options;

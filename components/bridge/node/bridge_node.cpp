@@ -47,7 +47,8 @@ void BridgeNode::on_activate() {
 void BridgeNode::on_deactivate() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
-  if (bridge_) {
+  if (bridge_ && !stats_logged_) {
+    stats_logged_ = true;
     const BridgeStats s = bridge_->stats();
     ctx_.log().info("bridge stopped: {} frames forwarded, {} dropped, {} client samples published, {} refused, {} bad inputs",
                     s.forwarded, s.dropped, s.published, s.refused, s.bad_input);

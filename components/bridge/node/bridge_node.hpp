@@ -25,6 +25,7 @@ class BridgeNode : public runtime::Node {
  private:
   std::unique_ptr<Bridge> bridge_;
   std::atomic<bool> stop_{false};
+  bool stats_logged_ = false;
   std::thread thread_;
 };
 

@@ -582,7 +582,7 @@ void Bridge::Impl::on_binary(Handle h, Client& c, const std::string& bytes) {
   trace::RawSample s;
   s.data = b.payload;
   s.size = static_cast<uint32_t>(b.size);
-  if (p.writer->write(&s) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+  if (!p.writer->write(&s)) {  // DataWriter::write(void*) answers bool in Fast DDS 2.9
     status(h, ws::StatusLevel::kError, "writing " + p.topic + " to DDS failed");
     return;
   }

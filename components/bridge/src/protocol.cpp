@@ -110,7 +110,13 @@ ClientText parse_client_text(const std::string& text) {
   std::unique_ptr<Json::CharReader> reader(b.newCharReader());
   Json::Value root;
   std::string errs;
-  if (!reader->parse(text.data(), text.data() + text.size(), &root, &errs)) {
+  bool parsed = false;
+  try {
+    parsed = reader->parse(text.data(), text.data() + text.size(), &root, &errs);
+  } catch (const std::exception& e) {  // jsoncpp throws past its stackLimit instead of failing
+    errs = e.what();
+  }
+  if (!parsed) {
     std::string first = errs.substr(0, errs.find('\n'));
     throw ProtocolError("malformed JSON (" + first + ")");
   }

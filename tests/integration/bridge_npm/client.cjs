@@ -119,7 +119,15 @@ client.on("message", ({ subscriptionId, data }) => {
     return;
   }
   if (d.topic === "/ft/wrench") {
-    const f = m.wrench.force;
+    // WrenchStamped's member is the escaped IDL identifier `_wrench` (idl/msg/geometry_msgs/
+    // WrenchStamped.idl, as fastddsgen needs it); the omgidl parser keeps the underscore, in
+    // Foxglove as here, live and in traces alike.
+    if (!m || !m._wrench || !m._wrench.force || !m.header) {
+      failures.push("/ft/wrench sample decoded without wrench.force or header: " + JSON.stringify(m, (k, v) => (typeof v === "bigint" ? v.toString() : v)));
+      finish();
+      return;
+    }
+    const f = m._wrench.force;
     if (![f.x, f.y, f.z].every(Number.isFinite) || typeof m.header.frame_id !== "string" || !m.header.frame_id) {
       failures.push("/ft/wrench sample without finite forces or frame id: " + JSON.stringify(m));
       finish();

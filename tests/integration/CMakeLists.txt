@@ -226,9 +226,10 @@ endif()
 
 # --- Foxglove bridge (issue 17): kBridgeLive, kBridgeRefusal, data/bridge_live.pbtxt ---------------
 # A Foxglove client (npm @foxglove/ws-protocol, bridge_npm/) against the bridge during a run of the
-# F/T driver on a shipped trace: channels, decoded samples, bad input, a refused arm command, a goal.
-if(TARGET ajar_bridge AND TARGET ajar_ft_sensor AND TARGET ajar_play)
+# F/T driver on a shipped trace: channels, decoded samples and views, bad input, a refused arm
+# command, a goal; and the real planner taking a goal published from the client.
+if(TARGET ajar_bridge AND TARGET ajar_ft_sensor AND TARGET ajar_play AND TARGET ajar_planner)
   ajar_add_gtest(bridge_foxglove_test SOURCES bridge_foxglove_test.cpp LIBS ajar_runtime ajar_msgs
     LABELS integration bridge)
-  add_dependencies(bridge_foxglove_test ajar ajar_bridge ajar_ft_sensor ajar_play)
+  add_dependencies(bridge_foxglove_test ajar ajar_bridge ajar_ft_sensor ajar_play ajar_planner)
 endif()

@@ -111,11 +111,13 @@ inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --do
 inline constexpr int kEvalDefaultCount = 60;
 // Foxglove bridge (tests/integration/bridge_foxglove_test.cpp), 210-219
 inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglove client during a run
-inline constexpr int kBridgeRefusal = 211;  // `ajar bridge` alone: robot commands refused, nothing on the bus
+inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
+inline constexpr int kBridgePlanner = 212;  // data/bridge_planner.pbtxt: the planner takes a goal from Foxglove
+inline constexpr int kBridgeBench = 213;    // tests/bench/bridge_forwarding.sh (bridge_live.pbtxt --domain 213)
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 56> kEntries{{
+inline constexpr std::array<Entry, 58> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -172,6 +174,8 @@ inline constexpr std::array<Entry, 56> kEntries{{
     {"ajar eval default trial slots", kEvalDefaultFirst, kEvalDefaultCount, "ajar eval (not a test: its default --domain)"},
     {"Foxglove client during a run", kBridgeLive, 1, "bridge_foxglove_test", "bridge_live.pbtxt"},
     {"bridge refuses robot commands", kBridgeRefusal, 1, "bridge_foxglove_test"},
+    {"planner takes a goal from Foxglove", kBridgePlanner, 1, "bridge_foxglove_test", "bridge_planner.pbtxt"},
+    {"bridge forwarding benchmark", kBridgeBench, 1, "tests/bench/bridge_forwarding.sh"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

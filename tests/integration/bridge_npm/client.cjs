@@ -11,16 +11,23 @@
 //   5. advertising /arm/equilibrium_point is refused with a status naming it, and data sent on
 //      that channel is refused too;
 //   6. a task/goal is published (encoded with MessageWriter from the advertised schema) and comes
-//      back on the bridge's /task/goal channel, read from DDS.
+//      back on the bridge's /task/goal channel, read from DDS;
+//   7. with --views: /camera/image (foxglove::RawImage), /camera/cloud (foxglove::PointCloud) and
+//      /door/markers (foxglove::SceneUpdate) decode, with the shapes of the test's 64 x 48 camera
+//      frame and of perception's door observation.
+// With --goal-only it does 6 alone (a planner on the bus takes the goal; the test checks its status).
 // Prints one line `RESULT {...}` and exits 0 when every check held, 1 (with what failed) otherwise.
-//   node client.cjs ws://127.0.0.1:PORT TASK_ID [TIMEOUT_S]
+//   node client.cjs ws://127.0.0.1:PORT TASK_ID [TIMEOUT_S] [--views | --goal-only]
 "use strict";
 const { FoxgloveClient } = require("@foxglove/ws-protocol");
 const { MessageReader, MessageWriter } = require("@foxglove/omgidl-serialization");
 const { parseIDL } = require("@foxglove/omgidl-parser");
 const WebSocket = require("ws");
 
-const [url, taskId, timeoutArg] = process.argv.slice(2);
+const args = process.argv.slice(2).filter((a) => !a.startsWith("--"));
+const wantViews = process.argv.includes("--views");
+const goalOnly = process.argv.includes("--goal-only");
+const [url, taskId, timeoutArg] = args;
 if (!url || !taskId) {
   console.error("usage: node client.cjs ws://HOST:PORT TASK_ID [TIMEOUT_S]");
   process.exit(2);
@@ -31,8 +38,9 @@ const kWrenches = 50;
 const result = {
   capabilities: [], channels: 0, schemas_parsed: 0, schema_failures: [], wrenches: 0, events: 0,
   event_kinds: [], statuses: [], refused_advertise: false, refused_data: false, bad_input_answers: 0,
-  goal_published: false, goal_echoed: false, first_wrench: null,
+  goal_published: false, goal_echoed: false, first_wrench: null, images: 0, clouds: 0, markers: 0,
 };
+const kViewTopics = ["/camera/image", "/camera/cloud", "/door/markers"];
 const failures = [];
 
 const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
@@ -58,12 +66,17 @@ function finish() {
     if (!(serverInfo.supportedEncodings || []).includes("cdr")) failures.push("cdr not in supportedEncodings");
   }
   if (result.schema_failures.length) failures.push("schemas that did not parse: " + result.schema_failures.join("; "));
-  if (result.wrenches < kWrenches) failures.push(`only ${result.wrenches} /ft/wrench samples decoded`);
-  if (result.events < 1) failures.push("no /task/event sample decoded");
-  if (!result.refused_advertise) failures.push("advertising /arm/equilibrium_point was not refused with a status");
-  if (!result.refused_data) failures.push("data on the refused channel was not refused with a status");
-  if (result.bad_input_answers < 4) failures.push(`only ${result.bad_input_answers} of 4 bad inputs answered with a status`);
   if (!result.goal_echoed) failures.push("the published task/goal did not come back on /task/goal");
+  if (!goalOnly) {
+    if (result.wrenches < kWrenches) failures.push(`only ${result.wrenches} /ft/wrench samples decoded`);
+    if (result.events < 1) failures.push("no /task/event sample decoded");
+    if (!result.refused_advertise) failures.push("advertising /arm/equilibrium_point was not refused with a status");
+    if (!result.refused_data) failures.push("data on the refused channel was not refused with a status");
+    if (result.bad_input_answers < 4) failures.push(`only ${result.bad_input_answers} of 4 bad inputs answered with a status`);
+  }
+  if (wantViews && !(result.images && result.clouds && result.markers)) {
+    failures.push(`views decoded: ${result.images} images, ${result.clouds} clouds, ${result.markers} marker updates`);
+  }
   console.log("RESULT " + JSON.stringify(result));
   if (failures.length) console.error("FAILED: " + failures.join("\n        "));
   try { client.close(); } catch (e) { /* closing anyway */ }
@@ -140,9 +153,37 @@ client.on("message", ({ subscriptionId, data }) => {
     if (result.event_kinds.length < 8) result.event_kinds.push(m.kind !== undefined ? m.kind : Object.keys(m).join(","));
   } else if (d.topic === "/task/goal") {
     if (m.task_id === taskId) result.goal_echoed = true;
+  } else if (d.topic === "/camera/image") {
+    if (m.width !== 64 || m.height !== 48 || m.encoding !== "rgb8" || m.step !== 192 || m.data.length !== 64 * 48 * 3 ||
+        m.frame_id !== "camera") {
+      return fail("/camera/image not the test's 64 x 48 rgb8 frame: " + JSON.stringify({ ...m, data: m.data.length }));
+    }
+    result.images += 1;
+  } else if (d.topic === "/camera/cloud") {
+    const names = m.fields.map((f) => f.name).join(",");
+    // Every 4th pixel of every 4th row of a 64 x 48 frame at 1.5 m: 16 x 12 points of 16 bytes.
+    if (m.point_stride !== 16 || names !== "x,y,z,red,green,blue,alpha" || m.data.length !== 16 * 12 * 16 ||
+        m.frame_id !== "world" || Math.abs(m.pose.position.z - 1.2) > 1e-9) {
+      return fail("/camera/cloud not the test frame's points: " + JSON.stringify({ ...m, data: m.data.length }));
+    }
+    const z = new DataView(m.data.buffer, m.data.byteOffset, m.data.byteLength).getFloat32(8, true);
+    if (Math.abs(z - 1.5) > 1e-6) return fail(`/camera/cloud: first point at z = ${z}, not 1.5 m`);
+    result.clouds += 1;
+  } else if (d.topic === "/door/markers") {
+    const e = m.entities[0];
+    const drawn = e && e.id === "door" && e.frame_id === "world" && e.cubes.length === 2 && e.spheres.length === 1 &&
+                  e.arrows.length === 1 && e.texts.length === 1;
+    const cleared = m.entities.length === 0 && m.deletions.length === 1;
+    if (!drawn && !cleared) return fail("/door/markers neither a door drawing nor a deletion: " + JSON.stringify(m));
+    result.markers += 1;
   }
   step();
 });
+
+function fail(why) {
+  failures.push(why);
+  finish();
+}
 
 function subscribeTo(topic) {
   const c = channelsByTopic.get(topic);
@@ -153,12 +194,18 @@ function subscribeTo(topic) {
 // Advances the checks as their conditions are met (events, never timers).
 function step() {
   if (done) return;
-  if (!subscribed && readers.size && ["/ft/wrench", "/task/event", "/task/goal"].every((t) => channelsByTopic.has(t) &&
-                                                                                   readers.has(channelsByTopic.get(t).id))) {
+  const watched = goalOnly ? ["/task/goal"] : ["/ft/wrench", "/task/event", "/task/goal"];
+  if (!subscribed && watched.every((t) => channelsByTopic.has(t) && readers.has(channelsByTopic.get(t).id))) {
     subscribed = true;
-    for (const t of ["/ft/wrench", "/task/event", "/task/goal"]) subscribeTo(t);
+    for (const t of watched) subscribeTo(t);
   }
-  if (subscribed && !probed && result.wrenches >= 1) {
+  if (wantViews) {
+    for (const t of kViewTopics) {
+      const c = channelsByTopic.get(t);
+      if (c && readers.has(c.id) && ![...decodeOf.values()].some((d) => d.topic === t)) subscribeTo(t);
+    }
+  }
+  if (!goalOnly && subscribed && !probed && result.wrenches >= 1) {
     probed = true;
     ws.send("{ this is not JSON");
     ws.send(JSON.stringify({ op: "subscribe", subscriptions: [{ id: 77, channelId: 987654 }] }));
@@ -169,7 +216,8 @@ function step() {
     bytes.set([0x00, 0x01, 0x00, 0x00]);
     client.sendMessage(epChannel, bytes);
   }
-  if (probed && !published && result.refused_advertise && result.refused_data && result.bad_input_answers >= 4) {
+  const probesAnswered = probed && result.refused_advertise && result.refused_data && result.bad_input_answers >= 4;
+  if (!published && ((goalOnly && subscribed) || probesAnswered)) {
     published = true;
     const gc = channelsByTopic.get("/task/goal");
     const writer = new MessageWriter(gc.schemaName, parseIDL(gc.schema));
@@ -186,5 +234,7 @@ function step() {
     client.sendMessage(goalChannel, writer.writeMessage(goal));
     result.goal_published = true;
   }
-  if (published && result.goal_echoed && result.wrenches >= kWrenches && result.events >= 1) finish();
+  const viewsSeen = !wantViews || (result.images && result.clouds && result.markers);
+  if (goalOnly && published && result.goal_echoed) finish();
+  if (published && result.goal_echoed && result.wrenches >= kWrenches && result.events >= 1 && viewsSeen) finish();
 }

@@ -9,10 +9,14 @@ if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   echo "node and npm are needed (Debian: apt-get install -y nodejs npm)" >&2
   exit 1
 fi
-for m in @foxglove/ws-protocol @foxglove/omgidl-serialization @foxglove/omgidl-parser ws; do
-  if [ ! -d "$here/node_modules/$m" ]; then
-    (cd "$here" && npm ci --no-audit --no-fund --loglevel=error)
-    break
-  fi
-done
+# CTest runs the bridge cases in parallel: one installs, the other waits for it (flock).
+(
+  flock 9
+  for m in @foxglove/ws-protocol @foxglove/omgidl-serialization @foxglove/omgidl-parser ws; do
+    if [ ! -d "$here/node_modules/$m" ]; then
+      (cd "$here" && npm ci --no-audit --no-fund --loglevel=error)
+      break
+    fi
+  done
+) 9>/tmp/ajar_bridge_npm.lock
 exec node "$here/client.cjs" "$@"

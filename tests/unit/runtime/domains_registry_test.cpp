@@ -113,6 +113,7 @@ TEST(DomainsRegistry, EveryDataFileHasARegisteredDomainOfItsOwnTest) {
 TEST(DomainsRegistry, ScriptDomainsAreTheRegistrys) {
   const std::map<std::string, int> expected = {
       {"hw_emulators/traces/regenerate.sh", domain::kTraceWorldGolden},
+      {"tests/bench/bridge_forwarding.sh", domain::kBridgeBench},
   };
   static const std::regex re(R"(--domain\s+(\d+))");
   for (const auto& [rel, want] : expected) {

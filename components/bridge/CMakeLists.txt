@@ -15,6 +15,9 @@ find_package(Threads REQUIRED)
 add_library(ajar_bridge_protocol STATIC src/protocol.cpp src/publish_policy.cpp)
 target_include_directories(ajar_bridge_protocol PUBLIC include)
 target_link_libraries(ajar_bridge_protocol PUBLIC ajar_trace_qos PRIVATE PkgConfig::JSONCPP)
+# Also as a directory of its own (not only through the imported target): tests/fuzz compiles these
+# sources again with the target's INCLUDE_DIRECTORIES.
+target_include_directories(ajar_bridge_protocol PRIVATE ${JSONCPP_INCLUDE_DIRS})
 
 #   ajar_bridge_views     camera/frame and door/observation as foxglove::RawImage, PointCloud, SceneUpdate
 add_library(ajar_bridge_views STATIC src/views.cpp)

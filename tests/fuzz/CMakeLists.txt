@@ -184,3 +184,9 @@ if(TARGET ajar_planner_node AND TARGET ajar_monitor_node AND TARGET ajar_arm_nod
     INSTRUMENT_LIBS ajar_planner_core ajar_monitor_core ajar_arm_core ajar_ft_sensor_core ajar_tactile_core
     GENERATED 200)
 endif()
+if(TARGET ajar_bridge_protocol AND TARGET ajar_bridge_views)
+  # What a Foxglove client sends `ajar bridge`, and the bus samples its views decode.
+  ajar_add_fuzz_target(fuzz_bridge_protocol SOURCES fuzz_bridge_protocol.cpp
+    LIBS ajar_bridge_protocol ajar_bridge_views ajar_msgs fastcdr
+    INSTRUMENT_LIBS ajar_bridge_protocol ajar_bridge_views GENERATED 3000)
+endif()

@@ -175,7 +175,7 @@ client.on("message", ({ subscriptionId, data }) => {
                   e.arrows.length === 1 && e.texts.length === 1;
     const cleared = m.entities.length === 0 && m.deletions.length === 1;
     if (!drawn && !cleared) return fail("/door/markers neither a door drawing nor a deletion: " + JSON.stringify(m));
-    result.markers += 1;
+    if (drawn) result.markers += 1;  // the replayed observations are FOUND: a drawing must come
   }
   step();
 });

@@ -550,7 +550,7 @@ Bridge::Impl::Publication* Bridge::Impl::publication_for(const std::string& wire
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   q.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
   q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 10;
+  q.history().depth = 1;  // a late reader gets the newest sample only (bridge.hpp)
   participant_->confine_data_sharing(q);
   p.writer = pub->create_datawriter(participant_->topic(wire, p.type), q);
   if (p.writer == nullptr) return nullptr;

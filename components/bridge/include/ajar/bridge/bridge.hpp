@@ -16,7 +16,8 @@
 // - Client publish (`clientPublish`, encoding `cdr`): a client advertises a channel on an allowed
 //   topic (publish_policy.hpp, `task/goal` by default) with the type's schema name; its samples
 //   are checked against the schema (decoded in full) before they are written to DDS (reliable,
-//   transient local, keep last 10: what the planner's `event` profile reads). Anything else,
+//   transient local, which the planner's `event` profile reads; keep last 1, so a planner that
+//   starts later gets the newest goal, not old ones). Anything else,
 //   malformed JSON, unknown ids, short frames, samples that do not decode, is answered with a
 //   status message (level 2) and reaches nothing.
 // - Listens on 127.0.0.1 unless told otherwise; one thread serves the sockets, DDS threads only

@@ -25,7 +25,7 @@ target_include_directories(ajar_bridge_views PUBLIC include)
 target_link_libraries(ajar_bridge_views PRIVATE ajar_msgs)
 
 #   ajar_bridge_core      the server: DDS discovery and raw readers (trace) + websocketpp
-add_library(ajar_bridge_core STATIC src/bridge.cpp src/options.cpp)
+add_library(ajar_bridge_core STATIC src/bridge.cpp src/client_messages.cpp src/options.cpp)
 target_include_directories(ajar_bridge_core PUBLIC include)
 target_include_directories(ajar_bridge_core SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR} ${ASIO_INCLUDE_DIR})
 target_link_libraries(ajar_bridge_core PUBLIC ajar_bridge_protocol ajar_runtime ajar_config

@@ -48,8 +48,8 @@ namespace K = ajar::msg::SemanticEvent_Constants;
 namespace S = ajar::msg::TaskStatus_Constants;
 namespace L = ajar::msg::LaunchEvent_Constants;
 
-constexpr int kStandbyDomain = 220;
-constexpr int kSwapDomain = 221;
+constexpr int kStandbyDomain = ajar::test::domain::kSwapStandby;
+constexpr int kSwapDomain = ajar::test::domain::kSwapPerception;
 constexpr double kTakeoverWithin = 0.1;  // [s] sim and wall: the 100 ms
 constexpr double kForceLimit = 45.0;     // [N] seed 001
 constexpr double kMinOpen = 30.0 * M_PI / 180.0;  // [rad] in sim/truth when SUCCESS is said

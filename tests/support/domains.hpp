@@ -107,17 +107,20 @@ inline constexpr int kEvalDeterminismCount = 2;
 inline constexpr int kCliEchoDecode = 143;       // `ajar echo` prints what `ajar trace cat` prints
 inline constexpr int kCliEchoUnknownType = 144;  // `ajar echo` of a type without an IDL schema
 inline constexpr int kRuntimeDataSharing = 145;  // runtime_data_sharing_test
-inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-209
-inline constexpr int kEvalDefaultCount = 60;
+inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-199
+inline constexpr int kEvalDefaultCount = 50;
 // Foxglove bridge (tests/integration/bridge_foxglove_test.cpp), 210-219
 inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglove client during a run
 inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
 inline constexpr int kBridgePlanner = 212;  // data/bridge_planner.pbtxt: the planner takes a goal from Foxglove
 inline constexpr int kBridgeBench = 213;    // tests/bench/bridge_forwarding.sh (bridge_live.pbtxt --domain 213)
+// Standby drivers and swaps (tests/integration/swap_standby_test.cpp), 220-229
+inline constexpr int kSwapStandby = 220;     // the F/T driver killed mid-pull, its standby takes over
+inline constexpr int kSwapPerception = 221;  // perception strategies swapped mid-task
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 58> kEntries{{
+inline constexpr std::array<Entry, 60> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -176,6 +179,8 @@ inline constexpr std::array<Entry, 58> kEntries{{
     {"bridge refuses robot commands", kBridgeRefusal, 1, "bridge_foxglove_test"},
     {"planner takes a goal from Foxglove", kBridgePlanner, 1, "bridge_foxglove_test", "bridge_planner.pbtxt"},
     {"bridge forwarding benchmark", kBridgeBench, 1, "tests/bench/bridge_forwarding.sh"},
+    {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
+    {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

@@ -115,6 +115,32 @@ TEST_P(TurnedHandle, IsHeldTurnedUntilProbeTravelThenLetGo) {
 
 INSTANTIATE_TEST_SUITE_P(KnobAndLever, TurnedHandle, ::testing::Values(HandleType::kKnob, HandleType::kLever));
 
+// A knob's leaf seen by the scan up to 12 degrees, then lost (the arm across it): the angle goes
+// on as the TCP's chord from the start on the circle that leaf angle and chord gave, and the pull
+// is done with the leaf at leaf_done_angle.
+TEST(PullOp, AKnobsLostLeafGoesOnByTheChordOnItsCircle) {
+  GraspWorld w;
+  w.K_rot = 0.0;
+  OpHarness h = holding(w, HandleType::kKnob);
+  h.variant.ops = {Operation::kGrasp, Operation::kRotateKnob, Operation::kPull};
+  h.settings.leaf_angle_delay = 0.0;
+  PullOp op(h.settings);
+  OpResult r = OpResult::kRunning;
+  for (int i = 0; i < 5000 && r == OpResult::kRunning; ++i) {
+    r = h.step(w, op, [&](Inputs& in) {
+      MotionView m;
+      m.reference_valid = true;
+      m.leaf_angle_valid = w.q < 12.0 * M_PI / 180.0;
+      m.leaf_angle = m.leaf_angle_valid ? w.q : 0.0;
+      m.leaf_inlier_points = m.leaf_angle_valid ? 50 : 0;
+      in.motion = m;
+    });
+  }
+  ASSERT_EQ(r, OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "door turned past leaf_done_angle (the chord on the circle of the last leaf angle)");
+  EXPECT_NEAR(w.q, h.settings.leaf_done_angle, 1.5 * M_PI / 180.0);
+}
+
 // A knob turns in the fingers: the gripper keeps its yaw (no torque on the grasp) while the handle
 // runs on its circle about the hinge. The path's curvature still says door.
 TEST(PullOp, AGraspThatDoesNotTurnWithTheDoorIsStillADoorByItsPath) {

@@ -16,6 +16,9 @@ constexpr double kProgressSpan = 0.55;
 // millimetres the compliant grasp wobbles, fits only much larger circles (sagitta of a 0.2 m
 // chord: 3 mm at 1.6 m, 4 mm at the widest door's 1.15 m).
 constexpr double kDoorMaxRadius = 1.6;
+// The smallest leaf angle whose chord gives a knob's circle [rad]: a degree of scan noise is then
+// a fifth of the radius (the angle past it reads within that fraction).
+constexpr double kMinRadiusLeaf = 5.0 * M_PI / 180.0;
 
 // Angle between two directions projected on the horizontal plane [rad]; the whole angle between
 // them when either is within about 12 degrees of the vertical (projection shorter than 0.2).
@@ -149,11 +152,20 @@ OpResult PullOp::pull(OpContext& c) {
   // the leaf carried on: the default door to 59 degrees at a goal of 40, the arm meeting the leaf
   // at 51 N; a lever door to 35.0 at a goal of 35).
   const double path_now = path_angle ? *path_angle : yaw;
-  if (scan_ok) leaf_anchor_ = LeafAnchor{m->leaf_angle, path_now};
+  // The chord of the handle's circle is what a knob's wobbling grasp keeps best: the TCP's path
+  // curves with it (seen: fitted at 0.4 m of radius on a leaf of 0.8, its swept angle 40 degrees
+  // with the leaf at 20), while the TCP's distance from where it began matched the leaf's chord
+  // to 2 mm. The leaf angle seen with it gives the circle's radius.
+  const double chord = (g.X_WG.translation() - p0_W_).head<2>().norm();
+  if (scan_ok) leaf_anchor_ = LeafAnchor{m->leaf_angle, path_now, chord};
   const bool carried = !scan_ok && leaf_anchor_.has_value() && knob;
+  const bool by_chord = carried && leaf_anchor_->leaf >= kMinRadiusLeaf && leaf_anchor_->chord > 0.0;
   std::optional<double> door_angle;
   if (scan_ok) {
     door_angle = m->leaf_angle;
+  } else if (by_chord) {
+    const double radius = leaf_anchor_->chord / (2.0 * std::sin(leaf_anchor_->leaf / 2.0));
+    door_angle = std::max(leaf_anchor_->leaf, 2.0 * std::asin(std::min(1.0, chord / (2.0 * radius))));
   } else if (carried) {
     door_angle = leaf_anchor_->leaf + std::max(0.0, path_now - leaf_anchor_->path);
   } else {
@@ -164,6 +176,7 @@ OpResult PullOp::pull(OpContext& c) {
   const double done_angle = by_leaf ? s.leaf_done_angle : s.door_done_angle;
   const double open_angle = by_leaf ? s.leaf_open_angle : s.door_open_angle;
   const char* by = scan_ok ? " (the scan's leaf angle)"
+                   : by_chord ? " (the chord on the circle of the last leaf angle)"
                    : carried ? " (the last leaf angle and the path since)"
                              : " (the handle path's angle)";
   const double angle = st.object_kind == ObjectKind::kDoor && door_angle ? *door_angle : yaw;

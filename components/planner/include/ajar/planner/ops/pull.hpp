@@ -9,8 +9,10 @@
 // (door/motion) when it is valid on leaf_angle_points; else, once the handle's path is long
 // enough, the angle it swept (door_path.hpp), for a lever or a bar the larger of that and the
 // gripper's yaw; the gripper's yaw before (status.reason says which decided). On a knob (its path
-// reads high), once the leaf was seen, a scan that misses it gives the last leaf angle plus what
-// the path turned since; other handles' paths read low and go back to the path. The leaf's
+// reads high), once the leaf was seen, a scan that misses it gives the angle of the TCP's chord
+// from the pull's start on the circle whose radius that leaf angle and chord gave (from a leaf of
+// 5 degrees or more; before, the last leaf angle plus what the path turned since); other
+// handles' paths read low and go back to the path. The leaf's
 // angle aims at leaf_done_angle and counts as open at leaf_open_angle, the path's at
 // door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
@@ -64,8 +66,9 @@ class PullOp {
   bool knob_turned_ = false;                             // the variant turned a knob before
   bool lever_turned_ = false;                            // ... or a lever
   struct LeafAnchor {
-    double leaf = 0.0;  // [rad] the last valid leaf angle of door/motion in this pull
-    double path = 0.0;  // [rad] the handle path's angle (the gripper's yaw before one) then
+    double leaf = 0.0;   // [rad] the last valid leaf angle of door/motion in this pull
+    double path = 0.0;   // [rad] the handle path's angle (the gripper's yaw before one) then
+    double chord = 0.0;  // [m] the TCP's horizontal distance from where the pull began, then
   };
   std::optional<LeafAnchor> leaf_anchor_;                // the door's angle goes on from it
 

@@ -22,6 +22,7 @@ int list_topics(const BusOptions& options) {
         return 2;
       }
       plan = runtime::network_plan(d, bus.host, bus.deployment);
+      plan.security = runtime::security_plan(d, runtime::kToolsIdentity, bus.deployment);
       if (!bus.domain_given) bus.domain = static_cast<int>(d.domain_id());
     } catch (const runtime::ConfigError& e) {
       std::cerr << e.what() << (std::string(e.what()).back() == '\n' ? "" : "\n");

@@ -14,7 +14,8 @@ add_library(ajar_runtime STATIC
   src/graph.cpp
   src/lockstep_reporter.cpp
   src/network.cpp
-  src/participant_network.cpp)
+  src/participant_network.cpp
+  src/security.cpp)
 target_include_directories(ajar_runtime PUBLIC include)
 target_link_libraries(ajar_runtime PUBLIC ajar_data_files ajar_msgs ajar_config fastrtps fastcdr spdlog::spdlog
   CLI11::CLI11 Threads::Threads)

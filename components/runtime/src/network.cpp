@@ -158,6 +158,7 @@ std::string NetworkPlan::describe() const {
     case Discovery::kSuperClient: s += ", discovery server super client of"; break;
   }
   for (const auto& srv : servers) s += " " + srv.ip + ":" + std::to_string(srv.port) + " (id " + std::to_string(srv.id) + ")";
+  if (security.enabled()) s += ", DDS-Security as '" + security.identity + "'";
   return s;
 }
 

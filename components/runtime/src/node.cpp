@@ -66,7 +66,10 @@ NodeContext::NodeContext(const std::string& deployment_path, const std::string& 
   // A component the launch does not start outlives the ones it does: it shares no memory with
   // them (deployment.proto, Component.external).
   if (component_.external()) options.network.share_memory = false;
-  if (is_multi_host(deployment_) || options.network.discovery != NetworkPlan::Discovery::kSimple) {
+  // DDS-Security (deployment.proto, Security): this component authenticates as its own name.
+  options.network.security = security_plan(deployment_, component_name, deployment_path);
+  if (is_multi_host(deployment_) || options.network.discovery != NetworkPlan::Discovery::kSimple ||
+      options.network.security.enabled()) {
     log_->info("on host '{}': {}", component_.host(), options.network.describe());
   }
   participant_ = std::make_unique<Participant>(options);

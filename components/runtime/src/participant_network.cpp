@@ -27,6 +27,7 @@ void apply_network(const NetworkPlan& plan, dds::DomainParticipantQos& qos) {
     user = std::move(udp);
     qos.transport().use_builtin_transports = false;
   }
+  for (const auto& [name, value] : security_properties(plan.security)) qos.properties().properties().emplace_back(name, value);
   if (plan.discovery == NetworkPlan::Discovery::kSimple) return;
   auto& dc = qos.wire_protocol().builtin.discovery_config;
   dc.discoveryProtocol = plan.discovery == NetworkPlan::Discovery::kSuperClient ? rtps::DiscoveryProtocol_t::SUPER_CLIENT

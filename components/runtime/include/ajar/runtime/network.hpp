@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "ajar/runtime/security.hpp"
 #include "config/deployment.pb.h"
 
 namespace ajar::runtime {
@@ -42,6 +43,9 @@ struct NetworkPlan {
   bool share_memory = true;
   Discovery discovery = Discovery::kSimple;
   std::vector<DiscoveryServerLocator> servers;  // for kClient / kSuperClient
+  // DDS-Security of this participant (security.hpp): not from the hosts but from the deployment's
+  // security block and the participant's identity, set by whoever knows the identity (NodeContext).
+  SecurityPlan security;
   std::string describe() const;    // one line for the log
 };
 

@@ -31,6 +31,7 @@ add_subdirectory(unit)
 add_subdirectory(fuzz)
 add_subdirectory(integration)
 add_subdirectory(bench)
+add_subdirectory(security)
 
 # ajar as a package (tests/package/): install this build into a prefix, build a project outside
 # the tree against it with find_package(ajar), run it. Needs every part (the install holds them).

@@ -19,6 +19,8 @@ packages=(
   # libFuzzer targets (tests/fuzz): clang's -fsanitize=fuzzer needs its runtime libraries, which
   # libclang-common-14-dev only recommends; llvm gives llvm-symbolizer (readable reports).
   clang libclang-rt-14-dev llvm
+  # DDS-Security keys, certificates and signed governance/permissions (deployments/secure/make_keys.sh)
+  openssl
 )
 
 missing=()

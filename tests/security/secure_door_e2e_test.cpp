@@ -1,0 +1,54 @@
+// The default door opened with DDS-Security on (issue 16): `ajar launch
+// deployments/sim_secure.pbtxt` with keys made by deployments/secure/make_keys.sh in a temporary
+// folder (AJAR_KEYS_DIR), on domain 209. Every component authenticates, is granted exactly its
+// topics, and its samples go encrypted; a missing grant would refuse a writer or a reader and the
+// launch would fail. Asserts the launch's exit 0 (the planner's success) and the monitor's
+// SUCCESS verdict in the planner's OUTCOME line, as the e2e cases do; prints wall time (label e2e,
+// alone on the machine: resource lock ajar_e2e).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "../support/domains.hpp"
+#include "../support/process.hpp"
+
+namespace {
+
+constexpr int kSecureDoor = 209;  // this part's domains are 200-209 (security_test.cpp)
+
+TEST(SecureDoor, DefaultDoorOpensWithSecurityOn) {
+  ajar::test::domain::Claim claim(kSecureDoor);
+  ASSERT_TRUE(claim.ok()) << claim.error();
+  const auto keys = std::filesystem::temp_directory_path() / ("ajar_secure_door_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(keys);
+  const std::string src = ajar::test::source_dir();
+  const auto made = ajar::test::run_command(src + "/deployments/secure/make_keys.sh " + src +
+                                            "/deployments/sim_secure.pbtxt " + keys.string(), 120);
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto run = ajar::test::run_command("env AJAR_KEYS_DIR=" + keys.string() + " " + ajar::test::bin("ajar") +
+                                               " launch " + src + "/deployments/sim_secure.pbtxt --domain " +
+                                               std::to_string(kSecureDoor), 800);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::filesystem::remove_all(keys);
+  // The planner's last words: "OUTCOME task '...': planner DONE SUCCESS; monitor SUCCESS ..."
+  std::smatch outcome;
+  const bool said = std::regex_search(run.output, outcome, std::regex("OUTCOME task [^\\n]*"));
+  std::smatch finished;
+  std::regex_search(run.output, finished, std::regex("task '[^']*' [A-Z_]+: outcome [^\\n]*"));
+  std::printf("E2E secure_default_door: exit %d, %.0f s wall; %s; %s\n", run.exit_code, wall,
+              said ? outcome.str().c_str() : "no OUTCOME line", finished.size() ? finished.str().c_str() : "");
+  ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 20000 ? run.output.size() - 20000 : 0);
+  ASSERT_TRUE(said) << "no OUTCOME line from the planner";
+  EXPECT_NE(outcome.str().find("monitor SUCCESS"), std::string::npos) << outcome.str();
+  // No component was refused by access control on the way (a missing grant in topics.txt).
+  EXPECT_EQ(run.output.find("cannot create a writer"), std::string::npos);
+  EXPECT_EQ(run.output.find("cannot create a reader"), std::string::npos);
+}
+
+}  // namespace

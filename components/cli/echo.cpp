@@ -100,9 +100,12 @@ dds::DataReaderQos reader_qos(const runtime::EndpointInfo& writer) {
 
 }  // namespace
 
-int echo(const BusOptions& bus, const EchoOptions& options) {
+int echo(const BusOptions& bus_options, const EchoOptions& options) {
   const std::string wire = runtime::wire_topic_name(options.topic);
-  runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_echo");
+  BusOptions bus = bus_options;
+  runtime::NetworkPlan plan;
+  if (const int error = join_plan(bus, plan); error != 0) return error;
+  runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_echo", plan);
   if (!graph.wait_for_writer(wire, std::chrono::milliseconds(static_cast<int>(bus.wait_s * 1000)))) {
     std::cerr << "no writer on '" << wire << "' (domain " << bus.domain << ") within " << bus.wait_s
               << " s: is the component running, on this domain? (`ajar topics` lists what is there)\n";

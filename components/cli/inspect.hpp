@@ -12,6 +12,8 @@
 
 #include <string>
 
+#include "ajar/runtime/network.hpp"
+
 namespace ajar::cli {
 
 struct BusOptions {
@@ -24,6 +26,11 @@ struct BusOptions {
   std::string host;
   bool domain_given = false;
 };
+
+/// With bus.deployment: the plan of a participant joining that deployment (its host's
+/// transports and discovery, DDS-Security as runtime::kToolsIdentity when it has a security block)
+/// and its domain unless one was given. 0, or 2 after saying what is wrong on stderr.
+int join_plan(BusOptions& bus, runtime::NetworkPlan& plan);
 
 int list_topics(const BusOptions& bus);
 

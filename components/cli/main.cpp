@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   auto* t = app.add_subcommand("topics", "list topics on the bus: type, writers, readers, QoS");
   auto* topics_domain = t->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
   t->add_option("--wait", bus.wait_s, "seconds to listen for discovery");
-  t->add_option("--deployment", bus.deployment, "join as a host of this deployment (its transports and discovery)");
+  t->add_option("--deployment", bus.deployment,
+                "join as a host of this deployment (its transports, discovery and DDS-Security as ajar_tools)");
   t->add_option("--host", bus.host, "with --deployment: the host this runs on");
 
   ajar::cli::EchoOptions echo;
@@ -36,8 +37,11 @@ int main(int argc, char** argv) {
   e->add_flag("--hz", echo.hz, "print the rate every second instead of the samples");
   e->add_option("--duration", echo.duration_s, "stop after this many seconds");
   e->add_option("--max-items", echo.max_items, "array items to print before eliding");
-  e->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
+  auto* echo_domain = e->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
   e->add_option("--wait", bus.wait_s, "seconds to wait for a writer");
+  e->add_option("--deployment", bus.deployment,
+                "join as a host of this deployment (its transports, discovery and DDS-Security as ajar_tools)");
+  e->add_option("--host", bus.host, "with --deployment: the host this runs on");
 
   ajar::cli::add_part_verbs(app);
 
@@ -47,6 +51,9 @@ int main(int argc, char** argv) {
     bus.domain_given = topics_domain->count() > 0 || std::getenv("AJAR_DOMAIN") != nullptr;
     return ajar::cli::list_topics(bus);
   }
-  if (e->parsed()) return ajar::cli::echo(bus, echo);
+  if (e->parsed()) {
+    bus.domain_given = echo_domain->count() > 0 || std::getenv("AJAR_DOMAIN") != nullptr;
+    return ajar::cli::echo(bus, echo);
+  }
   return ajar::cli::run_part_verb(app);
 }

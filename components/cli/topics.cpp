@@ -11,9 +11,7 @@
 
 namespace ajar::cli {
 
-int list_topics(const BusOptions& options) {
-  BusOptions bus = options;
-  runtime::NetworkPlan plan;
+int join_plan(BusOptions& bus, runtime::NetworkPlan& plan) {
   if (!bus.deployment.empty()) {
     try {
       const auto d = runtime::load_deployment(bus.deployment);
@@ -30,6 +28,13 @@ int list_topics(const BusOptions& options) {
     }
     if (plan.discovery == runtime::NetworkPlan::Discovery::kClient) plan.discovery = runtime::NetworkPlan::Discovery::kSuperClient;
   }
+  return 0;
+}
+
+int list_topics(const BusOptions& options) {
+  BusOptions bus = options;
+  runtime::NetworkPlan plan;
+  if (const int error = join_plan(bus, plan); error != 0) return error;
   runtime::GraphMonitor graph(static_cast<uint32_t>(bus.domain), "ajar_topics", plan);
   // Discovery has no "done" event: listen for a fixed time, as `ros2 topic list` does.
   std::this_thread::sleep_for(std::chrono::duration<double>(bus.wait_s));

@@ -3,6 +3,7 @@
 # The capture cases open an AF_PACKET socket on lo: they need root (or CAP_NET_RAW), as CI has,
 # and fail saying so without it.
 ajar_add_gtest(security_test SOURCES security_test.cpp LIBS ajar_runtime ajar_msgs LABELS security integration)
+add_dependencies(security_test ajar)  # the tools case runs `ajar echo`
 
 # The permissions make_keys.sh grants come from deployments/secure/topics.txt: it must say what
 # the nodes' code publishes and reads (topics_from_code.sh), or a secure launch would fail.

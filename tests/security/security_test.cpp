@@ -13,6 +13,8 @@
 //   arm; its certificate with this deployment's CA fails at once (its own chain does not verify).
 // - Capture: the bytes of a task/goal's string, sent over UDP on lo, are found in an AF_PACKET
 //   capture without security and not found with it (the payload is AES-GCM encrypted).
+// - Tools: `ajar echo --deployment` of a secure deployment joins as ajar_tools and prints a
+//   secure planner's task/goal; without it, echo finds no writer.
 // - MissingKeys: a deployment whose keys are not made is refused with what to run.
 #include <arpa/inet.h>
 #include <linux/if_packet.h>
@@ -59,6 +61,7 @@ constexpr int kSensorOnly = 201;
 constexpr int kOtherCa = 202;
 constexpr int kCapturePlain = 203;
 constexpr int kCaptureSecure = 204;
+constexpr int kTools = 205;
 
 constexpr auto kMatchTimeout = 30s;   // authentication and discovery on a loaded 2-core machine
 constexpr double kPlannerStiffness = 1.0;
@@ -377,6 +380,28 @@ TEST_F(Security, CaptureFindsNoPlaintextWithSecurity) {
               r.rtps_frames, r.frames_with_pattern);
   EXPECT_GT(r.rtps_frames, 0) << "the capture saw no DDS traffic on lo";
   EXPECT_EQ(r.frames_with_pattern, 0) << "a sample's plaintext went over lo with encryption on";
+}
+
+TEST_F(Security, ToolsJoinASecureDeploymentAsAjarTools) {
+  claim(kTools);
+  const Keys& k = keys();
+  const std::string file = (k.root / "tools.pbtxt").string();
+  std::ofstream(file) << "name: \"tools\"\ndomain_id: " << kTools << "\nqos_file: \"" << ajar::test::source_dir()
+                      << "/deployments/qos/ajar_qos.xml\"\nsecurity { keys_dir: \"" << k.deployment_keys.string()
+                      << "\" }\n";
+  auto planner = participant(kTools, "planner", identity(k.deployment_keys, "planner"));
+  auto writer = planner->make_writer<ajar::msg::TaskGoalPubSubType>("task/goal", "event");  // transient local
+  ajar::msg::TaskGoal goal;
+  goal.strategy("tools-see-this-goal");
+  ASSERT_TRUE(writer->publish(goal));
+  const auto seen = ajar::test::run_command("env -u AJAR_KEYS_DIR " + ajar::test::bin("ajar") +
+                                                " echo task/goal --count 1 --wait 30 --deployment " + file, 60);
+  EXPECT_EQ(seen.exit_code, 0) << seen.output;
+  EXPECT_NE(seen.output.find("tools-see-this-goal"), std::string::npos) << seen.output;
+  const auto blind = ajar::test::run_command(ajar::test::bin("ajar") + " echo task/goal --count 1 --wait 3 --domain " +
+                                                 std::to_string(kTools), 60);
+  EXPECT_EQ(blind.exit_code, 1) << blind.output;
+  EXPECT_NE(blind.output.find("no writer"), std::string::npos) << blind.output;
 }
 
 TEST_F(Security, MissingKeysAreAClearError) {

@@ -37,13 +37,13 @@
 
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
-#include "ajar/msg/EquilibriumPointPubSubTypes.h"
-#include "ajar/msg/TaskGoalPubSubTypes.h"
+#include "ajar/EquilibriumPointPubSubTypes.h"
+#include "ajar/TaskGoalPubSubTypes.h"
 #include "ajar/runtime/config.hpp"
 #include "ajar/runtime/graph.hpp"
 #include "ajar/runtime/participant.hpp"
 #include "ajar/runtime/security.hpp"
-#include "geometry_msgs/msg/WrenchStampedPubSubTypes.h"
+#include "geometry_msgs/WrenchStampedPubSubTypes.h"
 #include "../support/domains.hpp"
 #include "../support/process.hpp"
 

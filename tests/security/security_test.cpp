@@ -220,7 +220,7 @@ TEST_F(Security, SensorOnlyIdentityCannotPublishEquilibriumPoint) {
     ADD_FAILURE() << "a sensor-only identity made a writer on arm/equilibrium_point";
     for (int i = 0; i < 20; ++i) ep_writer->publish(equilibrium_point(kIntruderStiffness));
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("rt/arm/equilibrium_point"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("identity 'sensor_only' may not publish"), std::string::npos) << e.what();
   }
   EXPECT_EQ(arm_reader->matched(), 0u);
   EXPECT_EQ(inbox.from_intruder.load(), 0);

@@ -241,6 +241,16 @@ bool load_profiles_once(dds::DomainParticipantFactory& factory, const std::strin
 }
 }  // namespace
 
+// With DDS-Security, Fast DDS's access control refuses an endpoint its permissions do not grant
+// (and logs "topic not found in allow rule"): say so next to the QoS question.
+namespace {
+std::string security_hint(const NetworkPlan& network, const std::string& action) {
+  if (!network.security.enabled()) return "";
+  return " Or DDS-Security: identity '" + network.security.identity + "' may not " + action +
+         " it (its permissions.p7s; deployments/secure/topics.txt, make_keys.sh)";
+}
+}  // namespace
+
 Participant::Participant(const ParticipantOptions& options)
     : network_(options.network), log_(logger(options.name)), domain_id_(options.domain_id), qos_file_(options.qos_file) {
   ajar::msgs::register_all_type_objects();
@@ -396,7 +406,8 @@ void Participant::attach_writer(WriterBase& w, const std::string& topic_name, co
   }
   if (w.writer_ == nullptr) {
     throw std::runtime_error("cannot create a writer on '" + topic_name + "' with QoS profile '" + profile +
-                             "' (is the profile defined as <data_writer> in " + qos_file_ + "?)");
+                             "' (is the profile defined as <data_writer> in " + qos_file_ + "?" +
+                             security_hint(network_, "publish") + ")");
   }
   w.guid_ = to_guid(w.writer_->guid());
   std::lock_guard<std::mutex> lock(endpoints_mutex_);
@@ -422,7 +433,8 @@ void Participant::attach_reader(ReaderBase& r, const std::string& topic_name, co
   }
   if (r.reader_ == nullptr) {
     throw std::runtime_error("cannot create a reader on '" + topic_name + "' with QoS profile '" + profile +
-                             "' (is the profile defined as <data_reader> in " + qos_file_ + "?)");
+                             "' (is the profile defined as <data_reader> in " + qos_file_ + "?" +
+                             security_hint(network_, "subscribe") + ")");
   }
   r.guid_ = to_guid(const_cast<const dds::DataReader*>(r.reader_)->guid());
   std::lock_guard<std::mutex> lock(endpoints_mutex_);

@@ -45,13 +45,13 @@ std::vector<std::pair<std::string, std::string>> security_properties(const Secur
   const std::string ac = "dds.sec.access.builtin.Access-Permissions.";
   return {
       {"dds.sec.auth.plugin", "builtin.PKI-DH"},
-      {pki + "identity_ca", "file:" + plan.identity_ca},
-      {pki + "identity_certificate", "file:" + plan.certificate},
-      {pki + "private_key", "file:" + plan.private_key},
+      {pki + "identity_ca", "file://" + plan.identity_ca},
+      {pki + "identity_certificate", "file://" + plan.certificate},
+      {pki + "private_key", "file://" + plan.private_key},
       {"dds.sec.access.plugin", "builtin.Access-Permissions"},
-      {ac + "permissions_ca", "file:" + plan.permissions_ca},
-      {ac + "governance", "file:" + plan.governance},
-      {ac + "permissions", "file:" + plan.permissions},
+      {ac + "permissions_ca", "file://" + plan.permissions_ca},
+      {ac + "governance", "file://" + plan.governance},
+      {ac + "permissions", "file://" + plan.permissions},
       {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
   };
 }

@@ -408,7 +408,7 @@ TEST_F(Security, MissingKeysAreAClearError) {
   ajar::config::Deployment d;
   d.mutable_security()->set_keys_dir("no_such_keys");
   try {
-    ajar::runtime::security_plan(d, "arm", (keys().root / "x.pbtxt").string());
+    ajar::runtime::security_plan(d, "arm", (fs::temp_directory_path() / "x.pbtxt").string());
     FAIL() << "missing keys were accepted";
   } catch (const ajar::runtime::ConfigError& e) {
     const std::string what = e.what();

@@ -110,7 +110,12 @@ install(TARGETS ${ajar_executables} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Shipped files, in the source layout (see data_files.hpp).
 set(AJAR_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ajar)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deployments/ DESTINATION ${AJAR_INSTALL_DATADIR}/deployments
-        FILES_MATCHING PATTERN "*.pbtxt" PATTERN "*.xml" PATTERN "*.pem" PATTERN "*.p7s")
+        FILES_MATCHING PATTERN "*.pbtxt" PATTERN "*.xml" PATTERN "*.pem" PATTERN "*.p7s"
+        # DDS-Security keys made in the tree (make_keys.sh ... deployments/secure/keys) hold private
+        # keys: never shipped; the script and its topic table are, to make keys where installed.
+        REGEX "/secure/keys(/|$)" EXCLUDE)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deployments/secure/make_keys.sh DESTINATION ${AJAR_INSTALL_DATADIR}/deployments/secure)
+install(FILES ${PROJECT_SOURCE_DIR}/deployments/secure/topics.txt DESTINATION ${AJAR_INSTALL_DATADIR}/deployments/secure)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/hw_emulators/worlds/ DESTINATION ${AJAR_INSTALL_DATADIR}/hw_emulators/worlds
         FILES_MATCHING PATTERN "*.pbtxt" PATTERN "*.xml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/hw_emulators/traces/ DESTINATION ${AJAR_INSTALL_DATADIR}/hw_emulators/traces

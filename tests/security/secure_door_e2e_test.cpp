@@ -4,7 +4,8 @@
 // topics, and its samples go encrypted; a missing grant would refuse a writer or a reader and the
 // launch would fail. Asserts the launch's exit 0 (the planner's success) and the monitor's
 // SUCCESS verdict in the planner's OUTCOME line, as the e2e cases do; prints wall time (label e2e,
-// alone on the machine: resource lock ajar_e2e).
+// alone on the machine: resource lock ajar_e2e). A start that stalls in Fast DDS's secure
+// matching (see below) is launched once more.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -30,18 +31,34 @@ TEST(SecureDoor, DefaultDoorOpensWithSecurityOn) {
                                             "/deployments/sim_secure.pbtxt " + keys.string(), 120);
   ASSERT_EQ(made.exit_code, 0) << made.output;
 
-  const auto start = std::chrono::steady_clock::now();
-  const auto run = ajar::test::run_command("env AJAR_KEYS_DIR=" + keys.string() + " " + ajar::test::bin("ajar") +
-                                               " launch " + src + "/deployments/sim_secure.pbtxt --domain " +
-                                               std::to_string(kSecureDoor), 800);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Fast DDS 2.9.1 with security: a pair of the eight participants started at once now and then
+  // never matches its endpoints after authentication (seen once in seven starts on the loaded
+  // machine, 2026-12-24: "monitor's reader of arm/gripper_pose and arm's writer are not matched
+  // yet", no error logged); the world then waits at sim time 0 and gives up after
+  // lockstep_timeout. That start, and only that, is tried once more, and said.
+  const std::string kStartStall = "no progress for 60 s (wall) at sim time 0.000 s, step 0";
+  ajar::test::CommandResult run;
+  double wall = 0;
+  int attempts = 0;
+  for (attempts = 1; attempts <= 2; ++attempts) {
+    const auto start = std::chrono::steady_clock::now();
+    run = ajar::test::run_command("env AJAR_KEYS_DIR=" + keys.string() + " " + ajar::test::bin("ajar") + " launch " +
+                                      src + "/deployments/sim_secure.pbtxt --domain " + std::to_string(kSecureDoor),
+                                  800);
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (run.exit_code == 0 || run.output.find(kStartStall) == std::string::npos || attempts == 2) break;
+    const size_t at = run.output.find("waiting for:", run.output.find(kStartStall));
+    const std::string why = at == std::string::npos ? std::string() : run.output.substr(at, 300);
+    std::printf("KNOWN secure_default_door: the start stalled (Fast DDS 2.9.1 secure matching): %s; launching again\n",
+                why.c_str());
+  }
   std::filesystem::remove_all(keys);
   // The planner's last words: "OUTCOME task '...': planner DONE SUCCESS; monitor SUCCESS ..."
   std::smatch outcome;
   const bool said = std::regex_search(run.output, outcome, std::regex("OUTCOME task [^\\n]*"));
   std::smatch finished;
   std::regex_search(run.output, finished, std::regex("task '[^']*' [A-Z_]+: outcome [^\\n]*"));
-  std::printf("E2E secure_default_door: exit %d, %.0f s wall; %s; %s\n", run.exit_code, wall,
+  std::printf("E2E secure_default_door: exit %d, %.0f s wall (launch %d); %s; %s\n", run.exit_code, wall, attempts,
               said ? outcome.str().c_str() : "no OUTCOME line", finished.size() ? finished.str().c_str() : "");
   ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 20000 ? run.output.size() - 20000 : 0);
   ASSERT_TRUE(said) << "no OUTCOME line from the planner";

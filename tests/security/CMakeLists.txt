@@ -22,5 +22,5 @@ if(TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET aj
   add_dependencies(secure_door_e2e_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor
     ajar_camera ajar_perception)
   gtest_discover_tests(secure_door_e2e_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS e2e DISCOVERY_TIMEOUT 30)
+    PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 1200 LABELS e2e DISCOVERY_TIMEOUT 30)
 endif()

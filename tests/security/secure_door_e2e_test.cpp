@@ -31,22 +31,24 @@ TEST(SecureDoor, DefaultDoorOpensWithSecurityOn) {
                                             "/deployments/sim_secure.pbtxt " + keys.string(), 120);
   ASSERT_EQ(made.exit_code, 0) << made.output;
 
-  // Fast DDS 2.9.1 with security: a pair of the eight participants started at once now and then
-  // never matches its endpoints after authentication (seen once in seven starts on the loaded
-  // machine, 2026-12-24: "monitor's reader of arm/gripper_pose and arm's writer are not matched
-  // yet", no error logged); the world then waits at sim time 0 and gives up after
-  // lockstep_timeout. That start, and only that, is tried once more, and said.
+  // Fast DDS 2.9.1 with security: now and then a pair of the eight participants never matches
+  // (some) endpoints after they started (7 of 25 starts of sim_secure.pbtxt on the loaded 2-core
+  // machine, 2026-12-24, also with the components started 0.3-0.7 s apart; 0 of 7 of sim.pbtxt;
+  // no error logged, e.g. "monitor's reader of arm/gripper_pose and arm's writer are not matched
+  // yet"); the world then waits at sim time 0 and gives up after lockstep_timeout (60 s). That
+  // start, and only that, is launched again (at most kLaunches in all), and said.
   const std::string kStartStall = "no progress for 60 s (wall) at sim time 0.000 s, step 0";
   ajar::test::CommandResult run;
   double wall = 0;
   int attempts = 0;
-  for (attempts = 1; attempts <= 2; ++attempts) {
+  constexpr int kLaunches = 3;
+  for (attempts = 1; attempts <= kLaunches; ++attempts) {
     const auto start = std::chrono::steady_clock::now();
     run = ajar::test::run_command("env AJAR_KEYS_DIR=" + keys.string() + " " + ajar::test::bin("ajar") + " launch " +
                                       src + "/deployments/sim_secure.pbtxt --domain " + std::to_string(kSecureDoor),
-                                  800);
+                                  600);
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (run.exit_code == 0 || run.output.find(kStartStall) == std::string::npos || attempts == 2) break;
+    if (run.exit_code == 0 || run.output.find(kStartStall) == std::string::npos || attempts == kLaunches) break;
     const size_t at = run.output.find("waiting for:", run.output.find(kStartStall));
     const std::string why = at == std::string::npos ? std::string() : run.output.substr(at, 300);
     std::printf("KNOWN secure_default_door: the start stalled (Fast DDS 2.9.1 secure matching): %s; launching again\n",

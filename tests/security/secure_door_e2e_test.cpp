@@ -32,8 +32,8 @@ TEST(SecureDoor, DefaultDoorOpensWithSecurityOn) {
   ASSERT_EQ(made.exit_code, 0) << made.output;
 
   // Fast DDS 2.9.1 with security: now and then a pair of the eight participants never matches
-  // (some) endpoints after they started (7 of 25 starts of sim_secure.pbtxt on the loaded 2-core
-  // machine, 2026-12-24, also with the components started 0.3-0.7 s apart; 0 of 7 of sim.pbtxt;
+  // (some) endpoints after they started (7 of 27 starts of sim_secure.pbtxt on the loaded 2-core
+  // machine, 2026-12-24, also with the components started 0.3-0.7 s apart; 0 of 6 of sim.pbtxt;
   // no error logged, e.g. "monitor's reader of arm/gripper_pose and arm's writer are not matched
   // yet"); the world then waits at sim time 0 and gives up after lockstep_timeout (60 s). That
   // start, and only that, is launched again (at most kLaunches in all), and said.

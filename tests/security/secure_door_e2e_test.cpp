@@ -35,7 +35,7 @@ TEST(KnownIssues, SecureDefaultDoorOpens) {
   ASSERT_EQ(made.exit_code, 0) << made.output;
 
   // Fast DDS 2.9.1 with security: now and then a pair of the eight participants never matches
-  // (some) endpoints after they started (9 of 31 starts of sim_secure.pbtxt on the loaded 2-core
+  // (some) endpoints after they started (10 of 36 starts of sim_secure.pbtxt on the loaded 2-core
   // machine, 2026-12-24, also with the components started 0.3-0.7 s apart; 0 of 7 of sim.pbtxt;
   // no error logged, e.g. "monitor's reader of arm/gripper_pose and arm's writer are not matched
   // yet"); the world then waits at sim time 0 and gives up after lockstep_timeout (60 s). That

@@ -22,7 +22,7 @@ namespace {
 constexpr int kSecureDoor = 209;  // this part's domains are 200-209 (security_test.cpp)
 
 // Named KnownIssues: `tests/run.sh` (CI) leaves it out (`ctest -L e2e -E KnownIssues`) while Fast
-// DDS 2.9.1 stalls a third of the secure starts (below; three launches still fail about 1 in 30).
+// DDS 2.9.1 stalls a third of the secure starts (below; three launches still fail about 1 in 40).
 // By hand: ctest --test-dir build -R KnownIssues.SecureDefaultDoor -V
 TEST(KnownIssues, SecureDefaultDoorOpens) {
   ajar::test::domain::Claim claim(kSecureDoor);
@@ -58,7 +58,7 @@ TEST(KnownIssues, SecureDefaultDoorOpens) {
                 why.c_str());
   }
   std::filesystem::remove_all(keys);
-  // The planner's last words: "OUTCOME task '...': planner DONE SUCCESS; monitor SUCCESS ..."
+  // The planner's last words: "OUTCOME task '...': planner DONE success; monitor SUCCESS (...)"
   std::smatch outcome;
   const bool said = std::regex_search(run.output, outcome, std::regex("OUTCOME task [^\\n]*"));
   std::smatch finished;

@@ -92,6 +92,15 @@ const Keys& keys() {
     run(script + " " + rogue_deployment.string() + " " + made.rogue_keys.string());
     return made;
   }();
+  // The keys hold private keys: gone when the test process ends.
+  struct RemoveAtExit {
+    fs::path path;
+    ~RemoveAtExit() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const RemoveAtExit remove_at_exit{k.root};
   return k;
 }
 

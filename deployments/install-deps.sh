@@ -21,6 +21,8 @@ packages=(
   clang libclang-rt-14-dev llvm
   # ajar bridge (Foxglove WebSocket): websocketpp on standalone asio, jsoncpp for the JSON
   libwebsocketpp-dev libasio-dev libjsoncpp-dev
+  # DDS-Security keys, certificates and signed governance/permissions (deployments/secure/make_keys.sh)
+  openssl
 )
 
 missing=()

@@ -109,6 +109,14 @@ inline constexpr int kCliEchoUnknownType = 144;  // `ajar echo` of a type withou
 inline constexpr int kRuntimeDataSharing = 145;  // runtime_data_sharing_test
 inline constexpr int kEvalDefaultFirst = 150;      // `ajar eval`'s default --domain: trial slots 150-199
 inline constexpr int kEvalDefaultCount = 50;
+// DDS-Security (tests/security/security_test.cpp, secure_door_e2e_test.cpp), 200-209
+inline constexpr int kSecurityNoCertificate = 200;
+inline constexpr int kSecuritySensorOnly = 201;
+inline constexpr int kSecurityOtherCa = 202;
+inline constexpr int kSecurityCapturePlain = 203;
+inline constexpr int kSecurityCaptureSecure = 204;
+inline constexpr int kSecurityTools = 205;
+inline constexpr int kSecurityDoor = 209;  // the default door opened with sim_secure.pbtxt
 // Foxglove bridge (tests/integration/bridge_foxglove_test.cpp), 210-219
 inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglove client during a run
 inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
@@ -120,7 +128,7 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 60> kEntries{{
+inline constexpr std::array<Entry, 67> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -179,6 +187,13 @@ inline constexpr std::array<Entry, 60> kEntries{{
     {"bridge refuses robot commands", kBridgeRefusal, 1, "bridge_foxglove_test"},
     {"planner takes a goal from Foxglove", kBridgePlanner, 1, "bridge_foxglove_test", "bridge_planner.pbtxt"},
     {"bridge forwarding benchmark", kBridgeBench, 1, "tests/bench/bridge_forwarding.sh"},
+    {"security: no certificate", kSecurityNoCertificate, 1, "security_test"},
+    {"security: sensor-only identity", kSecuritySensorOnly, 1, "security_test"},
+    {"security: another CA", kSecurityOtherCa, 1, "security_test"},
+    {"security: capture without security", kSecurityCapturePlain, 1, "security_test"},
+    {"security: capture with security", kSecurityCaptureSecure, 1, "security_test"},
+    {"security: tools join as ajar_tools", kSecurityTools, 1, "security_test"},
+    {"security: the default door, secure", kSecurityDoor, 1, "secure_door_e2e_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
 }};

@@ -81,17 +81,13 @@ TEST(PullOp, AFixtureSeenAsADoorIsADoorFromTheStart) {
   EXPECT_LT(h.status.travel, h.settings.door_decision_travel);
 }
 
-// A handle turned before the pull is held turned until the latch is clear (probe_travel out): the
+// A lever turned before the pull is held turned until the latch is clear (probe_travel out): the
 // loops give no way about the approach axis there, and do beyond (a lever's spring turned back
 // past its latch angle re-latches the door; held all the way, a grasp is forced off its lever).
-class TurnedHandle : public ::testing::TestWithParam<HandleType> {};
-
-TEST_P(TurnedHandle, IsHeldTurnedUntilProbeTravelThenLetGo) {
+TEST(PullOp, ATurnedLeverIsHeldTurnedUntilProbeTravelThenLeftToTheLoops) {
   GraspWorld w;
-  const HandleType type = GetParam();
-  OpHarness h = holding(w, type);
-  h.variant.ops = {Operation::kGrasp, type == HandleType::kKnob ? Operation::kRotateKnob : Operation::kRotateLever,
-                   Operation::kPull};
+  OpHarness h = holding(w, HandleType::kLever);
+  h.variant.ops = {Operation::kGrasp, Operation::kRotateLever, Operation::kPull};
   h.strategy = Strategy::kFtOnly;
   PullOp op(h.settings);
   const Eigen::Vector3d z0 = h.ep.linear().col(2);
@@ -113,7 +109,48 @@ TEST_P(TurnedHandle, IsHeldTurnedUntilProbeTravelThenLetGo) {
   EXPECT_GT(std::abs(turn_about_z()), 1.0 * M_PI / 180.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(KnobAndLever, TurnedHandle, ::testing::Values(HandleType::kKnob, HandleType::kLever));
+// A knob turned before the pull, the gripper measured 10 degrees behind the equilibrium point
+// about the approach axis (the knob's spring holds it back): the equilibrium point keeps that
+// lead until probe_travel, takes the gripper's orientation there (the turn let go), and no loop
+// turns it about the axis after.
+TEST(PullOp, ATurnedKnobIsHeldUntilProbeTravelThenItsTurnLetGo) {
+  GraspWorld w;
+  OpHarness h = holding(w, HandleType::kKnob);
+  h.variant.ops = {Operation::kGrasp, Operation::kRotateKnob, Operation::kPull};
+  h.strategy = Strategy::kFtOnly;
+  const Eigen::Vector3d z0 = h.ep.linear().col(2);
+  const Eigen::Matrix3d lag = Eigen::AngleAxisd(-10.0 * M_PI / 180.0, z0).toRotationMatrix();
+  const auto behind = [&](Inputs& in) {
+    in.gripper->X_WG.linear() = lag * in.gripper->X_WG.linear();
+    in.wrench->torque_W += 0.5 * z0;  // the knob's spring on the sensor
+  };
+  // The turn from a to b about the approach axis [rad] (the loops may still tilt about the others).
+  const auto angle = [&](const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+    const Eigen::Vector3d xa = a.col(0), xb = b.col(0);
+    return std::abs(std::atan2(xa.cross(xb).dot(z0), xa.dot(xb)));
+  };
+  PullOp op(h.settings);
+  const Eigen::Matrix3d R_start = h.ep.linear();
+  double moved_inside = 0.0, moved_after = 0.0, at_let_go = 1.0;
+  std::optional<Eigen::Matrix3d> R_let_go;
+  OpResult r = OpResult::kRunning;
+  for (int i = 0; i < 3000 && r == OpResult::kRunning && h.status.travel < 0.1; ++i) {
+    r = h.step(w, op, behind);
+    if (h.status.travel < h.settings.probe_travel) {
+      moved_inside = std::max(moved_inside, angle(R_start, h.ep.linear()));
+    } else if (!R_let_go) {
+      R_let_go = h.ep.linear();
+      at_let_go = angle(h.ep.linear(), h.last_in.gripper->X_WG.linear());
+    } else {
+      moved_after = std::max(moved_after, angle(*R_let_go, h.ep.linear()));
+    }
+  }
+  ASSERT_GE(h.status.travel, 0.1) << h.status.reason;
+  ASSERT_TRUE(R_let_go.has_value());
+  EXPECT_LT(moved_inside, 1e-6);
+  EXPECT_LT(at_let_go, 1e-3);
+  EXPECT_LT(moved_after, 0.3 * M_PI / 180.0);  // held: unheld, the spring turns it by degrees (the lever above)
+}
 
 // A knob's leaf seen by the scan up to 12 degrees, then lost (the arm across it): the angle goes
 // on as the TCP's chord from the start on the circle that leaf angle and chord gave, and the pull

@@ -111,14 +111,22 @@ OpResult PullOp::pull(OpContext& c) {
     return OpResult::kRunning;
   }
   const double travel = (g.X_WG.translation() - p0_W_).norm();
-  // A turned handle is held turned (no loop correction about the approach axis) until the latch
-  // is clear, probe_travel out; the bolt catches only within the latch's play of closed. Not held,
-  // a knob latched again half a second into a pull, and a lever's spring turned it back past its
-  // latch angle within 0.4 s while the pull was refused and the push after it began (47 to 37
-  // degrees, latched again, the door reported LOCKED). Held further, the default lever door's grasp
-  // was forced down off its lever at 11 degrees, and a knob push door held turned met the force
-  // limit at 29 degrees, while the loops giving way about the approach axis open them.
-  controller_.hold_turn((knob_turned_ || lever_turned_) && travel < s.probe_travel);
+  // A turned handle is held turned (no loop correction about the approach axis, the turn's lead
+  // kept) until the latch is clear, probe_travel out; the bolt catches only within the latch's
+  // play of closed. Not held, a knob latched again half a second into a pull, and a lever's spring
+  // turned it back past its latch angle within 0.4 s while the pull was refused and the push after
+  // it began (47 to 37 degrees, latched again, the door reported LOCKED). Past it, a knob's turn
+  // is let go at once (the equilibrium point's orientation to the gripper's) and the knob held
+  // there, no loop turning about its axis, as the grasp turns in the fingers anyway (a knob push
+  // door held turned with the lead met the force limit at 24-29 degrees; let go so, it opened at
+  // 29 N). A lever is left to the loops, which give way about the approach axis (held, the default
+  // lever door's grasp was forced down off its lever at 11 degrees).
+  const bool latch_clear = travel >= s.probe_travel;
+  if (knob_turned_ && latch_clear && !turn_let_go_) {
+    c.ep.linear() = g.X_WG.linear();
+    turn_let_go_ = true;
+  }
+  controller_.hold_turn(knob_turned_ || (lever_turned_ && !latch_clear));
   // Seed 000's measure: the gripper's turn about the vertical (the approach axis projected on
   // the floor), not the whole relative rotation, which also holds the compliant twist of the
   // grasp about the handle. It decides door or drawer. The door's angle, once the handle's path

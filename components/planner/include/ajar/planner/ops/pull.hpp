@@ -17,7 +17,8 @@
 // door_done_angle and door_open_angle.
 // A pull not preceded by a twist requests door/motion's reference as it begins (the door closed).
 // A handle turned before is held turned (the loops give no way about z_G) until probe_travel out,
-// where the latch is clear.
+// where the latch is clear; then a knob's turn is let go (the equilibrium point's orientation to
+// the gripper's, no loop turning about its axis after) and a lever is left to the loops.
 // Done also when probe_force against the motion (the wrench opposing it along z_G, not |F|) comes within probe_travel (evidence.direction_refused: the door does
 // not open this way; the equilibrium point at the measured gripper, so the other direction starts unloaded). Done: the door at door_done_angle or the drawer at drawer_done_travel (the goal), the force at
 // the stop level for pull_limit_steps loop steps in a row (one spike is no limit; the equilibrium
@@ -65,6 +66,7 @@ class PullOp {
   bool own_reference_ = false;                           // it requested door/motion's reference
   bool knob_turned_ = false;                             // the variant turned a knob before
   bool lever_turned_ = false;                            // ... or a lever
+  bool turn_let_go_ = false;                             // a knob's turn was let go past probe_travel
   struct LeafAnchor {
     double leaf = 0.0;   // [rad] the last valid leaf angle of door/motion in this pull
     double path = 0.0;   // [rad] the handle path's angle (the gripper's yaw before one) then

@@ -11,6 +11,8 @@ foreach(op grasp hook twist rotate pull push retreat)
     LIBS ajar_planner_core
     LABELS unit planner)
 endforeach()
+# PullOp after a handle turn or a refusal (the turn held, the probe, a knob's chord).
+ajar_add_gtest(planner_pull_op_turn_test SOURCES pull_op_turn_test.cpp LIBS ajar_planner_core LABELS unit planner)
 # The node's refusal of unusable samples (node/convert.hpp; issue 16, found by tests/fuzz).
 if(TARGET ajar_planner_node)
   ajar_add_gtest(planner_sample_checks_test SOURCES sample_checks_test.cpp LIBS ajar_planner_node LABELS unit planner)

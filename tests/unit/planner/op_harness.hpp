@@ -81,6 +81,17 @@ inline void hold_handle(GraspWorld& w, OpHarness& h) {
   h.status.grasped = true;
 }
 
+// A pull harness on GraspWorld with its handle of `type` held, the shoulder 0.9 m from the handle
+// as the approach leaves it (ops/pull.hpp's tests).
+inline OpHarness holding(GraspWorld& w, HandleType type = HandleType::kPull) {
+  OpHarness h;
+  h.door = door_view(type, w.handle0);
+  h.variant = make_variant(type, Direction::kPull, 0);
+  hold_handle(w, h);
+  h.shoulder_W = Eigen::Vector3d(-0.2, 0.0, 0.91);
+  return h;
+}
+
 // Where the equilibrium point drags the gripper freely: no contact, or a constant force on it.
 class FreeWorld {
  public:

@@ -103,6 +103,19 @@ void Planner::turn_refused(double now, const std::string& reason) {
   patterns_->record(door_.type, variant(), false);
   refused_sides_.push_back(variant().side);
   evidence_.turn_refused = false;
+  const auto was_refused = [this](Side side) {
+    return std::find(refused_sides_.begin(), refused_sides_.end(), side) != refused_sides_.end();
+  };
+  if (door_.type == HandleType::kLever && was_refused(Side::kDown) && was_refused(Side::kUp)) {
+    // A "lever" that turns neither way is a handle that does not turn: a bar seen with a mount at
+    // one end (seen: a drawer's bar, both "turns" twisting the gripper round it). What is left of
+    // the pattern is a fixed handle's, grasped and pulled or pushed as it is; later looks that
+    // call it a lever are not taken (do_perceive keeps the type the variants were made for).
+    door_.type = HandleType::kBar;
+    const std::vector<Variant> fixed = patterns_->variants(HandleType::kBar, goal_.direction, door_);
+    variants_.erase(variants_.begin() + static_cast<std::ptrdiff_t>(variant_index_) + 1, variants_.end());
+    variants_.insert(variants_.end(), fixed.begin(), fixed.end());
+  }
   if (next_variant_after(variant_index_) < variants_.size()) {
     start_retreat(now, After::kNextVariant, Outcome::kNone, reason);
   } else {

@@ -127,6 +127,8 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.turn_max_lead_deg(), "turn_max_lead_deg", s.turn_max_lead, error, kDeg) &&
             take(p.turn_extra_time(), "turn_extra_time", s.turn_extra_time, error) &&
             take(p.turn_slip_ratio(), "turn_slip_ratio", s.turn_slip_ratio, error) &&
+            take(p.lever_follow_arc(), "lever_follow_arc", s.lever_follow_arc, error) &&
+            take(p.lever_follow_ratio(), "lever_follow_ratio", s.lever_follow_ratio, error) &&
             take(p.probe_force(), "probe_force", s.probe_force, error) &&
             take(p.probe_travel(), "probe_travel", s.probe_travel, error) &&
             take(p.turn_settle_time(), "turn_settle_time", s.turn_settle_time, error) &&

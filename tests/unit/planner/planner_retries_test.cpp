@@ -284,5 +284,23 @@ TEST(PlannerCore, AKnobRefusingBothTurnsIsLocked) {
   EXPECT_EQ(w.q, 0.0);
 }
 
+// A "lever" that turns neither way (a drawer's bar seen with a mount at one end): GraspWorld's
+// handle never turns, the gripper twists round it in place. Both senses are refused, and the
+// pattern goes on as a fixed handle's: grasped and pulled, and the door opens.
+TEST(PlannerCore, ALeverTurningNeitherWayIsPulledAsAFixedHandle) {
+  Planner p(test::grasp_world_settings());
+  GraspWorld w;
+  std::vector<std::string> tried;
+  run(p, w, door_view(HandleType::kLever, w.handle0), goal(Direction::kAuto), 120.0,
+      [&](double, Inputs&, const Planner& pl) {
+        const std::string v = task::to_string(pl.status().variant);
+        if (pl.phase() == Phase::kGrasp && (tried.empty() || tried.back() != v)) tried.push_back(v);
+      });
+  EXPECT_EQ(tried, (std::vector<std::string>{"pull/down", "pull/up", "pull/none"}));
+  EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
+  EXPECT_EQ(p.status().outcome, task::Outcome::kSuccess);
+  EXPECT_EQ(p.status().attempt, 1u);
+}
+
 }  // namespace
 }  // namespace ajar::planner

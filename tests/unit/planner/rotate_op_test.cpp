@@ -269,5 +269,55 @@ TEST(RotateOp, TheTurnGivesWayToAPivotPerceptionMisplaced) {
   EXPECT_LT(peak_force_of_turn(Strategy::kFused), 10.0);
 }
 
+// A lever at its stop in the sense it is turned: the gripper twists round it in place, its TCP
+// where the grasp left it (seen: 2 mm of travel for the equilibrium point's 3.7 cm). `follow` is
+// the share of the equilibrium point's travel the TCP makes: 0 for a lever that stays, about 0.6
+// for one that turns against its spring (seen: 2.4 cm for 3.6).
+struct FollowingWorld {
+  double follow = 0.0;
+  Pose X_WG = test::start_pose();
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  bool started = false;
+  Inputs step(const Outputs& out, double) {
+    if (!started) p0 = out.X_WG_eq.translation();
+    started = true;
+    X_WG = out.X_WG_eq;  // the orientation follows (it twists round the lever)
+    X_WG.translation() = p0 + follow * (out.X_WG_eq.translation() - p0);
+    Inputs in;
+    GripperView g;
+    g.X_WG = X_WG;
+    g.X_WG_eq = out.X_WG_eq;
+    in.gripper = g;
+    in.wrench = WrenchView{};
+    in.tactile = TactileView{};
+    return in;
+  }
+};
+
+TEST(RotateOp, ALeverTheGripperTwistsRoundInPlaceRefusesTheTurn) {
+  OpHarness h = grasped_lever(1);  // grasped 8 cm from the pivot
+  FollowingWorld w;
+  w.X_WG = h.ep;
+  RotateOp op(RotateOp::Handle::kLever);
+  ASSERT_EQ(h.run(w, op, 10.0), OpResult::kMistake) << h.status.reason;
+  EXPECT_TRUE(h.evidence.turn_refused);
+  EXPECT_NE(h.status.reason.find("does not turn this way"), std::string::npos) << h.status.reason;
+  // At an arc of lever_follow_arc: 3 cm of 8 cm is 0.375 rad, 0.72 s at 30 deg/s.
+  const double at = h.settings.lever_follow_arc / 0.08 / h.settings.turn_speed;
+  EXPECT_NEAR(h.t, at, 3 * h.dt);
+  EXPECT_LT(h.status.angle, h.settings.lever_turn_angle / 2);
+}
+
+TEST(RotateOp, ALeverTheGripperFollowsBehindTheEquilibriumPointTurnsToTheEnd) {
+  OpHarness h = grasped_lever(1);
+  FollowingWorld w;
+  w.follow = 0.5;  // below the 0.6 seen, well above lever_follow_ratio
+  w.X_WG = h.ep;
+  RotateOp op(RotateOp::Handle::kLever);
+  ASSERT_EQ(h.run(w, op, 10.0), OpResult::kDone) << h.status.reason;
+  EXPECT_EQ(h.status.reason, "handle turned");
+  EXPECT_FALSE(h.evidence.turn_refused);
+}
+
 }  // namespace
 }  // namespace ajar::planner

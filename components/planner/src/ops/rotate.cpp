@@ -31,6 +31,22 @@ bool RotateOp::fingers_slide_round(OpContext& c) {
   return true;
 }
 
+bool RotateOp::lever_stays(OpContext& c, bool at_force_stop) const {
+  // At the force stop the check is made whatever the arc: a lever that held the gripper where it
+  // was until the force stop level is at its stop in this sense, not at the end of its turn.
+  if (handle_ != Handle::kLever || lever_followed_) return false;
+  const double arc = turned_ * lever_radius_;
+  if ((arc < c.settings.lever_follow_arc && !at_force_stop) || c.status.travel >= c.settings.lever_follow_ratio * arc)
+    return false;
+  char why[200];
+  std::snprintf(why, sizeof why,
+                "the lever does not turn this way: the gripper travelled %.1f cm of the turn's %.1f cm%s (it "
+                "twists round a lever at its stop)",
+                c.status.travel * 100.0, arc * 100.0, at_force_stop ? " at the force stop level" : "");
+  c.status.reason = why;
+  return true;
+}
+
 OpResult RotateOp::step(OpContext& c) {
   const PlannerSettings& s = c.settings;
   const Eigen::Vector3d n = c.door.normal_W;
@@ -55,6 +71,7 @@ OpResult RotateOp::step(OpContext& c) {
       const Eigen::Vector3d v = c.ep.translation() - pivot_W_;
       const double down_sign = n.cross(v).dot(up_W()) < 0.0 ? 1.0 : -1.0;
       sense_ = side * down_sign;
+      lever_radius_ = v.norm();
     }
     p0_W_ = c.gripper().X_WG.translation();
     R0_W_ = c.gripper().X_WG.linear();
@@ -67,13 +84,18 @@ OpResult RotateOp::step(OpContext& c) {
   c.status.angle = knob ? measured_ : turned_;
   c.status.travel = (c.gripper().X_WG.translation() - p0_W_).norm();
   if (c.force_norm() > c.stop_force()) {
+    if (lever_stays(c, true)) {
+      c.evidence.turn_refused = true;
+      return OpResult::kMistake;
+    }
     c.status.reason = "handle rotation above force_limit";
     return OpResult::kDone;
   }
-  if (fingers_slide_round(c)) {
+  if (fingers_slide_round(c) || lever_stays(c, false)) {
     c.evidence.turn_refused = true;
     return OpResult::kMistake;
   }
+  if (!knob && turned_ * lever_radius_ >= s.lever_follow_arc) lever_followed_ = true;
   if (knob ? measured_ >= target : turned_ >= target) {
     c.status.reason = "handle turned";
     return OpResult::kDone;

@@ -135,6 +135,13 @@ struct PlannerSettings {
   // its value turn_settle_time into the turn, the turn is refused: that side is not tried again.
   double turn_slip_ratio = 0.6;
   double turn_settle_time = 0.3;  // [s]
+  // A lever turned the way it does not go stays at its stop and the gripper twists round it in
+  // place, the fingers opening (seen on levers that turn up, turned down: the equilibrium point's
+  // arc 3.7 cm, the gripper's travel 2 mm, its width 21 -> 26 mm; turned the right way, 2.4 cm of
+  // 3.6). Once the arc is lever_follow_arc, a gripper that travelled less than lever_follow_ratio
+  // of it refuses that sense, as a knob's sliding fingers do.
+  double lever_follow_arc = 0.03;   // [m]
+  double lever_follow_ratio = 0.3;
   // Check, retreat, retries.
   uint32_t motion_points = 20;
   double check_travel = 0.05;

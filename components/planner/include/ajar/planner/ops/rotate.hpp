@@ -11,6 +11,10 @@
 // A knob's turn whose weaker finger loses turn_slip_ratio of its force (taken turn_settle_time in)
 // is refused: the knob does not go that way, a kMistake with evidence.turn_refused. (A lever
 // turning as it should shifts its load from one finger to the other: not a sign.)
+// A lever's turn whose gripper, once the equilibrium point's arc is lever_follow_arc, travelled
+// less than lever_follow_ratio of it is refused the same way: the lever is at its stop in that
+// sense and the gripper twists round it in place; so is one whose gripper, at the force stop
+// level, travelled less than that share of the arc so far.
 // status.angle: [rad] turned (a knob: measured); status.travel: [m] the measured gripper's
 // travel since the start.
 #pragma once
@@ -40,6 +44,9 @@ class RotateOp {
   double settled_grip_ = -1.0;  // [N] the weaker finger's force turn_settle_time in; < 0 before
 
   bool fingers_slide_round(OpContext& c);
+  bool lever_stays(OpContext& c, bool at_force_stop) const;
+  double lever_radius_ = 0.0;  // [m] the equilibrium point's distance from the lever's pivot at the start
+  bool lever_followed_ = false;  // the lever's follow check passed (it is made once)
   Eigen::Vector3d p0_W_ = Eigen::Vector3d::Zero();  // [m] measured TCP at the start
 };
 

@@ -164,5 +164,35 @@ TEST(PullOp, AForceAlongTheMotionIsNoRefusal) {
   EXPECT_TRUE(h.evidence.goal_reached) << h.status.reason;
 }
 
+// A grasped knob holds no torque about the vertical (K_rot 0: its two finger contacts pivot on
+// the round knob), so nothing but the handle's path tells the gripper's yaw from the door's. The
+// push starts with the gripper yawed 8 degrees off the knob's axis: past probe_travel its
+// approach axis is steered to the path and ends along the handle's arc, where unsteered it would
+// keep the 8 degrees (seen: 7 degrees past a knob door at 23, then 33 N sideways).
+double knob_push_yaw_error_deg(double steer_rate) {
+  GraspWorld w;
+  w.opens_away = true;
+  w.K_rot = 0.0;
+  OpHarness h = holding(w, HandleType::kKnob);
+  h.strategy = Strategy::kFtOnly;  // the tactile theta of GraspWorld would hold the yaw itself
+  h.settings.knob_steer_rate = steer_rate;
+  const Pose yawed = rotate_in_world(h.ep, Eigen::Vector3d::UnitZ() * (8.0 * M_PI / 180.0));
+  h.ep = yawed;
+  w.X_WG = yawed;
+  w.R0 = yawed;
+  PullOp op(h.settings, PullOp::Sense::kPush);
+  OpResult r = OpResult::kRunning;
+  while (r == OpResult::kRunning && w.q < 0.4 && h.t < 60.0) r = h.step(w, op);
+  EXPECT_EQ(r, OpResult::kRunning) << h.status.reason;
+  EXPECT_GE(w.q, 0.4);
+  const Eigen::Vector3d z = h.ep.linear().col(2), t = w.tangent(w.q);
+  return std::abs(std::atan2(z.x() * t.y() - z.y() * t.x(), z.x() * t.x() + z.y() * t.y())) * 180.0 / M_PI;
+}
+
+TEST(PullOp, AKnobsGraspedPushIsSteeredAlongTheHandlesPath) {
+  EXPECT_LT(knob_push_yaw_error_deg(PlannerSettings{}.knob_steer_rate), 2.0);
+  EXPECT_GT(knob_push_yaw_error_deg(1e-9), 6.0);  // unsteered: the 8 degrees stay
+}
+
 }  // namespace
 }  // namespace ajar::planner

@@ -107,6 +107,8 @@ OpResult PullOp::pull(OpContext& c) {
     if (own_reference_) c.out.request_motion_reference = true;
     door_path_.reset(g.X_WG.translation());
     leaf_anchor_.reset();
+    chord_from_W_ = g.X_WG.translation();
+    knob_path_dir_.reset();
     stage_ = Stage::kPulling;
     return OpResult::kRunning;
   }
@@ -275,7 +277,28 @@ OpResult PullOp::pull(OpContext& c) {
   const bool runaway = (c.ep.translation() - g.X_WG.translation()).norm() > s.pull_runaway_distance;
   const double speed = runaway ? 0.0 : sense_ == Sense::kPull ? s.pull_speed : -s.push_speed;
   c.ep = controller_.update(c.ep, g.X_WG, c.in.wrench, c.in.tactile, c.strategy, c.dt, speed);
+  if (knob && latch_clear) steer_to_knob_path(c);
   return OpResult::kRunning;
+}
+
+void PullOp::steer_to_knob_path(OpContext& c) {
+  const PlannerSettings& s = c.settings;
+  const Eigen::Vector3d p = c.gripper().X_WG.translation();
+  const Eigen::Vector2d chord = (p - chord_from_W_).head<2>();
+  if (chord.norm() >= s.knob_path_chord) {
+    knob_path_dir_ = chord.normalized();
+    chord_from_W_ = p;
+  }
+  if (!knob_path_dir_) return;
+  // The knob travels along its circle's tangent, the leaf's normal (5 degrees off it at most: the
+  // knob's standoff over the hinge's distance), whatever the grasp does.
+  const Eigen::Vector2d want = (sense_ == Sense::kPush ? 1.0 : -1.0) * *knob_path_dir_;
+  const Eigen::Vector3d z = c.ep.linear().col(2);
+  const Eigen::Vector2d have(z.x(), z.y());
+  if (have.norm() < 0.2) return;  // an approach axis near the vertical: no heading to steer
+  const double error = std::atan2(have.x() * want.y() - have.y() * want.x(), have.dot(want));
+  const double limit = s.knob_steer_rate * c.dt;
+  c.ep = rotate_in_world(c.ep, Eigen::Vector3d::UnitZ() * std::clamp(error, -limit, limit));
 }
 
 }  // namespace ajar::planner

@@ -116,11 +116,31 @@ void Planner::turn_refused(double now, const std::string& reason) {
     variants_.erase(variants_.begin() + static_cast<std::ptrdiff_t>(variant_index_) + 1, variants_.end());
     variants_.insert(variants_.end(), fixed.begin(), fixed.end());
   }
+  if (turn_again_in_place(now, reason)) return;
   if (next_variant_after(variant_index_) < variants_.size()) {
     start_retreat(now, After::kNextVariant, Outcome::kNone, reason);
   } else {
     start_retreat(now, After::kFail, Outcome::kLocked, reason + "; the handle turned no way it was tried");
   }
+}
+
+bool Planner::turn_again_in_place(double now, const std::string& reason) {
+  // A lever's refused turn was turned back (RotateOp unwinds it), the handle still held: the next
+  // variant of the same direction goes on from its grasp (the other sense, or a fixed handle's
+  // pull) instead of letting go, going home and grasping again (18 s, seen on levers that turn
+  // up). A knob's refusal is its fingers sliding round it: that grasp is let go.
+  const Variant& v = variant();
+  if (!status_.grasped || std::find(v.ops.begin(), v.ops.end(), task::Operation::kRotateLever) == v.ops.end())
+    return false;
+  const std::size_t j = next_variant_after(variant_index_);
+  if (j >= variants_.size()) return false;
+  const Variant& w = variants_[j];
+  if (w.direction != v.direction || w.ops.size() < 2 || w.ops.front() != task::Operation::kGrasp) return false;
+  variant_index_ = j;
+  mistakes_on_variant_ = 0;
+  op_index_ = 1;
+  begin_op(now, reason + ": " + w.name() + " instead, still holding the handle");
+  return true;
 }
 
 bool Planner::switch_direction_in_place(double now) {

@@ -285,18 +285,27 @@ TEST(PlannerCore, AKnobRefusingBothTurnsIsLocked) {
 }
 
 // A "lever" that turns neither way (a drawer's bar seen with a mount at one end): GraspWorld's
-// handle never turns, the gripper twists round it in place. Both senses are refused, and the
-// pattern goes on as a fixed handle's: grasped and pulled, and the door opens.
-TEST(PlannerCore, ALeverTurningNeitherWayIsPulledAsAFixedHandle) {
+// handle never turns, the gripper twists round it in place. Each refused sense is turned back
+// and the other tried still holding the handle; both refused, the pattern goes on as a fixed
+// handle's, pulled from the same grasp, and the door opens. One grasp in all, no retreat.
+TEST(PlannerCore, ALeverTurningNeitherWayIsPulledAsAFixedHandleFromTheSameGrasp) {
   Planner p(test::grasp_world_settings());
   GraspWorld w;
   std::vector<std::string> tried;
+  int grasps = 0;
+  bool retreated = false;
+  Phase last = Phase::kIdle;
   run(p, w, door_view(HandleType::kLever, w.handle0), goal(Direction::kAuto), 120.0,
       [&](double, Inputs&, const Planner& pl) {
         const std::string v = task::to_string(pl.status().variant);
-        if (pl.phase() == Phase::kGrasp && (tried.empty() || tried.back() != v)) tried.push_back(v);
+        if (pl.phase() != Phase::kIdle && (tried.empty() || tried.back() != v)) tried.push_back(v);
+        if (pl.phase() == Phase::kGrasp && last != Phase::kGrasp) ++grasps;
+        if (pl.phase() == Phase::kRetreat && pl.status().reason.rfind("opened", 0) != 0) retreated = true;
+        last = pl.phase();
       });
   EXPECT_EQ(tried, (std::vector<std::string>{"pull/down", "pull/up", "pull/none"}));
+  EXPECT_EQ(grasps, 1);
+  EXPECT_FALSE(retreated);
   EXPECT_EQ(p.phase(), Phase::kDone) << p.status().reason;
   EXPECT_EQ(p.status().outcome, task::Outcome::kSuccess);
   EXPECT_EQ(p.status().attempt, 1u);

@@ -299,13 +299,22 @@ TEST(RotateOp, ALeverTheGripperTwistsRoundInPlaceRefusesTheTurn) {
   FollowingWorld w;
   w.X_WG = h.ep;
   RotateOp op(RotateOp::Handle::kLever);
-  ASSERT_EQ(h.run(w, op, 10.0), OpResult::kMistake) << h.status.reason;
+  const Pose ep0 = h.ep;
+  double refused_at = -1.0;
+  const OpResult r = h.run(w, op, 10.0, [&](const RotateOp& o) {
+    if (refused_at < 0.0 && o.stage() == RotateOp::Stage::kUnwinding) refused_at = h.t;
+  });
+  ASSERT_EQ(r, OpResult::kMistake) << h.status.reason;
   EXPECT_TRUE(h.evidence.turn_refused);
   EXPECT_NE(h.status.reason.find("does not turn this way"), std::string::npos) << h.status.reason;
-  // At an arc of lever_follow_arc: 3 cm of 8 cm is 0.375 rad, 0.72 s at 30 deg/s.
+  // Refused at an arc of lever_follow_arc: 3 cm of 8 cm is 0.375 rad, 0.72 s at 30 deg/s.
   const double at = h.settings.lever_follow_arc / 0.08 / h.settings.turn_speed;
-  EXPECT_NEAR(h.t, at, 3 * h.dt);
+  EXPECT_NEAR(refused_at, at, 3 * h.dt);
   EXPECT_LT(h.status.angle, h.settings.lever_turn_angle / 2);
+  // Then turned back to where it began before the mistake, untwisting the grasp (as fast).
+  EXPECT_LT((h.ep.translation() - ep0.translation()).norm(), 1e-3);
+  EXPECT_LT(rotation_angle(h.ep.linear(), ep0.linear()), 2e-3);
+  EXPECT_NEAR(h.t, 2 * at, 6 * h.dt);
 }
 
 TEST(RotateOp, ALeverTheGripperFollowsBehindTheEquilibriumPointTurnsToTheEnd) {

@@ -47,6 +47,17 @@ bool RotateOp::lever_stays(OpContext& c, bool at_force_stop) const {
   return true;
 }
 
+OpResult RotateOp::refuse(OpContext& c) {
+  // A knob whose fingers slide round it has lost its grasp: refused at once (the planner lets go).
+  // A lever held in place is untwisted first.
+  if (handle_ == Handle::kKnob) {
+    c.evidence.turn_refused = true;
+    return OpResult::kMistake;
+  }
+  stage_ = Stage::kUnwinding;
+  return OpResult::kRunning;
+}
+
 OpResult RotateOp::step(OpContext& c) {
   const PlannerSettings& s = c.settings;
   const Eigen::Vector3d n = c.door.normal_W;
@@ -75,26 +86,27 @@ OpResult RotateOp::step(OpContext& c) {
     }
     p0_W_ = c.gripper().X_WG.translation();
     R0_W_ = c.gripper().X_WG.linear();
+    ep0_ = c.ep;
     start_t_ = c.now;
     stage_ = Stage::kTurning;
     return OpResult::kRunning;
+  }
+  if (stage_ == Stage::kUnwinding) {
+    // Back to where the turn began, the reason of the refusal kept; then the refusal.
+    if (!step_towards(c.ep, ep0_, s.unwind_speed, s.turn_speed, c.dt)) return OpResult::kRunning;
+    c.evidence.turn_refused = true;
+    return OpResult::kMistake;
   }
   // The equilibrium point turns by sense_ * turned_ about n; the gripper follows, behind it.
   measured_ = sense_ * turn_about(R0_W_, c.gripper().X_WG.linear(), n);
   c.status.angle = knob ? measured_ : turned_;
   c.status.travel = (c.gripper().X_WG.translation() - p0_W_).norm();
   if (c.force_norm() > c.stop_force()) {
-    if (lever_stays(c, true)) {
-      c.evidence.turn_refused = true;
-      return OpResult::kMistake;
-    }
+    if (lever_stays(c, true)) return refuse(c);
     c.status.reason = "handle rotation above force_limit";
     return OpResult::kDone;
   }
-  if (fingers_slide_round(c) || lever_stays(c, false)) {
-    c.evidence.turn_refused = true;
-    return OpResult::kMistake;
-  }
+  if (fingers_slide_round(c) || lever_stays(c, false)) return refuse(c);
   if (!knob && turned_ * lever_radius_ >= s.lever_follow_arc) lever_followed_ = true;
   if (knob ? measured_ >= target : turned_ >= target) {
     c.status.reason = "handle turned";

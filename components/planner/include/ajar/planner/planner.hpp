@@ -117,6 +117,9 @@ class Planner {
   // After a grasped pull or push the door refused: the next variant that is the same but for the
   // direction takes over in place, the handle still held and turned. False when there is none.
   bool switch_direction_in_place(double now);
+  // After a lever's refused turn: the next variant of the same direction from its grasp on, still
+  // holding the handle; false when there is none (the planner then lets go as for a mistake).
+  bool turn_again_in_place(double now, const std::string& reason);
   const Variant no_variant_{};  // variant() before the pattern is known
 
   // Base approach (seed 001 V): displacement dead-reckoned from the commanded base velocity, in W

@@ -142,6 +142,7 @@ struct PlannerSettings {
   // of it refuses that sense, as a knob's sliding fingers do.
   double lever_follow_arc = 0.03;   // [m]
   double lever_follow_ratio = 0.3;
+  double unwind_speed = 0.05;  // [m/s] a refused lever's turn goes back at this (and turn_speed)
   // A grasped knob holds no torque about the vertical: its two finger contacts on a round knob
   // pivot, so the loops cannot tell the gripper's yaw from the door's (seen on knob push doors:
   // the gripper yawed 7 degrees past a door at 23, then 33 N sideways and the force stop, where

@@ -14,7 +14,10 @@
 // A lever's turn whose gripper, once the equilibrium point's arc is lever_follow_arc, travelled
 // less than lever_follow_ratio of it is refused the same way: the lever is at its stop in that
 // sense and the gripper twists round it in place; so is one whose gripper, at the force stop
-// level, travelled less than that share of the arc so far.
+// level, travelled less than that share of the arc so far. A refused lever is turned back first
+// (stage kUnwinding: the equilibrium point to where the turn began, at turn_speed and
+// unwind_speed), so the kMistake leaves the grasp untwisted: the planner may turn the other way
+// still holding it.
 // status.angle: [rad] turned (a knob: measured); status.travel: [m] the measured gripper's
 // travel since the start.
 #pragma once
@@ -26,7 +29,7 @@ namespace ajar::planner {
 class RotateOp {
  public:
   enum class Handle { kLever, kKnob };
-  enum class Stage { kStart, kTurning };
+  enum class Stage { kStart, kTurning, kUnwinding };
 
   explicit RotateOp(Handle handle) : handle_(handle) {}
   OpResult step(OpContext& c);
@@ -45,6 +48,8 @@ class RotateOp {
 
   bool fingers_slide_round(OpContext& c);
   bool lever_stays(OpContext& c, bool at_force_stop) const;
+  Pose ep0_ = Pose::Identity();  // the equilibrium point where the turn began
+  OpResult refuse(OpContext& c);  // a knob's refusal at once, a lever's after unwinding
   double lever_radius_ = 0.0;  // [m] the equilibrium point's distance from the lever's pivot at the start
   bool lever_followed_ = false;  // the lever's follow check passed (it is made once)
   Eigen::Vector3d p0_W_ = Eigen::Vector3d::Zero();  // [m] measured TCP at the start

@@ -31,6 +31,7 @@ void Planner::start(const Goal& g, double now) {
   look_ = Look::kAny;
   mistakes_on_variant_ = 0;
   refused_sides_.clear();
+  unmoved_.clear();
   door_ = DoorView{};
   evidence_.door_motion_seen = false;
   enter(Phase::kPerceive, now, "perceive", "new task");
@@ -96,6 +97,30 @@ std::size_t Planner::next_variant_after(std::size_t i) const {
   return next;
 }
 
+bool Planner::lever_locked() const {
+  // A lever turns one way (the other refused as a turn); turned so, the door neither came
+  // towards the robot nor went away from it: nothing else the pattern holds will move it (seen:
+  // a locked lever door refused at 21 and 26 N, then pushed by the hook and twist, whose arm in
+  // the scan read as motion, and ended PARTIAL).
+  if (door_.type != HandleType::kLever) return false;
+  const auto refused_side = [this](Side side) {
+    return std::find(refused_sides_.begin(), refused_sides_.end(), side) != refused_sides_.end();
+  };
+  const auto unmoved = [this](Direction d, Side side) {
+    return std::find(unmoved_.begin(), unmoved_.end(), task::VariantId{d, side}) != unmoved_.end();
+  };
+  for (const auto& [turns, refused] : {std::pair{Side::kDown, Side::kUp}, std::pair{Side::kUp, Side::kDown}}) {
+    if (refused_side(refused) && !refused_side(turns) && unmoved(Direction::kPull, turns) &&
+        unmoved(Direction::kPush, turns))
+      return true;
+  }
+  return false;
+}
+
+std::string Planner::lever_locked_reason() const {
+  return "the lever turns one way only, and turned so the door neither came nor went: locked";
+}
+
 void Planner::turn_refused(double now, const std::string& reason) {
   // Not a mistake by chance but a fact about the handle: no attempt is spent on it, and every
   // variant turning it this way is skipped (a knob that does not turn counter-clockwise will not
@@ -103,6 +128,10 @@ void Planner::turn_refused(double now, const std::string& reason) {
   patterns_->record(door_.type, variant(), false);
   refused_sides_.push_back(variant().side);
   evidence_.turn_refused = false;
+  if (lever_locked()) {
+    start_retreat(now, After::kFail, Outcome::kLocked, reason + "; " + lever_locked_reason());
+    return;
+  }
   const auto was_refused = [this](Side side) {
     return std::find(refused_sides_.begin(), refused_sides_.end(), side) != refused_sides_.end();
   };
@@ -155,6 +184,7 @@ bool Planner::switch_direction_in_place(double now) {
                                   std::equal(v.ops.begin(), v.ops.end() - 1, w.ops.begin());
   if (!same_but_direction) return false;
   patterns_->record(door_.type, v, false);
+  unmoved_.push_back(v.id());
   const std::string reason = status_.reason + ": " + (w.direction == Direction::kPush ? "pushing" : "pulling") +
                              " instead, still holding the handle";
   variant_index_ = j;

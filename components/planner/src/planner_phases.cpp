@@ -158,6 +158,11 @@ void Planner::do_check(const Inputs& in, double now) {
     return;
   }
   patterns_->record(door_.type, variant(), false);
+  unmoved_.push_back(variant().id());
+  if (lever_locked()) {
+    start_retreat(now, After::kFail, Outcome::kLocked, name + " did not move the door; " + lever_locked_reason());
+    return;
+  }
   if (next_variant_after(variant_index_) < variants_.size()) {
     start_retreat(now, After::kNextVariant, Outcome::kNone, name + " did not move the door");
   } else {

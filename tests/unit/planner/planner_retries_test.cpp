@@ -311,5 +311,29 @@ TEST(PlannerCore, ALeverTurningNeitherWayIsPulledAsAFixedHandleFromTheSameGrasp)
   EXPECT_EQ(p.status().attempt, 1u);
 }
 
+// A locked door whose lever turns down only: turned down (the gripper follows the turn), the door
+// neither comes nor goes; turned up, the gripper twists round it in place. Locked, from the lever's
+// evidence, before the hook and twist are tried.
+TEST(PlannerCore, ALeverTurningOneWayWhoseDoorNeitherComesNorGoesIsLocked) {
+  Planner p(test::grasp_world_settings());
+  GraspWorld w;
+  w.locked = true;
+  std::vector<std::string> tried;
+  run(p, w, door_view(HandleType::kLever, w.handle0), goal(Direction::kAuto), 200.0,
+      [&](double, Inputs& in, const Planner& pl) {
+        const std::string v = task::to_string(pl.status().variant);
+        if (pl.phase() != Phase::kIdle && (tried.empty() || tried.back() != v)) tried.push_back(v);
+        if (pl.phase() == Phase::kOperateHandle && pl.status().variant.side == task::Side::kDown) {
+          in.gripper->X_WG.translation() = in.gripper->X_WG_eq.translation();  // the lever goes down
+          in.wrench->force_W.setZero();
+        }
+      });
+  EXPECT_EQ(p.phase(), Phase::kFailed);
+  EXPECT_EQ(p.status().outcome, task::Outcome::kLocked) << p.status().reason;
+  EXPECT_NE(p.status().reason.find("turns one way only"), std::string::npos) << p.status().reason;
+  EXPECT_EQ(tried, (std::vector<std::string>{"pull/down", "push/down", "pull/up"}));
+  EXPECT_EQ(w.q, 0.0);
+}
+
 }  // namespace
 }  // namespace ajar::planner

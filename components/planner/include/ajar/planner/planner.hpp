@@ -110,6 +110,11 @@ class Planner {
   // Sides a grasped turn was refused on (the handle does not turn that way): the variants that
   // turn it so are skipped.
   std::vector<task::Side> refused_sides_;
+  // Variants whose pull or push left the door where it was (refused by the probe, or checked
+  // without motion): with a lever's only turning sense both ways, the door is locked.
+  std::vector<task::VariantId> unmoved_;
+  bool lever_locked() const;
+  std::string lever_locked_reason() const;
   bool refused(const Variant& v) const;
   // The first variant after index i that is not refused; variants_.size() when none is left.
   std::size_t next_variant_after(std::size_t i) const;

@@ -73,3 +73,32 @@ if(TARGET ajar_cyclone_ros2_types)  # tests/integration's Cyclone DDS IDL types
     COMMAND bench_wrench_latency --samples 300 --rounds 1 --source-root ${CMAKE_SOURCE_DIR})
   set_tests_properties(bench_wrench_latency_smoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
+
+# --- the default deployment as a whole (issue 18) --------------------------------------------
+# build/bin/bench_control_loop [--seconds S] [--json FILE]: deployments/sim.pbtxt on wall time
+# through `ajar launch`; the control loop (raw F/T -> ft_sensor -> planner -> arm torque command)
+# p50/p99 and the arm's EPC period jitter and missed periods at 1 kHz, from the bus (DDS source
+# timestamps). tests/bench/bench_deployment_resources.py [--seconds S] [--json FILE]: peak RSS and
+# CPU share of every component during the default opening (sim.pbtxt as it is, /proc).
+# Domains kBenchControlLoop and kBenchDeploymentResources in tests/support/domains.hpp. Smoke cases
+# run a whole deployment (8 processes): labels bench and e2e, serialised with the e2e cases.
+set(ajar_deployment_binaries ajar ajar_sim ajar_arm ajar_tactile ajar_ft_sensor ajar_camera ajar_perception
+    ajar_planner ajar_monitor)
+set(ajar_deployment_built TRUE)
+foreach(t ${ajar_deployment_binaries})
+  if(NOT TARGET ${t})
+    set(ajar_deployment_built FALSE)
+  endif()
+endforeach()
+if(ajar_deployment_built)
+  add_executable(bench_control_loop bench_control_loop.cpp control_loop/analysis.cpp control_loop/wall_launch.cpp)
+  target_link_libraries(bench_control_loop PRIVATE ajar_runtime ajar_msgs)
+  add_dependencies(bench_control_loop ${ajar_deployment_binaries})
+  add_test(NAME bench_control_loop_smoke
+    COMMAND bench_control_loop --seconds 5 --warmup 1 --smoke --source-root ${CMAKE_SOURCE_DIR})
+  add_test(NAME bench_deployment_resources_smoke
+    COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/bench/bench_deployment_resources.py --seconds 20 --smoke
+            --source-root ${CMAKE_SOURCE_DIR} --ajar $<TARGET_FILE:ajar>)
+  set_tests_properties(bench_control_loop_smoke bench_deployment_resources_smoke
+    PROPERTIES LABELS "bench;e2e" RESOURCE_LOCK ajar_e2e TIMEOUT 400)
+endif()

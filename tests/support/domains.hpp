@@ -81,6 +81,9 @@ inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
 // planner
 inline constexpr int kPlannerNode = 70;        // data/planner_node.pbtxt
 inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
+// issue 18's benchmarks of the whole deployment (tests/bench), 72-74
+inline constexpr int kBenchControlLoop = 72;   // bench_control_loop: sim.pbtxt on wall time, --domain 72
+inline constexpr int kBenchDeploymentResources = 73;  // bench_deployment_resources.py: sim.pbtxt --domain 73
 // distributed (issue 15): hosts made as network namespaces (distributed_door_test.cpp)
 inline constexpr int kDistributedSimple = 80;  // deployments/multi_host.pbtxt, simple discovery
 inline constexpr int kDistributedServer = 81;  // the same over a Discovery Server, no multicast
@@ -128,7 +131,7 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 67> kEntries{{
+inline constexpr std::array<Entry, 69> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -165,6 +168,8 @@ inline constexpr std::array<Entry, 67> kEntries{{
     {"perception node", kPerceptionNode, 1, "perception_node_test", "perception_node.pbtxt"},
     {"planner node", kPlannerNode, 1, "planner_node_test", "planner_node.pbtxt"},
     {"planner exit", kPlannerExit, 1, "planner_node_test", "planner_exit.pbtxt"},
+    {"bench control loop (wall-time sim.pbtxt)", kBenchControlLoop, 1, "bench_control_loop"},
+    {"bench deployment resources (sim.pbtxt)", kBenchDeploymentResources, 1, "bench_deployment_resources.py"},
     {"distributed simple discovery", kDistributedSimple, 1, "distributed_door_test"},
     {"distributed discovery server", kDistributedServer, 1, "distributed_door_test"},
     {"replay through ajar launch", kReplayLaunch, 1, "replay_launch_test", "replay_launch.pbtxt"},

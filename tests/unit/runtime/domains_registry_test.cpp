@@ -114,6 +114,7 @@ TEST(DomainsRegistry, ScriptDomainsAreTheRegistrys) {
   const std::map<std::string, int> expected = {
       {"hw_emulators/traces/regenerate.sh", domain::kTraceWorldGolden},
       {"tests/bench/bridge_forwarding.sh", domain::kBridgeBench},
+      {"tests/bench/bench_deployment_resources.py", domain::kBenchDeploymentResources},
   };
   static const std::regex re(R"(--domain\s+(\d+))");
   for (const auto& [rel, want] : expected) {

@@ -91,7 +91,8 @@ foreach(t ${ajar_deployment_binaries})
   endif()
 endforeach()
 if(ajar_deployment_built)
-  add_executable(bench_control_loop bench_control_loop.cpp control_loop/analysis.cpp control_loop/wall_launch.cpp)
+  add_executable(bench_control_loop bench_control_loop.cpp control_loop/analysis.cpp control_loop/wall_launch.cpp
+    control_loop/process_stats.cpp)
   target_link_libraries(bench_control_loop PRIVATE ajar_runtime ajar_msgs)
   add_dependencies(bench_control_loop ${ajar_deployment_binaries})
   add_test(NAME bench_control_loop_smoke

@@ -16,10 +16,15 @@
 //      where its control step runs), jitter |period - 1 ms| p99, missed world steps (unanswered, or
 //      answered after the world's next step); goal p99 < 0.2 ms and < 0.1 % missed.
 // Usage: bench_control_loop [--seconds S] [--warmup S] [--start-timeout S] [--json FILE]
-//                           [--source-root DIR] [--log FILE] [--smoke]
+//                           [--source-root DIR] [--log FILE] [--rt PRIO] [--smoke]
+// --rt PRIO: the launch under `chrt -f PRIO` (every component SCHED_FIFO): what the loops give
+// without the wait for a core. Per component the bench also gives the CPU its threads used and the
+// time they waited on a run queue in the window (control_loop/process_stats.hpp): the profile of
+// where a period goes.
 // --smoke: exits 1 unless both loops were measured (at least 20 chains, 500 periods, latencies
 // positive and under 1 s). Domain kBenchControlLoop (tests/support/domains.hpp). Without --smoke
 // it exits 1 only when nothing was measured.
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -37,6 +42,7 @@
 #include "ajar/runtime/participant.hpp"
 #include "control_loop/analysis.hpp"
 #include "control_loop/bus_tap.hpp"
+#include "control_loop/process_stats.hpp"
 #include "control_loop/wall_launch.hpp"
 #include "device/ArmTorqueCommandPubSubTypes.h"
 #include "device/RawWrenchPubSubTypes.h"
@@ -51,6 +57,7 @@ struct Options {
   double seconds = 30, warmup = 3, start_timeout = 180;
   std::string json, root = ".", log;
   bool smoke = false;
+  int rt = 0;  // > 0: the whole launch SCHED_FIFO at this priority (chrt -f)
 };
 
 std::string self_dir() {
@@ -86,7 +93,7 @@ void print(const char* what, const Percentiles& p) {
 
 int usage() {
   std::fprintf(stderr, "usage: bench_control_loop [--seconds S] [--warmup S] [--start-timeout S] [--json FILE] "
-                       "[--source-root DIR] [--log FILE] [--smoke]\n");
+                       "[--source-root DIR] [--log FILE] [--rt PRIO] [--smoke]\n");
   return 2;
 }
 
@@ -105,6 +112,7 @@ int main(int argc, char** argv) {
     else if (a == "--source-root" && v) o.root = argv[++i];
     else if (a == "--log" && v) o.log = argv[++i];
     else if (a == "--smoke") o.smoke = true;
+    else if (a == "--rt" && v) o.rt = std::atoi(argv[++i]);
     else return usage();
   }
   if (o.seconds <= 0) return usage();
@@ -124,6 +132,16 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (o.rt > 0) {
+    // The bench's own threads (Fast DDS creates them from this one, and they keep its policy) at
+    // the components' priority: a starved tap would lose samples the components did not.
+    sched_param sp{};
+    sp.sched_priority = o.rt;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+      std::fprintf(stderr, "bench_control_loop: --rt %d needs CAP_SYS_NICE (run as root, or without --rt)\n", o.rt);
+      return 1;
+    }
+  }
   ajar::runtime::ParticipantOptions po;
   po.domain_id = static_cast<uint32_t>(domain);
   po.qos_file = o.root + "/deployments/qos/ajar_qos.xml";
@@ -159,7 +177,7 @@ int main(int argc, char** argv) {
               "load %s; launch output in %s\n", deployment.c_str(), domain, sysconf(_SC_NPROCESSORS_ONLN),
               load_average().c_str(), o.log.c_str());
   std::fflush(stdout);
-  Launch launch(self_dir() + "/ajar", file, domain, o.log);
+  Launch launch(self_dir() + "/ajar", file, domain, o.log, o.rt);
   // Until every stage writes: the world's F/T, the driver's wrench, the planner's EPs, the arm.
   const auto start = Steady::now();
   auto flowing = [&] { return raw.seen() > 0 && wrench.seen() > 0 && ep.seen() > 0 && torque.seen() > 0; };
@@ -183,11 +201,13 @@ int main(int argc, char** argv) {
   wait_for(o.warmup, [] { return false; });
   const std::string load_before = load_average();
   const double cpu0 = cpu_seconds_self();
+  const SchedSnapshot sched0 = sched_snapshot(launch.pid());
   const auto t0 = Steady::now();
   set_recording(true);
   wait_for(o.seconds, [] { return false; });
   set_recording(false);
   const double window = std::chrono::duration<double>(Steady::now() - t0).count();
+  const auto sched = sched_window(sched0, sched_snapshot(launch.pid()), window);
   const double bench_cpu = (cpu_seconds_self() - cpu0) / window;
   const bool ended_early = !launch.running();
   const std::string load_after = load_average();
@@ -216,6 +236,12 @@ int main(int argc, char** argv) {
   std::printf("EPC loop: missed %zu of %zu world steps (%.3f %%): unanswered %zu, late %zu; torque cmds the bench "
               "lost %zu\n", epc.unanswered + epc.late, epc.world_steps, epc.missed_percent, epc.unanswered, epc.late,
               epc.bench_lost);
+  std::printf("per component in the window, s per wall s (/proc/PID/task/*/schedstat): CPU, waiting for a core; "
+              "the thread that waited longest\n");
+  for (const auto& [name, s] : sched) {
+    std::printf("  %-12s CPU %5.2f  waiting %5.2f   %s: CPU %.2f, waiting %.2f\n", name.c_str(), s.cpu, s.wait,
+                s.top_thread.c_str(), s.top_cpu, s.top_wait);
+  }
   const bool jitter_met = epc.jitter.count > 0 && epc.jitter.p99 < 0.2;
   const bool missed_met = epc.world_steps > 0 && epc.missed_percent < 0.1;
   std::printf("goal EPC jitter p99 < 0.2 ms: %s; goal missed < 0.1 %%: %s\n", jitter_met ? "met" : "NOT met",
@@ -227,9 +253,19 @@ int main(int argc, char** argv) {
     std::snprintf(head, sizeof(head), "{\n \"benchmark\": \"control_loop\", \"seconds\": %.1f, \"load_before\": \"%s\", "
                   "\"load_after\": \"%s\", \"ended_early\": %s, \"bench_cpu_s_per_s\": %.3f,\n",
                   window, load_before.c_str(), load_after.c_str(), ended_early ? "true" : "false", bench_cpu);
-    j << head << " \"paths\": [\n";
+    j << head << " \"rt_priority\": " << o.rt << ",\n \"sched\": {";
+    bool first = true;
+    for (const auto& [name, s] : sched) {
+      char row[256];
+      std::snprintf(row, sizeof(row), "%s\n  \"%s\": {\"cpu\": %.3f, \"wait\": %.3f, \"top_thread\": \"%s\", \"top_cpu\": %.3f, "
+                    "\"top_wait\": %.3f}", first ? "" : ",", name.c_str(), s.cpu, s.wait, s.top_thread.c_str(), s.top_cpu, s.top_wait);
+      j << row;
+      first = false;
+    }
+    j << "},\n \"paths\": [\n";
+    const std::string fifo = o.rt > 0 ? " (SCHED_FIFO)" : "";
     auto path = [&](const char* name, const Percentiles& p, const std::string& more, bool last = false) {
-      j << "  {\"benchmark\": \"control_loop\", \"path\": \"" << name << "\", \"unit\": \"ms\", " << json_percentiles(p)
+      j << "  {\"benchmark\": \"control_loop\", \"path\": \"" << name << fifo << "\", \"unit\": \"ms\", " << json_percentiles(p)
         << more << "}" << (last ? "\n" : ",\n");
     };
     char more[256];
@@ -245,11 +281,12 @@ int main(int argc, char** argv) {
                   "\"bench_lost\": %zu", epc.world_steps, epc.unanswered, epc.late, epc.missed_percent, epc.bench_lost);
     path("EPC loop arm jitter |period - 1 ms|", epc.jitter, more);
     path("EPC loop world step jitter |period - 1 ms|", epc.world_jitter, "", true);
-    char goals[512];
-    std::snprintf(goals, sizeof(goals), " ],\n \"goals\": [\n  {\"goal\": \"EPC loop jitter p99 < 0.2 ms (wall, deployment running)\", "
-                  "\"value\": \"%.3f ms\", \"met\": %s},\n  {\"goal\": \"EPC loop missed periods < 0.1 %%\", "
-                  "\"value\": \"%.3f %% (%zu/%zu)\", \"met\": %s}\n ]\n}\n", epc.jitter.p99, jitter_met ? "true" : "false",
-                  epc.missed_percent, epc.unanswered + epc.late, epc.world_steps, missed_met ? "true" : "false");
+    char goals[640];
+    std::snprintf(goals, sizeof(goals), " ],\n \"goals\": [\n  {\"goal\": \"EPC loop jitter p99 < 0.2 ms (wall, deployment running)%s\", "
+                  "\"value\": \"%.3f ms\", \"met\": %s},\n  {\"goal\": \"EPC loop missed periods < 0.1 %%%s\", "
+                  "\"value\": \"%.3f %% (%zu/%zu)\", \"met\": %s}\n ]\n}\n", fifo.c_str(), epc.jitter.p99,
+                  jitter_met ? "true" : "false", fifo.c_str(), epc.missed_percent, epc.unanswered + epc.late, epc.world_steps,
+                  missed_met ? "true" : "false");
     j << goals;
   }
 

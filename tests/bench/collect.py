@@ -4,7 +4,9 @@
 Usage: collect.py OUT_DIR JSON_FILE
 OUT_DIR holds <benchmark>.txt (its stdout) and <benchmark>.status (its exit status) for every
 benchmark that ran, and wrench.json /
-wrench_rt.json (bench_wrench_latency --json, default scheduler / --rt). Each benchmark prints its own format (see its header comment);
+wrench_rt.json (bench_wrench_latency --json, default scheduler / --rt), control_loop.json
+(bench_control_loop --json) and resources.json (bench_deployment_resources.py --json), whose
+"paths" and "goals" are taken as they are. Each other benchmark prints its own format (see its header comment);
 the parsers below read those lines. A benchmark whose output has no line a parser knows is
 listed under "unparsed" in the JSON, with its exit status, never silently dropped.
 """
@@ -153,6 +155,14 @@ def main():
         if os.path.exists(wj):
             wrench[label] = json.load(open(wj))
             paths.extend(dict(p, benchmark="wrench_latency") for p in wrench[label]["paths"])
+    # Benchmarks that write their own JSON ("paths" and "goals"): the whole deployment's.
+    own_goals = []
+    for f in ("control_loop.json", "control_loop_rt.json", "resources.json"):
+        path = os.path.join(out_dir, f)
+        if os.path.exists(path):
+            d = json.load(open(path))
+            paths.extend(d.get("paths", []))
+            own_goals.extend(d.get("goals", []))
     for name, parse in PARSERS.items():
         f = os.path.join(out_dir, name + ".txt")
         if not os.path.exists(f):
@@ -173,7 +183,7 @@ def main():
         "exit_status": status,
         "paths": paths,
         "ratios": {k + label: v for label, w in wrench.items() for k, v in w["ratios"].items()},
-        "goals": goals(paths, wrench),
+        "goals": goals(paths, wrench) + own_goals,
         "unparsed": unparsed,
     }
     cam = {p["path"]: p for p in paths if p["path"].startswith("camera/frame")}
@@ -208,6 +218,15 @@ def main():
             more = "wall %s/s" % fmt(p["rate_wall"])
         if "mean" in p:
             more = "mean %.1f us" % p["mean"]
+        if p["benchmark"] == "deployment_resources":
+            more = "peak RSS %.1f MiB, CPU %.1f %% of a core%s" % (
+                p["peak_rss_mib"], p["cpu_percent"],
+                "" if p.get("cpu_share_percent") is None else ", %.1f %% of the deployment's" % p["cpu_share_percent"])
+        if p["benchmark"] == "control_loop" and "missed_percent" in p:
+            more = "missed %.3f %% of %d steps (unanswered %d, late %d)" % (
+                p["missed_percent"], p["world_steps"], p["unanswered"], p["late"])
+        elif p["benchmark"] == "control_loop" and "p99_at_write" in p:
+            more = "p99 %.2f ms with arrivals at the writes, %d chains" % (p["p99_at_write"], p["count"])
         print("%-58s %9s %9s %9s %-11s %10s  %s" % (p["path"][:58], fmt(p.get("p50")), fmt(p.get("p99")),
                                                    fmt(p.get("max")), p["unit"][:11], fmt(rate), more))
     for k, v in doc["ratios"].items():

@@ -6,9 +6,10 @@
 # (exit_status), and this script exits 0 once the JSON is written.
 #   tests/bench/run.sh            every benchmark at its full size (about 10-15 min on 2 cores)
 #   tests/bench/run.sh --quick    shorter runs (about 3 min): fewer samples, a 10 s trace, no
-#                                 perception recognition table, bench_sim without Kinect figures
+#                                 perception recognition table, bench_sim without Kinect figures,
+#                                 10 s of the wall-time control loop, the opening's first 60 s
 #   tests/bench/run.sh --only NAME[,NAME]   only those (e.g. bench_wrench_latency,bench_wrench_latency_rt)
-# bench_wrench_latency and bench_camera_frame_latency run twice: with the default scheduler (what
+# bench_wrench_latency, bench_camera_frame_latency and bench_control_loop run twice: with the default scheduler (what
 # a deployment gets on this machine) and SCHED_FIFO 20 (each path's own cost, without the wait for
 # a core): the *_rt names.
 # Builds build/ first when a benchmark is missing (the same configuration as tests/run.sh).
@@ -26,11 +27,18 @@ while [ "$#" -gt 0 ]; do
 done
 
 all=(bench_wrench_latency bench_wrench_latency_rt bench_camera_frame_latency bench_camera_frame_latency_rt bench_ft_filters bench_tactile_features bench_arm_control
-     bench_perception_pipeline bench_perception_recognition bench_trace bench_sim)
+     bench_perception_pipeline bench_perception_recognition bench_trace bench_sim bench_control_loop bench_control_loop_rt
+     bench_deployment_resources)
 if [ -n "$only" ]; then IFS=, read -r -a benches <<<"$only"; else benches=("${all[@]}"); fi
 
 missing=0
-binary() { echo "${1%_rt}"; }  # bench_wrench_latency_rt: the same binary with --rt
+# bench_wrench_latency_rt: the same binary with --rt; bench_deployment_resources (a script) needs
+# the deployment's binaries, which bench_control_loop's target builds.
+binary() { case "$1" in bench_deployment_resources) echo bench_control_loop ;; *) echo "${1%_rt}" ;; esac; }
+command_of() {
+  case "$1" in bench_deployment_resources) echo "python3 tests/bench/bench_deployment_resources.py" ;;
+               *) echo "build/bin/$(binary "$1")" ;; esac
+}
 for b in "${benches[@]}"; do [ -x "build/bin/$(binary "$b")" ] || missing=1; done
 if [ "$missing" = 1 ]; then
   export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
@@ -43,7 +51,9 @@ fi
 out=build/bench
 mkdir -p "$out"
 json_of() {
-  case "$1" in bench_wrench_latency) echo wrench.json ;; bench_wrench_latency_rt) echo wrench_rt.json ;; esac
+  case "$1" in bench_wrench_latency) echo wrench.json ;; bench_wrench_latency_rt) echo wrench_rt.json ;;
+               bench_control_loop) echo control_loop.json ;; bench_control_loop_rt) echo control_loop_rt.json ;;
+               bench_deployment_resources) echo resources.json ;; esac
 }
 # Only what this run replaces: figures of benchmarks left out (--only) stay in the table.
 for b in "${benches[@]}"; do
@@ -62,6 +72,14 @@ args_for() {
     bench_trace) [ "$quick" = 1 ] && echo "--seconds 10" || echo "--seconds 60" ;;
     bench_sim) [ "$quick" = 1 ] && echo "--seconds 3 --no-kinect" || echo "--seconds 10" ;;
     bench_perception_pipeline) [ "$quick" = 1 ] && echo "--frames 10" || echo "" ;;
+    # sim.pbtxt on wall time: the control loop and the arm's EPC loop, --seconds of recording
+    bench_control_loop) [ "$quick" = 1 ] && echo "--seconds 10 --json $out/control_loop.json" ||
+                          echo "--seconds 60 --json $out/control_loop.json" ;;
+    bench_control_loop_rt) [ "$quick" = 1 ] && echo "--seconds 10 --rt 20 --json $out/control_loop_rt.json" ||
+                             echo "--seconds 60 --rt 20 --json $out/control_loop_rt.json" ;;
+    # sim.pbtxt as it is, to its verdict (--quick: its first 60 s of wall time)
+    bench_deployment_resources) [ "$quick" = 1 ] && echo "--seconds 60 --json $out/resources.json" ||
+                                  echo "--json $out/resources.json" ;;
     *) echo "" ;;
   esac
 }
@@ -79,7 +97,8 @@ for b in "${benches[@]}"; do
   # thread SCHED_FIFO (fork and exec keep the policy).
   prefix=()
   [ "$b" = bench_camera_frame_latency_rt ] && prefix=(chrt -f 20)
-  "${prefix[@]}" "build/bin/$(binary "$b")" $(args_for "$b") >"$out/$b.txt" 2>"$out/$b.err" || status=$?
+  # shellcheck disable=SC2046
+  "${prefix[@]}" $(command_of "$b") $(args_for "$b") >"$out/$b.txt" 2>"$out/$b.err" || status=$?
   echo "$status" >"$out/$b.status"
   echo "   exit $status, $(( $(date +%s) - start )) s (output: $out/$b.txt)"
 done

@@ -64,8 +64,12 @@ std::string wall_time_variant(const std::string& deployment) {
   return out;
 }
 
-Launch::Launch(const std::string& ajar, const std::string& file, int domain, const std::string& log) {
-  std::vector<std::string> args = {ajar, "launch", file, "--domain", std::to_string(domain)};
+Launch::Launch(const std::string& ajar, const std::string& file, int domain, const std::string& log, int rt_priority) {
+  std::vector<std::string> args;
+  if (rt_priority > 0) args = {"/usr/bin/chrt", "-f", std::to_string(rt_priority)};
+  for (const std::string& a : {ajar, std::string("launch"), file, std::string("--domain"), std::to_string(domain)}) {
+    args.push_back(a);
+  }
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -80,7 +84,7 @@ Launch::Launch(const std::string& ajar, const std::string& file, int domain, con
   const int rc = posix_spawn(&pid_, argv[0], &files, &attr, argv.data(), environ);
   posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&files);
-  if (rc != 0) throw std::runtime_error("cannot start " + ajar + " (build it: cmake --build build --target ajar)");
+  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + " (build ajar: cmake --build build --target ajar)");
 }
 
 bool Launch::running() {

@@ -7,6 +7,7 @@
 #include <sys/types.h>
 
 #include <string>
+#include <vector>
 
 namespace ajar::bench::control_loop {
 
@@ -17,8 +18,10 @@ std::string wall_time_variant(const std::string& deployment);
 class Launch {
  public:
   // Starts `ajar` (the binary) `launch FILE --domain D`, output to `log` (appended), in a process
-  // group of its own so that stop() can end what it started and nothing else.
-  Launch(const std::string& ajar, const std::string& file, int domain, const std::string& log);
+  // group of its own so that stop() can end what it started and nothing else. `rt_priority` > 0:
+  // under `chrt -f PRIO`, so the launch and every component (fork and exec keep the policy) run
+  // SCHED_FIFO.
+  Launch(const std::string& ajar, const std::string& file, int domain, const std::string& log, int rt_priority = 0);
   ~Launch() { stop(); }
   Launch(const Launch&) = delete;
   Launch& operator=(const Launch&) = delete;

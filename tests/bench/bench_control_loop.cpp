@@ -204,10 +204,22 @@ int main(int argc, char** argv) {
   const SchedSnapshot sched0 = sched_snapshot(launch.pid());
   const auto t0 = Steady::now();
   set_recording(true);
-  wait_for(o.seconds, [] { return false; });
+  // Scheduler figures once a second: the last snapshot taken while the components lived counts
+  // (a launch that ends, the planner's verdict, takes its processes' figures with it).
+  SchedSnapshot sched1 = sched0;
+  auto sched1_at = t0;
+  const auto window_end = t0 + std::chrono::duration<double>(o.seconds);
+  while (Steady::now() < window_end && launch.running()) {
+    wait_for(std::min(1.0, std::chrono::duration<double>(window_end - Steady::now()).count()), [] { return false; });
+    if (!launch.running()) break;
+    SchedSnapshot now = sched_snapshot(launch.pid());
+    if (now.size() < sched0.size()) break;  // components are ending
+    sched1 = std::move(now);
+    sched1_at = Steady::now();
+  }
   set_recording(false);
   const double window = std::chrono::duration<double>(Steady::now() - t0).count();
-  const auto sched = sched_window(sched0, sched_snapshot(launch.pid()), window);
+  const auto sched = sched_window(sched0, sched1, std::chrono::duration<double>(sched1_at - t0).count());
   const double bench_cpu = (cpu_seconds_self() - cpu0) / window;
   const bool ended_early = !launch.running();
   const std::string load_after = load_average();

@@ -16,7 +16,9 @@
 //      where its control step runs), jitter |period - 1 ms| p99, missed world steps (unanswered, or
 //      answered after the world's next step); goal p99 < 0.2 ms and < 0.1 % missed.
 // Usage: bench_control_loop [--seconds S] [--warmup S] [--start-timeout S] [--json FILE]
-//                           [--source-root DIR] [--log FILE] [--rt PRIO] [--smoke]
+//                           [--source-root DIR] [--log FILE] [--rt PRIO] [--kinect-off] [--smoke]
+// --kinect-off: the world renders no Kinect frames, to see what the render costs the 1 kHz loops
+// (a diagnosis: without frames the task stays in PERCEIVE; the figures say "(Kinect off)").
 // --rt PRIO: the launch under `chrt -f PRIO` (every component SCHED_FIFO): what the loops give
 // without the wait for a core. Per component the bench also gives the CPU its threads used and the
 // time they waited on a run queue in the window (control_loop/process_stats.hpp): the profile of
@@ -58,6 +60,7 @@ struct Options {
   std::string json, root = ".", log;
   bool smoke = false;
   int rt = 0;  // > 0: the whole launch SCHED_FIFO at this priority (chrt -f)
+  bool kinect_off = false;
 };
 
 std::string self_dir() {
@@ -93,7 +96,7 @@ void print(const char* what, const Percentiles& p) {
 
 int usage() {
   std::fprintf(stderr, "usage: bench_control_loop [--seconds S] [--warmup S] [--start-timeout S] [--json FILE] "
-                       "[--source-root DIR] [--log FILE] [--rt PRIO] [--smoke]\n");
+                       "[--source-root DIR] [--log FILE] [--rt PRIO] [--kinect-off] [--smoke]\n");
   return 2;
 }
 
@@ -113,6 +116,7 @@ int main(int argc, char** argv) {
     else if (a == "--log" && v) o.log = argv[++i];
     else if (a == "--smoke") o.smoke = true;
     else if (a == "--rt" && v) o.rt = std::atoi(argv[++i]);
+    else if (a == "--kinect-off") o.kinect_off = true;
     else return usage();
   }
   if (o.seconds <= 0) return usage();
@@ -126,7 +130,7 @@ int main(int argc, char** argv) {
   const std::string file = "/tmp/bench_control_loop_" + std::to_string(getpid()) + ".pbtxt";
   if (o.log.empty()) o.log = "/tmp/bench_control_loop_" + std::to_string(getpid()) + ".log";
   try {
-    std::ofstream(file) << wall_time_variant(deployment);
+    std::ofstream(file) << wall_time_variant(deployment, o.kinect_off);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_control_loop: %s\n", e.what());
     return 2;
@@ -173,9 +177,9 @@ int main(int argc, char** argv) {
     torque.set_recording(on);
   };
 
-  std::printf("bench_control_loop: %s on wall time (CLOCK_WALL, the world in real-time mode), domain %d, %ld cores, "
-              "load %s; launch output in %s\n", deployment.c_str(), domain, sysconf(_SC_NPROCESSORS_ONLN),
-              load_average().c_str(), o.log.c_str());
+  std::printf("bench_control_loop: %s on wall time (CLOCK_WALL, the world in real-time mode%s%s), domain %d, %ld cores, "
+              "load %s; launch output in %s\n", deployment.c_str(), o.rt > 0 ? ", SCHED_FIFO" : "",
+              o.kinect_off ? ", Kinect off" : "", domain, sysconf(_SC_NPROCESSORS_ONLN), load_average().c_str(), o.log.c_str());
   std::fflush(stdout);
   Launch launch(self_dir() + "/ajar", file, domain, o.log, o.rt);
   // Until every stage writes: the world's F/T, the driver's wrench, the planner's EPs, the arm.
@@ -275,7 +279,7 @@ int main(int argc, char** argv) {
       first = false;
     }
     j << "},\n \"paths\": [\n";
-    const std::string fifo = o.rt > 0 ? " (SCHED_FIFO)" : "";
+    const std::string fifo = std::string(o.rt > 0 ? " (SCHED_FIFO)" : "") + (o.kinect_off ? " (Kinect off)" : "");
     auto path = [&](const char* name, const Percentiles& p, const std::string& more, bool last = false) {
       j << "  {\"benchmark\": \"control_loop\", \"path\": \"" << name << fifo << "\", \"unit\": \"ms\", " << json_percentiles(p)
         << more << "}" << (last ? "\n" : ",\n");

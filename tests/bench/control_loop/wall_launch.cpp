@@ -34,14 +34,15 @@ void replace_once(std::string& text, const std::string& from, const std::string&
 
 }  // namespace
 
-std::string wall_time_variant(const std::string& deployment) {
+std::string wall_time_variant(const std::string& deployment, bool kinect_off) {
   std::ifstream in(deployment);
   if (!in) throw std::runtime_error("cannot read " + deployment + " (run from the source root, or pass --source-root)");
   std::stringstream buf;
   buf << in.rdbuf();
   std::string text = buf.str();
   replace_once(text, "clock: CLOCK_SIM", "clock: CLOCK_WALL", deployment);
-  replace_once(text, "lockstep: true", "lockstep: false", deployment);
+  replace_once(text, "lockstep: true", kinect_off ? "lockstep: false overrides { kinect_rate_hz: -1 }" : "lockstep: false",
+               deployment);
   // Every quoted file name (world, robot, QoS file) is relative to the deployment's directory.
   const std::string dir = directory_of(deployment);
   std::string out;

@@ -12,8 +12,9 @@
 namespace ajar::bench::control_loop {
 
 // The wall-time variant of `deployment` (a CLOCK_SIM lockstep file); throws naming what it could
-// not read or change.
-std::string wall_time_variant(const std::string& deployment);
+// not read or change. `kinect_off`: the world renders no Kinect frames (a diagnosis only: without
+// frames perception finds no handle and the task does not get past PERCEIVE).
+std::string wall_time_variant(const std::string& deployment, bool kinect_off = false);
 
 class Launch {
  public:

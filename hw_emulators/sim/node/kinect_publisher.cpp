@@ -1,5 +1,8 @@
 #include "kinect_publisher.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <cstring>
 
@@ -9,6 +12,23 @@
 #include "ajar/sim/kinect_renderer.hpp"
 
 namespace ajar::sim {
+namespace {
+
+// A world started real-time (`chrt -f`, for a wall-time deployment's 1 kHz loops): the render
+// thread, and Mesa's llvmpipe threads it starts (they inherit its policy), run SCHED_OTHER. At the
+// stepping thread's own FIFO priority they kept both cores for milliseconds per frame, and a
+// SCHED_FIFO thread is never preempted by its equals: the world's 1 ms steps came up to 5 ms late
+// (bench_control_loop --rt 20: the arm's period jitter p99 1.6 ms, 0.11 ms with the Kinect off).
+void render_outside_real_time() {
+  int policy = SCHED_OTHER;
+  sched_param param{};
+  if (pthread_getschedparam(pthread_self(), &policy, &param) != 0) return;
+  if (policy != SCHED_FIFO && policy != SCHED_RR) return;
+  param.sched_priority = 0;
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &param);
+}
+
+}  // namespace
 
 KinectPublisher::KinectPublisher(ajar::runtime::NodeContext& ctx, const World& world, bool lockstep, uint64_t seed)
     : ctx_(ctx), lockstep_(lockstep), seed_(seed), noise_(!world.config().noise().kinect_noise_off()) {
@@ -64,6 +84,7 @@ void KinectPublisher::publish(const Job& job) {
 }
 
 void KinectPublisher::render_loop(const World& world) {
+  render_outside_real_time();  // before the renderer starts Mesa's threads
   std::unique_ptr<KinectRenderer> renderer;
   try {
     const int ds = static_cast<int>(std::max<uint32_t>(1, world.config().kinect().downsample()));

@@ -97,7 +97,7 @@ if(ajar_deployment_built)
   add_dependencies(bench_control_loop ${ajar_deployment_binaries})
   # Its rules (which step and torque a raw sample is traced to, what a missed period is) on hand-made records.
   ajar_add_gtest(bench_control_loop_analysis_test SOURCES control_loop/analysis_test.cpp control_loop/analysis.cpp
-    LABELS "unit;bench")
+    LABELS unit)
   add_test(NAME bench_control_loop_smoke
     COMMAND bench_control_loop --seconds 5 --warmup 1 --smoke --source-root ${CMAKE_SOURCE_DIR})
   add_test(NAME bench_deployment_resources_smoke

@@ -14,6 +14,7 @@ core over the run's wall time and as its share of all components' CPU.
 Usage: bench_deployment_resources.py [--seconds S] [--interval S] [--json FILE] [--source-root DIR]
                                      [--log FILE] [--ajar BINARY] [--smoke]
 --smoke: exits 1 unless every component of the deployment was sampled with a peak RSS and some CPU.
+Exits 1 also when the launch ended with a failure by itself (the figures are printed all the same).
 Domain kBenchDeploymentResources (73) of tests/support/domains.hpp, claimed as tests claim theirs
 (the same lock file), so two runs never share it.
 """
@@ -177,6 +178,10 @@ def main():
     if o.smoke and missing:
         print("bench_deployment_resources --smoke: no peak RSS or no CPU sampled for %s (see %s)" %
               (", ".join(missing), log), file=sys.stderr)
+        return 1
+    if not stopped_by_us and launch.returncode != 0:
+        print("bench_deployment_resources: the launch ended with exit %d (a failed opening or component; see %s): "
+              "the figures above are of that run" % (launch.returncode, log), file=sys.stderr)
         return 1
     return 0 if by_name else 1
 

@@ -197,6 +197,25 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   endforeach()
 endif()
 
+# --- a network cut between hosts (issue 15): kNetworkCut (network_cut_test.cpp) ----------------
+# arm_pc's link cut for 5 s mid-pull, three hosts as network namespaces (root): about a minute
+# and a half of both cores, with the e2e group alone on the machine (resource lock ajar_e2e).
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
+   AND TARGET ajar_tactile AND TARGET ajar_ft_sensor)
+  add_executable(network_cut_test network_cut_test.cpp)
+  target_link_libraries(network_cut_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer ajar_sim_observed_door
+    GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(network_cut_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(network_cut_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(network_cut_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor)
+  add_test(NAME NetworkCut.ArmPcCutMidPull
+    COMMAND network_cut_test --gtest_filter=NetworkCut.TheArmPcCutMidPullHoldsAndTheTaskResumesWhenTheLinkReturns
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(NetworkCut.ArmPcCutMidPull PROPERTIES RESOURCE_LOCK ajar_e2e TIMEOUT 700
+    LABELS "e2e;distributed;faults")
+endif()
+
 # --- faults (issue 15): kFaultKill* (tests/support/domains.hpp) ---------------------------------
 # kill -9 of a component mid-task through `ajar launch` (fault_kill_test.cpp): one CTest case per
 # component killed, with the e2e group alone on the machine (resource lock ajar_e2e). The Kinect

@@ -61,6 +61,11 @@ class NetnsHosts {
     return {"/bin/sh", "-c", line};
   }
 
+  /// Pulls `host`'s cable (its bridge port down; netns_hosts.sh cut) or plugs it in again
+  /// (restore). Empty string on success, else what the script said.
+  std::string cut(const std::string& host) const { return link(host, "cut"); }
+  std::string restore(const std::string& host) const { return link(host, "restore"); }
+
   struct LinkBytes {
     uint64_t rx = 0, tx = 0;
   };
@@ -101,6 +106,10 @@ class NetnsHosts {
   }
 
  private:
+  std::string link(const std::string& host, const char* verb) const {
+    const CommandResult r = run_command(script() + " " + verb + " " + prefix_ + " " + host, 10);
+    return r.exit_code == 0 ? "" : std::string(verb) + " " + host + " failed: " + r.output;
+  }
   static std::string script() { return source_dir() + "/tests/integration/netns_hosts.sh"; }
   std::string prefix_;
   std::vector<std::string> hosts_;

@@ -6,6 +6,8 @@
 #   netns_hosts.sh up PREFIX SUBNET [--no-multicast] HOST...   host i gets SUBNET.i/24 (from 1)
 #   netns_hosts.sh down PREFIX                                  deletes every namespace PREFIX*
 #   netns_hosts.sh check                                        can namespaces be made here? why not
+#   netns_hosts.sh cut PREFIX HOST                              pulls HOST's cable: its bridge port down
+#   netns_hosts.sh restore PREFIX HOST                          plugs it in again (port up, carrier back)
 #
 # Namespaces are named PREFIX<host> and PREFIXbridge; run a command on a host with
 # `ip netns exec PREFIX<host> CMD`. --no-multicast: the bridge forwards no multicast frame
@@ -87,9 +89,32 @@ up() {
   done
 }
 
+# The bridge's end of HOST's veth (its port), found from eth0's peer index, so HOST itself is not
+# touched: its eth0 stays configured (address and routes, the multicast route too) and only loses
+# carrier, as when a cable or a switch port fails. (Setting eth0 itself down would make the kernel
+# drop its routes, and the multicast route added at `up` would not come back.)
+bridge_port() {
+  local prefix=$1 host=$2
+  local peer
+  peer=$(ip -n "${prefix}${host}" -o link show dev eth0 2>/dev/null | sed -n 's/^[0-9]*: eth0@if\([0-9]*\):.*/\1/p')
+  [ -n "$peer" ] || die "host $host: no eth0 in namespace ${prefix}${host} (made by 'up'?)"
+  local port
+  port=$(ip -n "${prefix}bridge" -o link show 2>/dev/null | awk -F': ' -v i="$peer" '$1 == i { sub(/@.*/, "", $2); print $2 }')
+  [ -n "$port" ] || die "host $host: its eth0's peer (index $peer) is not in namespace ${prefix}bridge"
+  echo "$port"
+}
+
+set_link() {
+  local prefix=$1 host=$2 state=$3
+  local port; port=$(bridge_port "$prefix" "$host")
+  ip -n "${prefix}bridge" link set "$port" "$state"
+}
+
 case "${1:-}" in
+  cut) shift; [ "$#" -eq 2 ] || die "usage: cut PREFIX HOST"; set_link "$1" "$2" down ;;
+  restore) shift; [ "$#" -eq 2 ] || die "usage: restore PREFIX HOST"; set_link "$1" "$2" up ;;
   up) shift; [ "$#" -ge 3 ] || die "usage: up PREFIX SUBNET [--no-multicast] HOST..."; up "$@" ;;
   down) shift; [ "$#" -eq 1 ] || die "usage: down PREFIX"; down "$1" ;;
   check) check; echo "network namespaces can be made here" ;;
-  *) die "usage: netns_hosts.sh up PREFIX SUBNET [--no-multicast] HOST... | down PREFIX | check" ;;
+  *) die "usage: netns_hosts.sh up PREFIX SUBNET [--no-multicast] HOST... | down PREFIX | check | cut|restore PREFIX HOST" ;;
 esac

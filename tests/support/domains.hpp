@@ -122,13 +122,15 @@ inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglov
 inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
 inline constexpr int kBridgePlanner = 212;  // data/bridge_planner.pbtxt: the planner takes a goal from Foxglove
 inline constexpr int kBridgeBench = 213;    // tests/bench/bridge_forwarding.sh (bridge_live.pbtxt --domain 213)
-// Standby drivers and swaps (tests/integration/swap_standby_test.cpp), 220-229
+// Standby drivers and swaps (tests/integration/swap_standby_test.cpp), 220-221
 inline constexpr int kSwapStandby = 220;     // the F/T driver killed mid-pull, its standby takes over
 inline constexpr int kSwapPerception = 221;  // perception strategies swapped mid-task
+// Network cut, nonsense and floods, owned driver outputs (issue 15), 222-231
+inline constexpr int kNetworkCut = 222;  // network_cut_test: arm_pc's cable pulled mid-pull
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 67> kEntries{{
+inline constexpr std::array<Entry, 68> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -196,6 +198,7 @@ inline constexpr std::array<Entry, 67> kEntries{{
     {"security: the default door, secure", kSecurityDoor, 1, "secure_door_e2e_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
+    {"network cut mid-task", kNetworkCut, 1, "network_cut_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

@@ -5,6 +5,11 @@
   Every profile exists as <data_writer> and <data_reader> of the same name.
 
   sensor        best effort, keep last 5, deadline 200 ms: 30-100 Hz sensor streams
+  sensor_network  sensor, but reliable (heartbeat every 50 ms): a sensor stream that crosses
+                hosts in lockstep (hw/gripper/state to the arm on another host). The lockstep
+                world waits until every reader has taken every sample; a best-effort sample lost
+                on the network (a cut, a full socket buffer) is never sent again and stalls the
+                world for good (seen: network_cut_test, 2026-12-24), a reliable one is repaired.
   sensor_1khz   best effort, keep last 20, deadline 50 ms: 1 kHz F/T
   sensor_1khz_owned  sensor_1khz with EXCLUSIVE ownership: the F/T driver's outputs (ft/wrench,
                 ft/wrench_world, ft/status). Of several drivers writing them (a primary and its
@@ -85,6 +90,18 @@
     </data_writer>
     <data_reader profile_name="sensor">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="sensor_network">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="sensor_network">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
     </data_reader>

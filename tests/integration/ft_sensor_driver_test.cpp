@@ -213,6 +213,86 @@ TEST(FtSensorDriver, NonsenseSamplesAreHeldCountedAndLoggedWithoutACrash) {
   EXPECT_EQ(driver.stop(20s), 0) << driver.log();
 }
 
+// A flood (README "Faults"): hw/ft/raw at 10 kHz, ten times the driver's rate_hz (1000), for
+// 300 ms of device time. Held: the outputs keep 1 kHz (at most one per millisecond of stamps, the
+// filters' windows count samples of that rate); flagged: ft/status counts the dropped ones in
+// rejected_samples; reported: the log says the stream comes faster than rate_hz; no crash: the
+// driver serves on at its rate and stops with 0. (Best effort on the loopback: the test paces
+// the flood on the outputs so that what it counts was sent, not lost in a socket buffer.)
+TEST(FtSensorDriver, AFloodOfTenTimesItsRateIsHeldToItsRateCountedAndLogged) {
+  constexpr int kDomain = ajar::test::domain::kFtSensorFlood;
+  ajar::test::domain::Claim claim(kDomain);
+  ASSERT_TRUE(claim.ok()) << claim.error();
+  ajar::runtime::ParticipantOptions options;
+  options.domain_id = kDomain;
+  options.qos_file = kSource + "/deployments/qos/ajar_qos.xml";
+  options.name = "ft_sensor_driver_test";
+  ajar::runtime::Participant participant(options);
+  auto raw_writer = participant.make_writer<device::msg::RawWrenchPubSubType>("hw/ft/raw", "sensor_1khz");
+  Latest<ajar::msg::WrenchStatus> status;
+  constexpr uint64_t kFloodFrom = 2'000'000'000ull;  // [ns] of device time: the flood's first stamp, after the warm-up
+  std::atomic<uint64_t> flood_outputs{0}, outputs{0};
+  auto wrench_reader = participant.make_reader<geometry_msgs::msg::WrenchStampedPubSubType>(
+      "ft/wrench", "sensor_1khz_owned", [&](const geometry_msgs::msg::WrenchStamped& m) {
+        const uint64_t t = static_cast<uint64_t>(m.header().stamp().sec()) * 1'000'000'000ull + m.header().stamp().nanosec();
+        ++outputs;
+        if (t >= 300'000'000'000ull + kFloodFrom) ++flood_outputs;
+      });
+  auto status_reader = participant.make_reader<ajar::msg::WrenchStatusPubSubType>(
+      "ft/status", "state", [&](const ajar::msg::WrenchStatus& m) { status.set(m); });
+  ChildProcess driver = start("ft_sensor_driver.pbtxt", "ft_sensor_driver_flood_test.log", kDomain);
+  ASSERT_TRUE(driver.started());
+  for (const ajar::runtime::EndpointStatus* e : std::initializer_list<const ajar::runtime::EndpointStatus*>{
+           raw_writer.get(), wrench_reader.get(), status_reader.get()}) {
+    ASSERT_TRUE(e->wait_for_matched(1, 30s)) << driver.log();
+  }
+  device::msg::RawWrench good;
+  good.force_S({10.0, 0.0, 0.0});
+  auto stamp = [](device::msg::RawWrench& r, uint64_t at_ns) {
+    const uint64_t t = 300'000'000'000ull + at_ns;
+    r.stamp().sec(static_cast<int32_t>(t / 1'000'000'000ull));
+    r.stamp().nanosec(static_cast<uint32_t>(t % 1'000'000'000ull));
+  };
+  // Warm-up at 1 kHz until the driver answers (the lifecycle gate drops samples before activation).
+  bool answered = false;
+  for (uint64_t ms = 1; ms < 1900 && !answered; ++ms) {
+    stamp(good, ms * 1'000'000ull);
+    raw_writer->publish(good);
+    answered = status.wait_for(2ms, [](const auto& s) { return s.settled(); });
+  }
+  ASSERT_TRUE(answered) << driver.log();
+  const uint32_t rejected_before = status.get().rejected_samples();
+  // The flood: ten samples per millisecond of stamps, each millisecond's ten published together;
+  // the next millisecond once the driver has answered this one (or after 20 ms).
+  constexpr int kFloodMs = 300, kPerMs = 10;
+  for (int ms = 0; ms < kFloodMs; ++ms) {
+    for (int k = 0; k < kPerMs; ++k) {
+      stamp(good, kFloodFrom + static_cast<uint64_t>(ms) * 1'000'000ull + static_cast<uint64_t>(k) * 100'000ull);
+      raw_writer->publish(good);
+    }
+    status.wait_for(20ms, [&](const auto&) { return flood_outputs.load() >= static_cast<uint64_t>(ms + 1); });
+  }
+  // Its rate again: the driver serves on.
+  const uint64_t after_flood = outputs.load();
+  bool serving = false;
+  for (int ms = kFloodMs; ms < kFloodMs + 2000 && !serving; ++ms) {
+    stamp(good, kFloodFrom + static_cast<uint64_t>(ms) * 1'000'000ull);
+    raw_writer->publish(good);
+    serving = status.wait_for(2ms, [&](const auto&) { return outputs.load() >= after_flood + 20; });
+  }
+  const uint64_t in_flood = flood_outputs.load() - (outputs.load() - after_flood);
+  const uint32_t rejected = status.get().rejected_samples() - rejected_before;
+  std::printf("FLOOD ft_sensor: %d samples sent in %d ms of stamps, %llu outputs stamped in it, %u rejected\n",
+              kFloodMs * kPerMs, kFloodMs, static_cast<unsigned long long>(in_flood), rejected);
+  EXPECT_TRUE(serving) << "the driver did not serve on after the flood\n" << driver.log();
+  EXPECT_LE(in_flood, static_cast<uint64_t>(kFloodMs + 1)) << "the flood came out: more than one output per ms";
+  EXPECT_GE(in_flood, static_cast<uint64_t>(kFloodMs / 2)) << "the driver's rate fell under the flood";
+  EXPECT_GE(rejected, static_cast<uint32_t>(kFloodMs * (kPerMs - 1) / 2)) << "ft/status did not count the dropped samples";
+  const std::string log = driver.log();
+  EXPECT_NE(log.find("comes faster than rate_hz"), std::string::npos) << log;
+  EXPECT_EQ(driver.stop(20s), 0) << driver.log();
+}
+
 // One domain, one run after another, the way e2e cases and repeated launches reuse domains: the
 // driver once segfaulted when a domain was used again. Each run has a new test participant and a
 // new driver; the first two drivers are killed with SIGKILL (their shared-memory segments and

@@ -74,6 +74,14 @@ ajar::sim::DoorGeometry lever_pull_door() {
   return g;
 }
 
+// Every sample that crosses arm_pc's link must survive the cut: the lockstep world waits until
+// each reader took each sample, and a best-effort sample lost is never sent again (the first run
+// of this test stalled for good so: "arm has not taken 1 sample(s) of hw/gripper/state"). The rest
+// is reliable (arm/*, hw/gripper/cmd, sim/lockstep) or sent again by the world while it waits
+// (hw/arm/state, clock); hw/gripper/state (100 Hz, QoS "sensor") is bound to "sensor_network",
+// as in deployments/multi_host.pbtxt, for the world that writes it and the arm that reads it.
+constexpr char kGripperStateAcross[] = " topics { name: \"hw/gripper/state\" qos_profile: \"sensor_network\" }";
+
 std::string write_deployment(int domain) {
   const std::string src = source_dir();
   const auto door = lever_pull_door();
@@ -87,11 +95,12 @@ std::string write_deployment(int domain) {
     f << "hosts { name: \"" << kHosts[i] << "\" address: \"" << kSubnet << "." << i + 1 << "\" }\n";
   }
   f << "components { name: \"sim\" kind: \"sim\" host: \"sensor_pc\" sim { world: \"" << src
-    << "/hw_emulators/worlds/lever_pull.pbtxt\" lockstep: true seed: 1 overrides { kinect_rate_hz: -1 } } }\n"
+    << "/hw_emulators/worlds/lever_pull.pbtxt\" lockstep: true seed: 1 overrides { kinect_rate_hz: -1 } }"
+    << kGripperStateAcross << " }\n"
     << "components { name: \"tactile\" kind: \"tactile\" host: \"sensor_pc\" source: SOURCE_BUS tactile { } }\n"
     << "components { name: \"ft_sensor\" kind: \"ft_sensor\" host: \"sensor_pc\" source: SOURCE_BUS"
     << " ft_sensor { tare_on_start: true } }\n"
-    << "components { name: \"arm\" kind: \"arm\" host: \"arm_pc\" arm { robot: \"" << src
+    << "components { name: \"arm\" kind: \"arm\" host: \"arm_pc\"" << kGripperStateAcross << " arm { robot: \"" << src
     << "/deployments/robots/iiwa14.pbtxt\" } }\n"
     << "components { name: \"planner\" kind: \"planner\" host: \"planning_pc\" planner { designated_point_W: ["
     << -door.robot_x - door.standoff << ", " << -door.robot_y << ", " << door.height
@@ -195,10 +204,10 @@ TEST(NetworkCut, TheArmPcCutMidPullHoldsAndTheTaskResumesWhenTheLinkReturns) {
   }
 
   // The cut.
-  const auto before = net.link_bytes(kCutHost);
   const double sim_at_cut = observer.sim_now();
   const std::string cut_error = net.cut(kCutHost);
   const auto cut_at = std::chrono::steady_clock::now();
+  const auto before = net.link_bytes(kCutHost);  // from the cut on: nothing in flight counts
   if (!cut_error.empty()) {
     stop_all();
     FAIL() << cut_error;

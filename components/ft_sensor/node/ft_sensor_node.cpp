@@ -63,6 +63,8 @@ FtSensorNode::FtSensorNode(runtime::NodeContext& ctx) : runtime::Node(ctx), proc
           ctx_.log().warn("no {} sample within its QoS deadline: F/T outputs paused", raw_reader_->topic());
         }
       });
+      flood_guard_ = runtime::StreamGuard(params.rate_hz() > 0 ? params.rate_hz() : 1000.0);
+      flood_check_ = true;
       ctx.log().info("source bus: {} -> {}, {}, {} (pose from {}, tare on {})", raw_reader_->topic(),
                      wrench_writer_->topic(), world_writer_->topic(), status_writer_->topic(),
                      pose_reader_->topic(), tare_reader_->topic());
@@ -197,6 +199,18 @@ void FtSensorNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, const 
       (raw_stamp.sec() == 0 && raw_stamp.nanosec() == 0) ? runtime::to_msg(ctx_.clock().now()) : raw_stamp;
   if (const auto* o = orientations_.before(runtime::from_msg(stamp))) processor_.set_gripper_orientation(o->stamp, o->q_WG);
   const std::uint32_t rejected_before = out_.rejected_samples;
+  // The rate is judged on samples that are otherwise sound: a NaN taken into the schedule would
+  // push the next good sample out as a flood (the processor drops and counts the NaN).
+  if (flood_check_ && std::all_of(raw_S.begin(), raw_S.end(), [](double v) { return std::isfinite(v); }) &&
+      flood_guard_.check(seconds(stamp)) == runtime::StreamGuard::Verdict::kFlood) {
+    if (runtime::StreamGuard::should_log(flood_guard_.flood_dropped())) {
+      ctx_.log().warn("hw/ft/raw comes faster than rate_hz {:.0f} Hz (a sample {:.6f} s after the last taken, at "
+                      "{:.6f} s): samples past the rate dropped ({} so far); set the device's rate or rate_hz",
+                      1.0 / flood_guard_.nominal_period(), seconds(stamp) - flood_guard_.last_taken(),
+                      flood_guard_.last_taken(), flood_guard_.flood_dropped());
+    }
+    return;  // counted by the guard: ft/status reports the processor's rejections and these
+  }
   const double last_stamp = processor_.last_stamp();
   const std::uint32_t restarts_before = processor_.source_restarts();
   if (!processor_.process(seconds(stamp), raw_S, out_)) {
@@ -236,7 +250,7 @@ void FtSensorNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, const 
   status_msg_.tare_pending(out_.tare_pending);
   status_msg_.bias_S() = out_.bias_S;
   status_msg_.pose_age(out_.pose_age);
-  status_msg_.rejected_samples(out_.rejected_samples);
+  status_msg_.rejected_samples(out_.rejected_samples + static_cast<std::uint32_t>(flood_guard_.flood_dropped()));
   status_writer_->publish(status_msg_);
 
   if (out_.any_saturated && !was_saturated_) {

@@ -31,6 +31,11 @@
 // every 1000th, with the stamps). Stamps going back further are a source that started again (a
 // looped trace): taken, logged. Out-of-range values raise the saturation flags. The IDL's fixed
 // arrays (force_S[3], torque_S[3]) leave no size to get wrong: a short payload does not decode.
+// A flood (source bus or replay: hw/ft/raw faster than rate_hz, default 1000 Hz, e.g. 10x): the
+// samples are taken on the schedule of rate_hz, each at most half a period early, the others
+// dropped, counted in rejected_samples and logged the same way (ajar/runtime/stream_guard.hpp), so
+// the outputs and the filters, whose windows count samples of rate_hz, keep their rate. Not on
+// the hardware source, whose stamps are the host's arrival times (a burst after a delay is no flood).
 // Until the first pose arrives ft/wrench still carries the gripper weight (status says
 // gravity_compensated = false). Topic names and QoS profiles are defaults the deployment may remap.
 #pragma once
@@ -49,6 +54,7 @@
 #include "ajar/ft_sensor/processor.hpp"
 #include "ajar/runtime/node.hpp"
 #include "ajar/runtime/sample_hold.hpp"
+#include "ajar/runtime/stream_guard.hpp"
 #include "device/RawWrenchPubSubTypes.h"
 #include "geometry_msgs/WrenchStampedPubSubTypes.h"
 
@@ -78,6 +84,8 @@ class FtSensorNode final : public runtime::Node {
   };
   runtime::SampleHold<Orientation> orientations_;
   FtOutput out_;
+  runtime::StreamGuard flood_guard_;  // bus and replay only (device stamps); under mutex_
+  bool flood_check_ = false;
   geometry_msgs::msg::WrenchStamped wrench_msg_;
   geometry_msgs::msg::WrenchStamped world_msg_;
   ajar::msg::WrenchStatus status_msg_;

@@ -53,6 +53,7 @@ constexpr auto kCutFor = 5s;            // wall: beyond the 1 s command liveline
 constexpr double kFrozenSim = 0.02;     // [s] sim time may pass during the cut (the step under way, one 100 Hz pose)
 constexpr auto kRecoverWithin = 30s;    // wall, after the restore: rediscovery is not needed, repairs are
 constexpr double kMaxStep = 0.005;      // [m] per sample: larger is a jump
+constexpr double kJumpWindow = 0.5;     // [s] sim, after the cut's end: where the arm is checked for jumps
 constexpr double kForceLimit = 45.0;    // [N] seed 001
 constexpr double kSuccessOpen = 0.524;  // [rad] seed 001's 35 degrees less 5, as e2e_door_test
 const std::vector<std::string> kHosts = {"sensor_pc", "arm_pc", "planning_pc"};
@@ -204,10 +205,12 @@ TEST(NetworkCut, TheArmPcCutMidPullHoldsAndTheTaskResumesWhenTheLinkReturns) {
   }
 
   // The cut.
-  const double sim_at_cut = observer.sim_now();
+  const double sim_before_cut = observer.sim_now();
   const std::string cut_error = net.cut(kCutHost);
   const auto cut_at = std::chrono::steady_clock::now();
-  const auto before = net.link_bytes(kCutHost);  // from the cut on: nothing in flight counts
+  // From here on the link is down (the script took some 30 ms, in which the world went on).
+  const auto before = net.link_bytes(kCutHost);
+  const double sim_at_cut = observer.sim_now();
   if (!cut_error.empty()) {
     stop_all();
     FAIL() << cut_error;
@@ -240,19 +243,23 @@ TEST(NetworkCut, TheArmPcCutMidPullHoldsAndTheTaskResumesWhenTheLinkReturns) {
   const bool arm_ended = ended && launches[1]->wait_for_exit(60s, arm_code);
   stop_all();
 
-  // Hold: the largest steps of the measured and the commanded pose after the cut.
+  // Hold: the largest steps of the measured and the commanded pose from the cut until kJumpWindow
+  // of sim time after it (where a jump on the link's return would be; after that the task goes on,
+  // and the release and back-off move the commanded pose 17 mm per 20 ms by design).
   double arm_step = 0, arm_before = 0, command_step = 0;
   box.read([&] {
     for (size_t i = 1; i < measured.size(); ++i) {
       const double d = ajar::test::distance(measured[i].X_WG, measured[i - 1].X_WG);
-      if (measured[i].t <= sim_at_cut) {
+      if (measured[i].t <= sim_before_cut) {
         arm_before = std::max(arm_before, d);
-      } else {
+      } else if (measured[i].t <= sim_at_restore + kJumpWindow) {
         arm_step = std::max(arm_step, d);
       }
     }
     for (size_t i = 1; i < commanded.size(); ++i) {
-      if (commanded[i].t > sim_at_cut) command_step = std::max(command_step, ajar::test::distance(commanded[i].X_WG, commanded[i - 1].X_WG));
+      if (commanded[i].t > sim_before_cut && commanded[i].t <= sim_at_restore + kJumpWindow) {
+        command_step = std::max(command_step, ajar::test::distance(commanded[i].X_WG, commanded[i - 1].X_WG));
+      }
     }
     return 0;
   });
@@ -264,11 +271,11 @@ TEST(NetworkCut, TheArmPcCutMidPullHoldsAndTheTaskResumesWhenTheLinkReturns) {
   for (const auto& e : fig.event_samples) kinds += (kinds.empty() ? "" : ", ") + e.kind_name() + " from " + e.source();
   const std::string sensor_log = read_file(logs[0]), arm_log = read_file(logs[1]), planning_log = read_file(logs[2]);
   const uint64_t rx_cut = during.rx - before.rx, tx_cut = during.tx - before.tx;
-  std::printf("NETWORK_CUT host=%s open_at=%.3fs cut_at_sim=%.3fs sim_during_cut=+%.3fs cut_wall=%.2fs "
+  std::printf("NETWORK_CUT host=%s open_at=%.3fs before_cut_sim=%.3fs cut_at_sim=%.3fs sim_during_cut=+%.3fs cut_wall=%.2fs "
               "arm_pc_bytes_during_cut rx=%llu tx=%llu recovered_wall=%.2fs largest_step_mm(arm before/after=%.2f/%.2f "
               "command after=%.2f) exit=%d/%d/%d final=%s at %.3fs door_then=%.3frad (%.1f deg) max_force=%.1fN "
               "wall=%.1fs events=[%s]\n",
-              kCutHost, open_at, sim_at_cut, sim_at_restore - sim_at_cut, cut_s,
+              kCutHost, open_at, sim_before_cut, sim_at_cut, sim_at_restore - sim_at_cut, cut_s,
               static_cast<unsigned long long>(rx_cut), static_cast<unsigned long long>(tx_cut), recover_s,
               arm_before * 1e3, arm_step * 1e3, command_step * 1e3, sensor_code, arm_code, planning_code,
               final_event ? final_event->kind_name().c_str() : "none", final_t, angle, angle * 180 / M_PI,

@@ -128,10 +128,11 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 // Network cut, nonsense and floods, owned driver outputs (issue 15), 222-231
 inline constexpr int kNetworkCut = 222;     // network_cut_test: arm_pc's cable pulled mid-pull
 inline constexpr int kFtSensorFlood = 223;  // ft_sensor_driver.pbtxt, --domain 223: hw/ft/raw at 10x
+inline constexpr int kTactileNonsense = 224;  // tactile_driver.pbtxt, --domain 224: nonsense and a flood
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 69> kEntries{{
+inline constexpr std::array<Entry, 70> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -201,6 +202,7 @@ inline constexpr std::array<Entry, 69> kEntries{{
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
     {"network cut mid-task", kNetworkCut, 1, "network_cut_test"},
     {"ft_sensor flood", kFtSensorFlood, 1, "ft_sensor_driver_test"},
+    {"tactile nonsense and flood", kTactileNonsense, 1, "tactile_driver_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

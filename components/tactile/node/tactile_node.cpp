@@ -12,6 +12,8 @@ namespace ajar::tactile {
 
 namespace {
 
+constexpr std::uint16_t kMaxCount = 4095;  // 12-bit counts (idl/msg/device/TactileRaw.idl)
+
 TactileConfig config_of(const runtime::NodeContext& ctx) {
   try {
     return tactile_config_from_parameters(ctx.component().tactile());
@@ -63,6 +65,8 @@ TactileNode::TactileNode(runtime::NodeContext& ctx) : runtime::Node(ctx), proces
           ctx_.log().warn("no {} sample within its QoS deadline: tactile outputs paused", raw_reader_->topic());
         }
       });
+      stream_guard_ = runtime::StreamGuard(params.rate_hz() > 0 ? params.rate_hz() : kDefaultRateHz);
+      guard_frames_ = true;
       ctx.log().info("source bus: {} -> {}, {} (h from {})", raw_reader_->topic(), frame_writer_->topic(),
                      features_writer_->topic(), gripper_reader_->topic());
       break;
@@ -93,6 +97,7 @@ TactileNode::TactileNode(runtime::NodeContext& ctx) : runtime::Node(ctx), proces
 void TactileNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, std::uint32_t sequence_number,
                          const std::array<std::uint16_t, kCells>& counts) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!accept(raw_stamp, sequence_number, counts)) return;
   if (deadline_reported_.exchange(false)) ctx_.log().info("{} samples again", raw_reader_ ? raw_reader_->topic() : "device");
   // A device without timestamps (stamp 0) gets the node's Clock, so stamps stay monotonic.
   const builtin_interfaces::msg::Time stamp =
@@ -126,6 +131,48 @@ void TactileNode::on_raw(const builtin_interfaces::msg::Time& raw_stamp, std::ui
     ctx_.log().info("first frame #{}: finger A {:.3f} N, finger B {:.3f} N, h {:.4f} m", sequence_number,
                     features_.total_force_a, features_.total_force_b, features_.finger_distance_m);
   }
+}
+
+// Under mutex_. False: the frame is dropped (logged here).
+bool TactileNode::accept(const builtin_interfaces::msg::Time& stamp, std::uint32_t sequence_number,
+                         const std::array<std::uint16_t, kCells>& counts) {
+  for (std::size_t i = 0; i < kCells; ++i) {
+    if (counts[i] <= kMaxCount) continue;
+    if (runtime::StreamGuard::should_log(++out_of_range_frames_)) {
+      ctx_.log().warn("dropped hw/tactile/raw #{}: cell {} of module {} reads {} counts, past the 12-bit range "
+                      "(0..{}): a broken frame ({} such frames so far)",
+                      sequence_number, i % kCellsPerModule, i / kCellsPerModule, counts[i], kMaxCount,
+                      out_of_range_frames_);
+    }
+    return false;
+  }
+  if (!guard_frames_ || (stamp.sec() == 0 && stamp.nanosec() == 0)) return true;
+  const double t = runtime::to_seconds(runtime::from_msg(stamp));
+  const double last = stream_guard_.last_taken();
+  switch (stream_guard_.check(t)) {
+    case runtime::StreamGuard::Verdict::kTake:
+      return true;
+    case runtime::StreamGuard::Verdict::kRestart:
+      ctx_.log().warn("hw/tactile/raw stamps went back {:.3f} s (more than {} s): the source started again (a looped "
+                      "trace, a device reset); taken",
+                      last - t, runtime::StreamGuard::kRestartS);
+      return true;
+    case runtime::StreamGuard::Verdict::kStampBack:
+      if (runtime::StreamGuard::should_log(stream_guard_.stamp_back_dropped())) {
+        ctx_.log().warn("dropped hw/tactile/raw #{} stamped {:.6f} s, before the previous frame ({:.6f} s): out of "
+                        "order or the device's clock stepped back ({} dropped so far)",
+                        sequence_number, t, last, stream_guard_.stamp_back_dropped());
+      }
+      return false;
+    case runtime::StreamGuard::Verdict::kFlood:
+      if (runtime::StreamGuard::should_log(stream_guard_.flood_dropped())) {
+        ctx_.log().warn("hw/tactile/raw comes faster than rate_hz {:.0f} Hz (frame #{} {:.6f} s after the last taken): "
+                        "frames past the rate dropped ({} so far); set tactile.rate_hz to the device's rate",
+                        1.0 / stream_guard_.nominal_period(), sequence_number, t - last, stream_guard_.flood_dropped());
+      }
+      return false;
+  }
+  return true;
 }
 
 }  // namespace ajar::tactile

@@ -120,10 +120,36 @@ const ArmStepOutput& ArmController::step(const ArmStepInput& in) {
   const auto n = static_cast<Eigen::Index>(robot_->joint_count());
   out_.ik_ran = false;
   out_.input_rejected = false;
+  // Nonsense from the device (README "Faults"): the last torque again, never a torque computed
+  // from it (-Kp (q - q_eq) of a q 100 rad off would be a kick). Logged the first time, then every
+  // 1000th (a broken bus at 1 kHz must not flood the log).
+  std::string bad;
   if (in.q.size() != n || in.qdot.size() != n || !in.q.allFinite() || !in.qdot.allFinite() ||
       !std::isfinite(in.now) || !frame_finite(in.X_WB)) {
+    bad = "wrong size or non-finite values";
+  } else {
+    const auto& limits = robot_->limits();
+    for (Eigen::Index i = 0; i < n && bad.empty(); ++i) {
+      if (in.q[i] < limits.lower[i] - kStateLimitSlack || in.q[i] > limits.upper[i] + kStateLimitSlack) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "joint %d at %.3f rad, outside its limits [%.3f, %.3f] by more than %.2f rad",
+                      static_cast<int>(i) + 1, in.q[i], limits.lower[i], limits.upper[i], kStateLimitSlack);
+        bad = buf;
+      } else if (std::abs(in.qdot[i]) > kStateSpeedFactor * limits.max_velocity[i]) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "joint %d at %.3f rad/s, more than %.0f times its speed limit %.3f rad/s",
+                      static_cast<int>(i) + 1, in.qdot[i], kStateSpeedFactor, limits.max_velocity[i]);
+        bad = buf;
+      }
+    }
+  }
+  if (!bad.empty()) {
     out_.input_rejected = true;
-    event(ArmEvent::Level::kError, in.now, "arm state rejected (wrong size or non-finite values): repeating the last torque");
+    if (rejected_states_++ % 1000 == 0) {
+      event(ArmEvent::Level::kError, in.now,
+            "arm state rejected (" + bad + "): repeating the last torque (" + std::to_string(rejected_states_) +
+                " rejected so far)");
+    }
     return out_;
   }
   const double period = std::isfinite(in.period) ? std::clamp(in.period, 0.0, 0.01) : 0.0;

@@ -142,6 +142,40 @@ TEST_F(ArmControllerTest, NonFiniteStateRepeatsTheLastTorque) {
   EXPECT_TRUE(has_event(c.take_events(), "rejected"));
 }
 
+// Out of range (README "Faults"): a joint 100 rad off (a broken encoder word) or turning at 50
+// times its speed limit is no reading of this arm: the last torque again, never a kick computed
+// from it; the arm goes on with the next sound state. Rejections are counted and logged once per
+// 1000, so a broken bus at 1 kHz does not flood the log.
+TEST_F(ArmControllerTest, OutOfRangeStateRepeatsTheLastTorqueCountedAndLoggedSparingly) {
+  ArmController c(model_, config_.settings);
+  const Eigen::VectorXd tau = step(c, q0_).tau;
+  c.take_events();
+  Eigen::VectorXd far = q0_;
+  far[1] += 100.0;
+  const ArmStepOutput& out = step(c, far);
+  EXPECT_TRUE(out.input_rejected);
+  EXPECT_EQ(out.tau, tau);
+  EXPECT_TRUE(has_event(c.take_events(), "outside its limits"));
+  ArmStepInput fast;
+  fast.now = now_;
+  fast.period = kDt;
+  fast.q = q0_;
+  fast.qdot = Eigen::VectorXd::Zero(7);
+  fast.qdot[4] = 50.0 * c.robot().limits().max_velocity[4];
+  now_ += kDt;
+  EXPECT_TRUE(c.step(fast).input_rejected);
+  EXPECT_EQ(c.step(fast).tau, tau);
+  for (int i = 0; i < 997; ++i) step(c, far);
+  EXPECT_EQ(c.rejected_states(), 1000u);
+  EXPECT_TRUE(c.take_events().empty()) << "every rejection logged";
+  step(c, far);  // the 1001st: logged again
+  EXPECT_TRUE(has_event(c.take_events(), "1001 rejected so far"));
+  // A sound state is taken again, a small way outside the limits too (the world's soft limits).
+  Eigen::VectorXd edge = q0_;
+  edge[0] = c.robot().limits().upper[0] + 0.5 * ArmController::kStateLimitSlack;
+  EXPECT_FALSE(step(c, edge).input_rejected);
+}
+
 TEST_F(ArmControllerTest, QStartIsRampedToNotJumpedTo) {
   ArmSettings s = config_.settings;
   s.q_start = q0_;

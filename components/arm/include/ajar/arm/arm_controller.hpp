@@ -70,7 +70,7 @@ struct ArmStepOutput {
   EpcLimitFlags limits;
   bool ik_ran = false;
   bool ik_ok = false;
-  bool input_rejected = false;  // non-finite state: last command repeated
+  bool input_rejected = false;  // a wrong-sized, non-finite or out-of-range state: last command repeated
 };
 
 struct ArmEvent {
@@ -100,6 +100,13 @@ class ArmController {
   RobotChain& robot() { return *robot_; }
   const ArmSettings& settings() const { return settings_; }
   std::size_t ik_failures() const { return ik_failures_; }
+  /// States rejected since start: wrong size, non-finite, or out of range (see step()).
+  std::size_t rejected_states() const { return rejected_states_; }
+
+  /// A measured q this far outside a joint's limits, or a |qdot| this many times its speed limit,
+  /// is no reading of this robot (a broken encoder, a corrupted sample): the state is rejected.
+  static constexpr double kStateLimitSlack = 0.1;    // [rad]
+  static constexpr double kStateSpeedFactor = 5.0;
 
  private:
   void enter_hold(const Eigen::VectorXd& q, double now, const std::string& why);
@@ -122,6 +129,7 @@ class ArmController {
   KDL::Frame X_WB_at_ik_ = KDL::Frame::Identity();
   Eigen::VectorXd ik_seed_;
   std::size_t ik_failures_ = 0;
+  std::size_t rejected_states_ = 0;
 };
 
 }  // namespace ajar::arm

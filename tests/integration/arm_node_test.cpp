@@ -7,7 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -29,13 +32,13 @@ using ajar::test::bin;
 using ajar::test::ChildProcess;
 using ajar::test::source_dir;
 
-constexpr int kDomain = ajar::test::domain::kArmNode;
-
 struct Pose {
   double x = 0, y = 0, z = 0;
 };
 
-class ArmNodeTest : public ::testing::Test {
+// The fixture on a domain of its own per test (CTest may run two tests of this file at once).
+template <int kDomain>
+class ArmNodeFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(claim_.ok()) << claim_.error();
@@ -61,9 +64,11 @@ class ArmNodeTest : public ::testing::Test {
           std::lock_guard<std::mutex> lock(mutex_);
           joint_names_ = j.name();
         });
+    // Its output to a file: the flood case reads what the driver logged.
     arm_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        bin("ajar_arm"), "--deployment", source_dir() + "/tests/integration/data/arm_node.pbtxt", "--component",
-        "arm", "--domain", std::to_string(kDomain)});
+        "/bin/sh", "-c",
+        "exec '" + bin("ajar_arm") + "' --deployment '" + source_dir() + "/tests/integration/data/arm_node.pbtxt'" +
+            " --component arm --domain " + std::to_string(kDomain) + " > '" + log_path_ + "' 2>&1"});
     ASSERT_TRUE(arm_->started());
     ASSERT_TRUE(state_writer_->wait_for_matched(1, 30s)) << "ajar_arm did not subscribe hw/arm/state";
     ASSERT_TRUE(torque_reader_->wait_for_matched(1, 30s)) << "ajar_arm did not offer hw/arm/torque_cmd";
@@ -82,13 +87,15 @@ class ArmNodeTest : public ::testing::Test {
     participant_.reset();
   }
 
-  /// Publishes the state of `step` (stamp = step ms, the arm standing at the ready pose) and waits
-  /// for its answer. The driver may still be activating: the first state is re-sent until answered.
-  bool lockstep(uint64_t step) {
+  /// Publishes the state of `step` (stamp = step ms, or `stamp_ns`; the arm standing at the ready
+  /// pose) and waits for its answer. The driver may still be activating: the first state is
+  /// re-sent until answered.
+  bool lockstep(uint64_t step, uint64_t stamp_ns = 0) {
     device::msg::ArmState s;
     s.step(step);
-    s.stamp().sec(static_cast<int32_t>(step / 1000));
-    s.stamp().nanosec(static_cast<uint32_t>((step % 1000) * 1000000));
+    if (stamp_ns == 0) stamp_ns = step * 1'000'000ull;
+    s.stamp().sec(static_cast<int32_t>(stamp_ns / 1'000'000'000ull));
+    s.stamp().nanosec(static_cast<uint32_t>(stamp_ns % 1'000'000'000ull));
     s.q() = {0.0, 0.7, 0.0, -1.6, 0.0, -0.8, 0.0};  // ready pose in front of the robot
     for (int attempt = 0; attempt < 50; ++attempt) {
       state_writer_->publish(s);
@@ -131,7 +138,17 @@ class ArmNodeTest : public ::testing::Test {
   Pose X_WG_, X_WG_eq_;
   int poses_ = 0;
   std::vector<std::string> joint_names_;
+  std::array<double, 7> tau() { std::lock_guard<std::mutex> l(mutex_); return tau_; }
+  std::string arm_log() const {
+    std::ifstream in(log_path_);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  const std::string log_path_ = testing::TempDir() + "arm_node_test_" + std::to_string(kDomain) + ".log";
 };
+using ArmNodeTest = ArmNodeFixture<ajar::test::domain::kArmNode>;
+using ArmNodeFloodTest = ArmNodeFixture<ajar::test::domain::kArmNodeFlood>;
 
 TEST_F(ArmNodeTest, AnswersEveryStateTracksAnEquilibriumPointAndHoldsWhenTheyStop) {
   uint64_t step = 1;
@@ -168,6 +185,42 @@ TEST_F(ArmNodeTest, AnswersEveryStateTracksAnEquilibriumPointAndHoldsWhenTheySto
   // Held only after the EPs stopped (at step 700): by command_timeout in device time, or earlier
   // by the EP topic's 500 ms DDS deadline in wall time when this machine runs the loop slowly.
   EXPECT_GT(step, 701u);
+}
+
+// A flood (README "Faults"): states at 10 kHz of device time, ten times the control rate, while
+// q_eq ramps towards an equilibrium point 20 cm away (max_joint_step per control step: a flood
+// stepped whole would ramp ten times too fast). Every state is answered with its own step (the
+// lockstep protocol holds), but the torque changes at most once per millisecond of stamps (the
+// controller steps at 1 kHz, the states in between get the last torque); the log says so.
+TEST_F(ArmNodeFloodTest, AFloodOfStatesIsAnsweredButStepsTheControllerAtItsRate) {
+  uint64_t step = 1;
+  for (; step <= 100; ++step) ASSERT_TRUE(lockstep(step)) << "no answer to step " << step;
+  const Pose start = measured();
+  send_ep({start.x, start.y + 0.2, start.z});
+  // 1 kHz until the ramp is under way (the EP arrives, IK runs: q_eq moves, so the torque does).
+  uint64_t ns = step * 1'000'000ull;
+  int changes = 0;
+  auto last = tau();
+  for (; step <= 300 && changes < 3; ++step, ns += 1'000'000ull) {
+    ASSERT_TRUE(lockstep(step, ns));
+    if (tau() != last) ++changes;
+    last = tau();
+  }
+  ASSERT_GE(changes, 3) << "the ramp towards the equilibrium point did not start";
+  // 100 ms of stamps at 10 kHz.
+  constexpr int kFloodStates = 1000;
+  changes = 0;
+  for (int i = 0; i < kFloodStates; ++i, ++step, ns += 100'000ull) {
+    ASSERT_TRUE(lockstep(step, ns)) << "no answer to flooded step " << step;
+    if (tau() != last) ++changes;
+    last = tau();
+  }
+  std::printf("FLOOD arm: %d states in %d ms of stamps, the torque changed %d times\n", kFloodStates,
+              kFloodStates / 10, changes);
+  EXPECT_LE(changes, kFloodStates / 10 + 1) << "the controller stepped on the flood, not at 1 kHz";
+  EXPECT_GE(changes, kFloodStates / 20) << "the ramp stalled under the flood";
+  const std::string log = arm_log();
+  EXPECT_NE(log.find("hw/arm/state comes faster than 1000 Hz"), std::string::npos) << log;
 }
 
 }  // namespace

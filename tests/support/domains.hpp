@@ -129,10 +129,11 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 inline constexpr int kNetworkCut = 222;     // network_cut_test: arm_pc's cable pulled mid-pull
 inline constexpr int kFtSensorFlood = 223;  // ft_sensor_driver.pbtxt, --domain 223: hw/ft/raw at 10x
 inline constexpr int kTactileNonsense = 224;  // tactile_driver.pbtxt, --domain 224: nonsense and a flood
+inline constexpr int kArmNodeFlood = 225;     // arm_node.pbtxt, --domain 225: hw/arm/state at 10x
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 70> kEntries{{
+inline constexpr std::array<Entry, 71> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -203,6 +204,7 @@ inline constexpr std::array<Entry, 70> kEntries{{
     {"network cut mid-task", kNetworkCut, 1, "network_cut_test"},
     {"ft_sensor flood", kFtSensorFlood, 1, "ft_sensor_driver_test"},
     {"tactile nonsense and flood", kTactileNonsense, 1, "tactile_driver_test"},
+    {"arm state flood", kArmNodeFlood, 1, "arm_node_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

@@ -138,9 +138,21 @@ void ArmNode::on_state(const device::msg::ArmState& s) {
     torque_writer_->publish(torque_msg_);
     return;
   }
-  answered_any_ = true;
   const bool stamped = s.stamp().sec() != 0 || s.stamp().nanosec() != 0;
   const double now = stamped ? to_seconds(from_msg(s.stamp())) : to_seconds(ctx_.clock().now());
+  if (stamped && answered_any_ && state_guard_.check(now) == runtime::StreamGuard::Verdict::kFlood) {
+    torque_msg_.stamp(s.stamp());
+    torque_msg_.step(s.step());
+    torque_writer_->publish(torque_msg_);
+    if (runtime::StreamGuard::should_log(state_guard_.flood_dropped())) {
+      ctx_.log().warn("hw/arm/state comes faster than {:.0f} Hz (a state {:.6f} s after the last one stepped): "
+                      "answered with the last torque, the controller not stepped ({} so far)",
+                      kControlRateHz, now - state_guard_.last_taken(), state_guard_.flood_dropped());
+    }
+    return;
+  }
+  if (stamped && !answered_any_) state_guard_.check(now);  // the first state starts the schedule
+  answered_any_ = true;
   const double period = have_last_ ? now - last_now_ : 0.001;
   last_now_ = now;
   have_last_ = true;

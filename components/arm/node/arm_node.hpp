@@ -22,6 +22,13 @@
 //                          gripper width [m] and force [N]; frame_id "world".
 // Time: the state's stamp (the device's clock: sim time in emulation), or the node's Clock when
 // a device sends no stamps. Everything runs in the state callback, so a step is deterministic.
+// Nonsense from the device (README "Faults"): a state of the wrong size, non-finite or out of
+// range is answered with the last torque (ArmController::step); stamps going back restart from
+// the measured pose (a hold). A flood (stamped states faster than kControlRateHz, e.g. 10x): the
+// controller steps on the schedule of that rate (ajar/runtime/stream_guard.hpp), the states in
+// between are answered at once with the last torque and their own step (the lockstep world waits
+// for every answer), so q_eq never moves faster than max_joint_step per 1 ms; counted and logged
+// (the first, then every 1000th). A world stepping faster than 1 kHz is such a flood.
 #pragma once
 
 #include <memory>
@@ -32,6 +39,7 @@
 #include "ajar/arm/arm_config.hpp"
 #include "ajar/runtime/node.hpp"
 #include "ajar/runtime/sample_hold.hpp"
+#include "ajar/runtime/stream_guard.hpp"
 #include "ajar/EquilibriumPointPubSubTypes.h"
 #include "ajar/GripperPosePubSubTypes.h"
 #include "device/ArmStatePubSubTypes.h"
@@ -62,6 +70,8 @@ class ArmNode : public ajar::runtime::Node {
   std::shared_ptr<ajar::runtime::Writer<device::msg::ArmTorqueCommandPubSubType>> torque_writer_;
   device::msg::ArmTorqueCommand torque_msg_;  // the lockstep answer, reused (control_mutex_)
   bool answered_any_ = false;  // torque_msg_ holds the answer to the step it names
+  static constexpr double kControlRateHz = 1000.0;  // the EPC loop's rate (iiwa FRI, the world's 1 ms step)
+  runtime::StreamGuard state_guard_{kControlRateHz};  // stamped states only; under control_mutex_
   std::shared_ptr<ajar::runtime::Writer<sensor_msgs::msg::JointStatePubSubType>> joint_state_writer_;
   std::shared_ptr<ajar::runtime::Writer<ajar::msg::GripperPosePubSubType>> gripper_pose_writer_;
   std::shared_ptr<ajar::runtime::Writer<device::msg::GripperCommandPubSubType>> gripper_writer_;

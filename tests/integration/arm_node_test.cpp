@@ -190,8 +190,9 @@ TEST_F(ArmNodeTest, AnswersEveryStateTracksAnEquilibriumPointAndHoldsWhenTheySto
 // A flood (README "Faults"): states at 10 kHz of device time, ten times the control rate, while
 // q_eq ramps towards an equilibrium point 20 cm away (max_joint_step per control step: a flood
 // stepped whole would ramp ten times too fast). Every state is answered with its own step (the
-// lockstep protocol holds), but the torque changes at most once per millisecond of stamps (the
-// controller steps at 1 kHz, the states in between get the last torque); the log says so.
+// lockstep protocol holds), but the torque changes at most 4/3 times per millisecond of stamps
+// (the controller steps on states at least 0.75 ms apart, the others get the last torque); the
+// log says so.
 TEST_F(ArmNodeFloodTest, AFloodOfStatesIsAnsweredButStepsTheControllerAtItsRate) {
   uint64_t step = 1;
   for (; step <= 100; ++step) ASSERT_TRUE(lockstep(step)) << "no answer to step " << step;
@@ -217,7 +218,7 @@ TEST_F(ArmNodeFloodTest, AFloodOfStatesIsAnsweredButStepsTheControllerAtItsRate)
   }
   std::printf("FLOOD arm: %d states in %d ms of stamps, the torque changed %d times\n", kFloodStates,
               kFloodStates / 10, changes);
-  EXPECT_LE(changes, kFloodStates / 10 + 1) << "the controller stepped on the flood, not at 1 kHz";
+  EXPECT_LE(changes, kFloodStates / 10 * 4 / 3 + 1) << "the controller stepped on the flood, not at about 1 kHz";
   EXPECT_GE(changes, kFloodStates / 20) << "the ramp stalled under the flood";
   const std::string log = arm_log();
   EXPECT_NE(log.find("hw/arm/state comes faster than 1000 Hz"), std::string::npos) << log;

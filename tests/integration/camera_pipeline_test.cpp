@@ -76,6 +76,7 @@ struct Received {
   std::optional<sensor_msgs::msg::PointCloud2> cloud;
   std::optional<sensor_msgs::msg::LaserScan> scan;
   int frames = 0;
+  std::vector<std::int64_t> stamps_ns;  // of every camera/frame, in arrival order
 };
 
 class CameraPipeline : public ::testing::Test {
@@ -100,6 +101,7 @@ class CameraPipeline : public ::testing::Test {
           if (!rx_.frame) rx_.frame = std::make_unique<ajar::msg::CameraFrame>();
           *rx_.frame = f;
           ++rx_.frames;
+          rx_.stamps_ns.push_back(std::int64_t{f.stamp().sec()} * 1'000'000'000 + f.stamp().nanosec());
           rx_.cv.notify_all();
         });
     points_reader_ = participant_->make_reader<sensor_msgs::msg::PointCloud2PubSubType>(
@@ -234,6 +236,55 @@ TEST_F(CameraPipeline, BadFrameIsDroppedWithAnErrorAndTheNodeKeepsGoing) {
   // DataReader::is_sample_valid() to drop such samples.)
   EXPECT_EQ(camera_->terminate(20s), 0) << camera_->log();  // the log is complete once it exited
   EXPECT_NE(camera_->log().find("depth_encoding 9 is neither"), std::string::npos) << camera_->log();
+}
+
+// Stamps going back and a flood (README "Faults"): after each of ten good frames (30 Hz of
+// stamps), one stamped 50 ms before it and three more 3.3 ms apart (ten times the Kinect's rate).
+// Held: camera/frame's stamps only go forward, never closer than 3/4 of a frame period (25 ms);
+// reported: the log names both; no crash: good frames come out after it and SIGTERM stops it.
+TEST_F(CameraPipeline, StampsGoingBackAndAFloodAreDroppedAndLogged) {
+  ASSERT_NO_FATAL_FAILURE(start(ajar::test::domain::kCameraPipelineNonsense));
+  ASSERT_TRUE(camera_->started());
+  ASSERT_TRUE(kinect_writer_->wait_for_matched(1, 30s)) << camera_->log();
+  ASSERT_TRUE(frame_reader_->wait_for_matched(1, 30s)) << camera_->log();
+  ASSERT_TRUE(stream_until([&] { return rx_.frames > 0; }, 30s)) << camera_->log();  // node active
+  auto publish = [&](std::uint32_t sequence, std::int64_t stamp_ns) {
+    device::msg::KinectFrame* f = kinect_writer_->loan();
+    ASSERT_NE(f, nullptr) << "KinectFrame writer gives no loans";
+    render(*f, sequence);
+    f->stamp().sec(static_cast<std::int32_t>(stamp_ns / 1'000'000'000));
+    f->stamp().nanosec(static_cast<std::uint32_t>(stamp_ns % 1'000'000'000));
+    kinect_writer_->publish_loan(f);
+  };
+  for (int k = 0; k < 10; ++k) {
+    const std::uint32_t seq = sequence_++;
+    const std::int64_t t = 1'000'000'000LL + seq * 33'333'333LL;  // render()'s stamp of seq
+    ASSERT_NO_FATAL_FAILURE(publish(seq, t));
+    ASSERT_NO_FATAL_FAILURE(publish(sequence_++, t - 50'000'000));
+    for (int i = 1; i <= 3; ++i) ASSERT_NO_FATAL_FAILURE(publish(sequence_++, t + i * 3'333'333));
+    std::unique_lock<std::mutex> lock(rx_.mutex);
+    rx_.cv.wait_for(lock, 2s, [&] { return !rx_.stamps_ns.empty() && rx_.stamps_ns.back() >= t; });
+  }
+  const int before = [&] { std::lock_guard<std::mutex> l(rx_.mutex); return rx_.frames; }();
+  ASSERT_TRUE(stream_until([&] { return rx_.frames >= before + 3; }, 30s)) << "no good frames after\n" << camera_->log();
+  std::vector<std::int64_t> stamps;
+  {
+    std::lock_guard<std::mutex> l(rx_.mutex);
+    stamps = rx_.stamps_ns;
+  }
+  std::int64_t closest = INT64_MAX;
+  int backwards = 0;
+  for (std::size_t i = 1; i < stamps.size(); ++i) {
+    if (stamps[i] <= stamps[i - 1]) ++backwards;
+    else closest = std::min(closest, stamps[i] - stamps[i - 1]);
+  }
+  std::printf("NONSENSE camera: %zu frames out, %d going back, closest %.1f ms apart\n", stamps.size(), backwards,
+              closest / 1e6);
+  EXPECT_EQ(backwards, 0) << "a frame stamped back came out";
+  EXPECT_GE(closest, 25'000'000) << "flooded frames came out closer than 3/4 of the Kinect's period";
+  EXPECT_EQ(camera_->terminate(20s), 0) << camera_->log();
+  EXPECT_NE(camera_->log().find("before the previous frame"), std::string::npos) << camera_->log();
+  EXPECT_NE(camera_->log().find("comes faster than the Kinect's 30 Hz"), std::string::npos) << camera_->log();
 }
 
 TEST_F(CameraPipeline, BaseOdometryMovesTheCameraAndSigtermStopsCleanly) {

@@ -214,8 +214,8 @@ TEST(FtSensorDriver, NonsenseSamplesAreHeldCountedAndLoggedWithoutACrash) {
 }
 
 // A flood (README "Faults"): hw/ft/raw at 10 kHz, ten times the driver's rate_hz (1000), for
-// 300 ms of device time. Held: the outputs keep 1 kHz (at most one per millisecond of stamps, the
-// filters' windows count samples of that rate); flagged: ft/status counts the dropped ones in
+// 300 ms of device time. Held: the outputs stay within 4/3 of 1 kHz (a sample closer than 0.75 ms
+// to the last taken is dropped; the filters' windows count samples of that rate); flagged: ft/status counts the dropped ones in
 // rejected_samples; reported: the log says the stream comes faster than rate_hz; no crash: the
 // driver serves on at its rate and stops with 0. (Best effort on the loopback: the test paces
 // the flood on the outputs so that what it counts was sent, not lost in a socket buffer.)
@@ -270,7 +270,7 @@ TEST(FtSensorDriver, AFloodOfTenTimesItsRateIsHeldToItsRateCountedAndLogged) {
       stamp(good, kFloodFrom + static_cast<uint64_t>(ms) * 1'000'000ull + static_cast<uint64_t>(k) * 100'000ull);
       raw_writer->publish(good);
     }
-    status.wait_for(20ms, [&](const auto&) { return flood_outputs.load() >= static_cast<uint64_t>(ms + 1); });
+    status.wait_for(20ms, [&](const auto&) { return flood_outputs.load() >= static_cast<uint64_t>(ms * 5 / 4); });
   }
   // Its rate again: the driver serves on.
   const uint64_t after_flood = outputs.load();
@@ -285,9 +285,9 @@ TEST(FtSensorDriver, AFloodOfTenTimesItsRateIsHeldToItsRateCountedAndLogged) {
   std::printf("FLOOD ft_sensor: %d samples sent in %d ms of stamps, %llu outputs stamped in it, %u rejected\n",
               kFloodMs * kPerMs, kFloodMs, static_cast<unsigned long long>(in_flood), rejected);
   EXPECT_TRUE(serving) << "the driver did not serve on after the flood\n" << driver.log();
-  EXPECT_LE(in_flood, static_cast<uint64_t>(kFloodMs + 1)) << "the flood came out: more than one output per ms";
+  EXPECT_LE(in_flood, static_cast<uint64_t>(kFloodMs * 4 / 3 + 1)) << "the flood came out: more than 4/3 of the rate";
   EXPECT_GE(in_flood, static_cast<uint64_t>(kFloodMs / 2)) << "the driver's rate fell under the flood";
-  EXPECT_GE(rejected, static_cast<uint32_t>(kFloodMs * (kPerMs - 1) / 2)) << "ft/status did not count the dropped samples";
+  EXPECT_GE(rejected, static_cast<uint32_t>(kFloodMs * kPerMs / 2)) << "ft/status did not count the dropped samples";
   const std::string log = driver.log();
   EXPECT_NE(log.find("comes faster than rate_hz"), std::string::npos) << log;
   EXPECT_EQ(driver.stop(20s), 0) << driver.log();

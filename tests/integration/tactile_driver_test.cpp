@@ -134,7 +134,7 @@ TEST(TactileDriver, RawFrameOnTheBusComesOutAsFeaturesInNewtons) {
 // device's 100 Hz): after each, a frame with a count past the 12-bit range (5000) and one stamped
 // 15 ms before it (both load finger B's lower module, which no good frame does), and nine more
 // good frames stamped 1 ms apart (ten times the rate). Held: no output shows that module in
-// contact and the outputs stay at one per 10 ms of stamps; reported: the log names each kind; no
+// contact and the outputs stay within 4/3 of one per 10 ms of stamps; reported: the log names each kind; no
 // crash: good frames still come out and the driver stops with 0.
 TEST(TactileDriver, NonsenseAndAFloodAreDroppedAndLoggedWithoutACrash) {
   constexpr int kDomain = ajar::test::domain::kTactileNonsense;
@@ -218,7 +218,7 @@ TEST(TactileDriver, NonsenseAndAFloodAreDroppedAndLoggedWithoutACrash) {
               kGood * 10, kGood * 2, kGood * 10, static_cast<unsigned long long>(in_flood),
               static_cast<unsigned long long>(bad_outputs.load()));
   EXPECT_EQ(bad_outputs.load(), 0u) << "a dropped frame reached tactile/features";
-  EXPECT_LE(in_flood, static_cast<uint64_t>(kGood + 1)) << "more than one output per 10 ms of stamps";
+  EXPECT_LE(in_flood, static_cast<uint64_t>(kGood * 4 / 3 + 1)) << "more than 4/3 of one output per 10 ms of stamps";
   EXPECT_GE(in_flood, static_cast<uint64_t>(kGood / 2)) << "the good frames did not come out";
   EXPECT_GE(outputs.load(), after + 10) << "the driver stopped serving after the nonsense\n" << driver.log();
   const std::string log = driver.log();

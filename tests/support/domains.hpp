@@ -130,10 +130,11 @@ inline constexpr int kNetworkCut = 222;     // network_cut_test: arm_pc's cable 
 inline constexpr int kFtSensorFlood = 223;  // ft_sensor_driver.pbtxt, --domain 223: hw/ft/raw at 10x
 inline constexpr int kTactileNonsense = 224;  // tactile_driver.pbtxt, --domain 224: nonsense and a flood
 inline constexpr int kArmNodeFlood = 225;     // arm_node.pbtxt, --domain 225: hw/arm/state at 10x
+inline constexpr int kCameraPipelineNonsense = 226;  // camera_bus.pbtxt, --domain 226: stamps back, a flood
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 71> kEntries{{
+inline constexpr std::array<Entry, 72> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -205,6 +206,7 @@ inline constexpr std::array<Entry, 71> kEntries{{
     {"ft_sensor flood", kFtSensorFlood, 1, "ft_sensor_driver_test"},
     {"tactile nonsense and flood", kTactileNonsense, 1, "tactile_driver_test"},
     {"arm state flood", kArmNodeFlood, 1, "arm_node_test"},
+    {"camera stamps back and flood", kCameraPipelineNonsense, 1, "camera_pipeline_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

@@ -25,10 +25,11 @@
 // Nonsense from the device (README "Faults"): a state of the wrong size, non-finite or out of
 // range is answered with the last torque (ArmController::step); stamps going back restart from
 // the measured pose (a hold). A flood (stamped states faster than kControlRateHz, e.g. 10x): the
-// controller steps on the schedule of that rate (ajar/runtime/stream_guard.hpp), the states in
-// between are answered at once with the last torque and their own step (the lockstep world waits
-// for every answer), so q_eq never moves faster than max_joint_step per 1 ms; counted and logged
-// (the first, then every 1000th). A world stepping faster than 1 kHz is such a flood.
+// controller steps on a state at least 0.75 ms after the one it last stepped on
+// (ajar/runtime/stream_guard.hpp), the states in between are answered at once with the last torque
+// and their own step (the lockstep world waits for every answer), so q_eq moves at most 4/3 of
+// max_joint_step per 1 ms; counted and logged (the first, then every 1000th). A world stepping
+// faster than 1.33 kHz is such a flood.
 #pragma once
 
 #include <memory>

@@ -44,6 +44,8 @@ CameraNode::CameraNode(runtime::NodeContext& ctx)
     case config::SOURCE_BUS:
     case config::SOURCE_REPLAY:  // a replay emulator publishes hw/kinect/frame
       source_ = make_bus_source(ctx, on_frame_fn);
+      stream_guard_ = runtime::StreamGuard(1.0 / kFramePeriodS);
+      guard_frames_ = true;
       break;
     case config::SOURCE_HARDWARE:
       source_ = make_freenect_source(ctx, on_frame_fn);
@@ -139,7 +141,41 @@ bool CameraNode::publish_frame(const device::msg::KinectFrame& frame, const Eige
   return true;
 }
 
-void CameraNode::on_frame(const device::msg::KinectFrame& frame) { publish_frame(frame, X_WC_at(frame.stamp())); }
+void CameraNode::on_frame(const device::msg::KinectFrame& frame) {
+  if (accept(frame)) publish_frame(frame, X_WC_at(frame.stamp()));
+}
+
+// On the source's thread. False: the frame is dropped (logged here).
+bool CameraNode::accept(const device::msg::KinectFrame& frame) {
+  const auto& stamp = frame.stamp();
+  if (!guard_frames_ || (stamp.sec() == 0 && stamp.nanosec() == 0)) return true;
+  const double t = stamp.sec() + stamp.nanosec() * 1e-9;
+  const double last = stream_guard_.last_taken();
+  switch (stream_guard_.check(t)) {
+    case runtime::StreamGuard::Verdict::kTake:
+      return true;
+    case runtime::StreamGuard::Verdict::kRestart:
+      ctx_.log().warn("hw/kinect/frame stamps went back {:.3f} s (more than {} s): the source started again (a "
+                      "looped trace, a device reset); taken",
+                      last - t, runtime::StreamGuard::kRestartS);
+      return true;
+    case runtime::StreamGuard::Verdict::kStampBack:
+      if (runtime::StreamGuard::should_log(stream_guard_.stamp_back_dropped())) {
+        ctx_.log().warn("dropped hw/kinect/frame #{} stamped {:.6f} s, before the previous frame ({:.6f} s): out of "
+                        "order or the device's clock stepped back ({} dropped so far)",
+                        frame.sequence_number(), t, last, stream_guard_.stamp_back_dropped());
+      }
+      return false;
+    case runtime::StreamGuard::Verdict::kFlood:
+      if (runtime::StreamGuard::should_log(stream_guard_.flood_dropped())) {
+        ctx_.log().warn("hw/kinect/frame comes faster than the Kinect's 30 Hz (frame #{} {:.6f} s after the last "
+                        "taken): frames past the rate dropped ({} so far)",
+                        frame.sequence_number(), t - last, stream_guard_.flood_dropped());
+      }
+      return false;
+  }
+  return true;
+}
 
 void CameraNode::process_scan(ScanJob& job) {
   const DepthImageView image{job.depth_mm.data(), nullptr, settings_.intrinsics.width, settings_.intrinsics.height};

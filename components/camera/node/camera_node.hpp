@@ -22,6 +22,14 @@
 // camera/frame is filled and published on the source's thread (DDS listener or USB loop), which
 // must return quickly; the scan and the cloud run on two workers of their own that take the latest
 // frame and skip what they had no time for (latest_worker.hpp).
+// Nonsense and floods from the device (README "Faults"): a frame of an unknown depth encoding is
+// dropped (BadFrame); raw depth past the 11-bit table is invalid (0 mm) and depth outside the
+// cloud's range limits is left out; the IDL's fixed arrays (640 x 480) leave no size to get wrong.
+// Source bus or replay, frames with a stamp (ajar/runtime/stream_guard.hpp): a frame stamped
+// before the previous one by up to 1 s (out of order, a clock stepping back) or coming faster than
+// the Kinect's 30 Hz (of a 10x flood at most 40 Hz is taken) is dropped, nothing published for it (the
+// last camera/frame and camera/scan stand), counted and logged (the first, then every 1000th); a
+// stamp further back is a source that started again (a looped trace): taken, logged.
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -31,6 +39,7 @@
 #include <Eigen/Geometry>
 
 #include "ajar/CameraFramePubSubTypes.h"
+#include "ajar/runtime/stream_guard.hpp"
 #include "ajar/camera/depth_conversion.hpp"
 #include "ajar/camera/planar_scan.hpp"
 #include "ajar/camera/rate_divider.hpp"
@@ -89,6 +98,9 @@ class CameraNode final : public runtime::Node {
   // Source thread only.
   std::unique_ptr<ajar::msg::CameraFrame> unloaned_frame_;  // used only if loans are unavailable
   std::uint64_t bad_frames_ = 0;
+  bool guard_frames_ = false;       // bus and replay sources (device stamps)
+  runtime::StreamGuard stream_guard_;
+  bool accept(const device::msg::KinectFrame& frame);
   // Worker threads only (each its own message, reused).
   sensor_msgs::msg::PointCloud2 cloud_;
   sensor_msgs::msg::LaserScan scan_;

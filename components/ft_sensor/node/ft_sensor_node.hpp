@@ -31,10 +31,10 @@
 // every 1000th, with the stamps). Stamps going back further are a source that started again (a
 // looped trace): taken, logged. Out-of-range values raise the saturation flags. The IDL's fixed
 // arrays (force_S[3], torque_S[3]) leave no size to get wrong: a short payload does not decode.
-// A flood (source bus or replay: hw/ft/raw faster than rate_hz, default 1000 Hz, e.g. 10x): the
-// samples are taken on the schedule of rate_hz, each at most half a period early, the others
-// dropped, counted in rejected_samples and logged the same way (ajar/runtime/stream_guard.hpp), so
-// the outputs and the filters, whose windows count samples of rate_hz, keep their rate. Not on
+// A flood (source bus or replay: hw/ft/raw faster than rate_hz, default 1000 Hz, e.g. 10x): a
+// sample stamped less than 3/4 of a period after the last one taken is dropped, counted in
+// rejected_samples and logged the same way (ajar/runtime/stream_guard.hpp), so the outputs and the
+// filters, whose windows count samples of rate_hz, stay within 4/3 of their rate. Not on
 // the hardware source, whose stamps are the host's arrival times (a burst after a delay is no flood).
 // Until the first pose arrives ft/wrench still carries the gripper weight (status says
 // gravity_compensated = false). Topic names and QoS profiles are defaults the deployment may remap.

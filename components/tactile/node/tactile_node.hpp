@@ -16,7 +16,7 @@
 // a stamp (ajar/runtime/stream_guard.hpp): a frame with a count past the 12-bit range (> 4095: a
 // broken bus, no DSA module sends it), stamped before the previous frame by up to 1 s (out of
 // order, a clock stepping back), or coming faster than the device rate (rate_hz, default 100 Hz,
-// the world's and the shipped traces' rate: a 10x flood is taken at 100 Hz) is dropped: nothing
+// the world's and the shipped traces' rate: of a 10x flood at most 4/3 of it is taken) is dropped: nothing
 // is published for it, the last outputs stand, it is counted and logged (the first of each kind,
 // then every 1000th, with the cell or the stamps). A stamp further back is a source that started
 // again (a looped trace): taken, logged. The IDL's fixed array (counts[112]) leaves no size to get

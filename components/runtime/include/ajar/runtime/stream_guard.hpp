@@ -7,10 +7,14 @@
 //   kStampBack stamped before the last sample taken, by at most kRestartS: out of order, or the
 //              device's clock stepped back; drop it (the driver's last output stands)
 //   kFlood     the stream comes faster than its nominal rate (a device set to 10 kHz, a bus
-//              replaying twice, a loop): samples are taken on a schedule of the nominal period,
-//              each at most half a period early, the rest dropped, so outputs, and the filters
-//              whose windows count samples, keep the nominal rate. Jitter up to half a period is
-//              taken; a slower stream is taken whole.
+//              replaying twice, a loop): a sample stamped less than kMinInterval (3/4) of the
+//              nominal period after the last one taken is dropped, so the outputs (and filters
+//              whose windows count samples) stay within 4/3 of the nominal rate: a 10x flood of a
+//              1 kHz stream comes out at 1.25 kHz. Jitter up to a quarter period is taken, and so
+//              is a stream up to a third faster than nominal (a world whose step does not divide
+//              the period, e.g. 30 Hz frames every 33 steps of 1 ms), or slower.
+//              (A schedule that took samples exactly at the nominal rate dropped one frame in 50
+//              of such a 30.3 Hz stream, which would change a lockstep run.)
 // Counts what it dropped; should_log() says when to log a drop (the first, then every 1000th), so
 // a broken bus does not flood the log either.
 #pragma once
@@ -24,6 +28,7 @@ class StreamGuard {
  public:
   enum class Verdict { kTake, kRestart, kStampBack, kFlood };
   static constexpr double kRestartS = 1.0;  // [s] further back than this is a new start, not disorder
+  static constexpr double kMinInterval = 0.75;  // of the nominal period: closer is a flood
 
   /// `nominal_rate_hz` <= 0: no flood check (stamps only).
   explicit StreamGuard(double nominal_rate_hz = 0.0)
@@ -31,21 +36,21 @@ class StreamGuard {
 
   Verdict check(double stamp_s) {
     if (!std::isfinite(stamp_s)) return drop(stamp_back_);
-    if (!started_) return take(stamp_s, true);
+    if (!started_) return take(stamp_s);
     if (stamp_s < last_) {
       if (last_ - stamp_s > kRestartS) {
         ++restarts_;
-        take(stamp_s, true);
+        take(stamp_s);
         return Verdict::kRestart;
       }
       ++stamp_back_;
       return Verdict::kStampBack;
     }
-    if (period_ > 0.0 && stamp_s < next_due_ - 0.5 * period_) {
+    if (period_ > 0.0 && stamp_s - last_ < kMinInterval * period_) {
       ++flood_;
       return Verdict::kFlood;
     }
-    return take(stamp_s, false);
+    return take(stamp_s);
   }
 
   std::uint64_t stamp_back_dropped() const { return stamp_back_; }
@@ -58,14 +63,7 @@ class StreamGuard {
   static bool should_log(std::uint64_t n) { return n % 1000 == 1; }
 
  private:
-  Verdict take(double stamp_s, bool fresh) {
-    // On schedule: the next sample is due one period after this one's slot; a stream that fell
-    // a period behind its schedule (slower than nominal, or a gap) is rescheduled from its stamp.
-    if (fresh || period_ <= 0.0 || stamp_s > next_due_ + period_) {
-      next_due_ = stamp_s + period_;
-    } else {
-      next_due_ += period_;
-    }
+  Verdict take(double stamp_s) {
     started_ = true;
     last_ = stamp_s;
     return Verdict::kTake;
@@ -78,7 +76,6 @@ class StreamGuard {
   double period_;
   bool started_ = false;
   double last_ = 0.0;
-  double next_due_ = 0.0;
   std::uint64_t stamp_back_ = 0, flood_ = 0, restarts_ = 0;
 };
 

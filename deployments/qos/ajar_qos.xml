@@ -19,6 +19,15 @@
                 of these topics must use this profile too: DDS matches no EXCLUSIVE writer with a
                 SHARED reader. The 50 ms deadline is also the failover: a reader whose owner
                 missed it takes the next strongest writer's samples.
+  sensor_owned, state_owned, camera_frame_owned  sensor, state and camera_frame with EXCLUSIVE
+                ownership, for a standby of the tactile driver (tactile/frame, tactile/features:
+                sensor_owned), of the camera (camera/frame: camera_frame_owned, camera/scan:
+                sensor_owned, camera/points: state_owned) or of the arm's outputs to the planner
+                side (arm/gripper_pose, arm/joint_states: state_owned). Not these drivers' defaults
+                (their readers, the planner's among them, default to the shared profiles): a
+                deployment that runs a standby binds them on both drivers and on every reader of
+                those topics (README "Swapping components and standby drivers"); a reader left
+                SHARED never matches, and in lockstep the world then waits for that pair for good.
   control       reliable, keep last 1, deadline 100 ms: 1 kHz arm state and torque commands
                 (reliable: in lockstep a lost sample would stall the world)
   command       reliable, keep last 1, deadline 500 ms, automatic liveliness lease 1 s: planner
@@ -94,6 +103,19 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
     </data_reader>
 
+    <data_writer profile_name="sensor_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="sensor_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_reader>
+
     <data_writer profile_name="sensor_network">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
@@ -164,6 +186,17 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
+    <data_writer profile_name="state_owned">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="state_owned">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
     <data_writer profile_name="event">
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
@@ -182,6 +215,21 @@
     <data_reader profile_name="camera_frame">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="camera_frame_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="camera_frame_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_reader>

@@ -256,6 +256,24 @@ if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND
   endforeach()
 endif()
 
+# A standby of the tactile driver (standby_tactile_test.cpp, kStandbyTactile): its outputs bound to
+# "sensor_owned" in the deployment; one door opening, with the e2e group.
+if(TARGET ajar_eval_observer AND TARGET ajar_planner AND TARGET ajar_monitor AND TARGET ajar_sim AND TARGET ajar_arm
+   AND TARGET ajar_tactile AND TARGET ajar_ft_sensor)
+  add_executable(standby_tactile_test standby_tactile_test.cpp)
+  target_link_libraries(standby_tactile_test PRIVATE ajar_runtime ajar_msgs ajar_eval_observer ajar_sim_observed_door
+    GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(standby_tactile_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(standby_tactile_test PRIVATE AJAR_SOURCE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}"
+    AJAR_BUILD_DIR_DEFAULT="${CMAKE_BINARY_DIR}")
+  add_dependencies(standby_tactile_test ajar ajar_planner ajar_monitor ajar_sim ajar_arm ajar_tactile ajar_ft_sensor)
+  add_test(NAME Standby.TheTactileDriverKilledMidPullItsStandbyTakesOverAndTheDoorOpens
+    COMMAND standby_tactile_test --gtest_filter=Standby.TheTactileDriverKilledMidPullItsStandbyTakesOverAndTheDoorOpens
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Standby.TheTactileDriverKilledMidPullItsStandbyTakesOverAndTheDoorOpens PROPERTIES
+    RESOURCE_LOCK ajar_e2e TIMEOUT 900 LABELS "e2e;swap")
+endif()
+
 # --- restart policy of `ajar launch` (issue 15): kLaunchRestart; seconds, with the integration tests.
 if(TARGET ajar_talker)
   ajar_add_gtest(launch_restart_test SOURCES launch_restart_test.cpp LABELS integration)

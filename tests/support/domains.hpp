@@ -132,10 +132,11 @@ inline constexpr int kTactileNonsense = 224;  // tactile_driver.pbtxt, --domain 
 inline constexpr int kArmNodeFlood = 225;     // arm_node.pbtxt, --domain 225: hw/arm/state at 10x
 inline constexpr int kCameraPipelineNonsense = 226;  // camera_bus.pbtxt, --domain 226: stamps back, a flood
 inline constexpr int kPerceptionNonsense = 227;      // perception_node.pbtxt, --domain 227: nonsense inputs
+inline constexpr int kStandbyTactile = 228;          // standby_tactile_test: the tactile driver killed, its standby on
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 73> kEntries{{
+inline constexpr std::array<Entry, 74> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -209,6 +210,7 @@ inline constexpr std::array<Entry, 73> kEntries{{
     {"arm state flood", kArmNodeFlood, 1, "arm_node_test"},
     {"camera stamps back and flood", kCameraPipelineNonsense, 1, "camera_pipeline_test"},
     {"perception nonsense inputs", kPerceptionNonsense, 1, "perception_node_test"},
+    {"standby tactile driver takes over", kStandbyTactile, 1, "standby_tactile_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

@@ -5,6 +5,11 @@
   Every profile exists as <data_writer> and <data_reader> of the same name.
 
   sensor        best effort, keep last 5, deadline 200 ms: 30-100 Hz sensor streams
+  sensor_network  sensor, but reliable (heartbeat every 50 ms): a sensor stream that crosses
+                hosts in lockstep (hw/gripper/state to the arm on another host). The lockstep
+                world waits until every reader has taken every sample; a best-effort sample lost
+                on the network (a cut, a full socket buffer) is never sent again and stalls the
+                world for good (seen: network_cut_test, 2026-12-24), a reliable one is repaired.
   sensor_1khz   best effort, keep last 20, deadline 50 ms: 1 kHz F/T
   sensor_1khz_owned  sensor_1khz with EXCLUSIVE ownership: the F/T driver's outputs (ft/wrench,
                 ft/wrench_world, ft/status). Of several drivers writing them (a primary and its
@@ -14,6 +19,15 @@
                 of these topics must use this profile too: DDS matches no EXCLUSIVE writer with a
                 SHARED reader. The 50 ms deadline is also the failover: a reader whose owner
                 missed it takes the next strongest writer's samples.
+  sensor_owned, state_owned, camera_frame_owned  sensor, state and camera_frame with EXCLUSIVE
+                ownership, for a standby of the tactile driver (tactile/frame, tactile/features:
+                sensor_owned), of the camera (camera/frame: camera_frame_owned, camera/scan:
+                sensor_owned, camera/points: state_owned) or of the arm's outputs to the planner
+                side (arm/gripper_pose, arm/joint_states: state_owned). Not these drivers' defaults
+                (their readers, the planner's among them, default to the shared profiles): a
+                deployment that runs a standby binds them on both drivers and on every reader of
+                those topics (README "Swapping components and standby drivers"); a reader left
+                SHARED never matches, and in lockstep the world then waits for that pair for good.
   control       reliable, keep last 1, deadline 100 ms: 1 kHz arm state and torque commands
                 (reliable: in lockstep a lost sample would stall the world)
   command       reliable, keep last 1, deadline 500 ms, automatic liveliness lease 1 s: planner
@@ -89,6 +103,31 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
     </data_reader>
 
+    <data_writer profile_name="sensor_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="sensor_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_reader>
+
+    <data_writer profile_name="sensor_network">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="sensor_network">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>RELIABLE</kind></reliability>
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos></topic>
+    </data_reader>
+
     <data_writer profile_name="sensor_1khz">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
@@ -147,6 +186,17 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
+    <data_writer profile_name="state_owned">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="state_owned">
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
     <data_writer profile_name="event">
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
@@ -165,6 +215,21 @@
     <data_reader profile_name="camera_frame">
       <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="camera_frame_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="camera_frame_owned">
+      <qos><durability><kind>VOLATILE</kind></durability><reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <ownership><kind>EXCLUSIVE</kind></ownership></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_reader>

@@ -125,13 +125,21 @@ inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglov
 inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
 inline constexpr int kBridgePlanner = 212;  // data/bridge_planner.pbtxt: the planner takes a goal from Foxglove
 inline constexpr int kBridgeBench = 213;    // tests/bench/bridge_forwarding.sh (bridge_live.pbtxt --domain 213)
-// Standby drivers and swaps (tests/integration/swap_standby_test.cpp), 220-229
+// Standby drivers and swaps (tests/integration/swap_standby_test.cpp), 220-221
 inline constexpr int kSwapStandby = 220;     // the F/T driver killed mid-pull, its standby takes over
 inline constexpr int kSwapPerception = 221;  // perception strategies swapped mid-task
+// Network cut, nonsense and floods, owned driver outputs (issue 15), 222-231
+inline constexpr int kNetworkCut = 222;     // network_cut_test: arm_pc's cable pulled mid-pull
+inline constexpr int kFtSensorFlood = 223;  // ft_sensor_driver.pbtxt, --domain 223: hw/ft/raw at 10x
+inline constexpr int kTactileNonsense = 224;  // tactile_driver.pbtxt, --domain 224: nonsense and a flood
+inline constexpr int kArmNodeFlood = 225;     // arm_node.pbtxt, --domain 225: hw/arm/state at 10x
+inline constexpr int kCameraPipelineNonsense = 226;  // camera_bus.pbtxt, --domain 226: stamps back, a flood
+inline constexpr int kPerceptionNonsense = 227;      // perception_node.pbtxt, --domain 227: nonsense inputs
+inline constexpr int kStandbyTactile = 228;          // standby_tactile_test: the tactile driver killed, its standby on
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 69> kEntries{{
+inline constexpr std::array<Entry, 76> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -201,6 +209,13 @@ inline constexpr std::array<Entry, 69> kEntries{{
     {"security: the default door, secure", kSecurityDoor, 1, "secure_door_e2e_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
+    {"network cut mid-task", kNetworkCut, 1, "network_cut_test"},
+    {"ft_sensor flood", kFtSensorFlood, 1, "ft_sensor_driver_test"},
+    {"tactile nonsense and flood", kTactileNonsense, 1, "tactile_driver_test"},
+    {"arm state flood", kArmNodeFlood, 1, "arm_node_test"},
+    {"camera stamps back and flood", kCameraPipelineNonsense, 1, "camera_pipeline_test"},
+    {"perception nonsense inputs", kPerceptionNonsense, 1, "perception_node_test"},
+    {"standby tactile driver takes over", kStandbyTactile, 1, "standby_tactile_test"},
 }};
 
 /// The index in kEntries of the entry whose domains hold `id`, or -1.

@@ -129,7 +129,6 @@ bool resolve_settings(const ajar::config::PlannerParameters& p, PlannerSettings&
             take(p.turn_slip_ratio(), "turn_slip_ratio", s.turn_slip_ratio, error) &&
             take(p.lever_follow_arc(), "lever_follow_arc", s.lever_follow_arc, error) &&
             take(p.lever_follow_ratio(), "lever_follow_ratio", s.lever_follow_ratio, error) &&
-            take(p.knob_path_chord(), "knob_path_chord", s.knob_path_chord, error) &&
             take(p.knob_steer_rate_deg(), "knob_steer_rate_deg", s.knob_steer_rate, error, kDeg) &&
             take(p.probe_force(), "probe_force", s.probe_force, error) &&
             take(p.probe_travel(), "probe_travel", s.probe_travel, error) &&

@@ -165,33 +165,31 @@ TEST(PullOp, AForceAlongTheMotionIsNoRefusal) {
 }
 
 // A grasped knob holds no torque about the vertical (K_rot 0: its two finger contacts pivot on
-// the round knob), so nothing but the handle's path tells the gripper's yaw from the door's. The
-// push starts with the gripper yawed 8 degrees off the knob's axis: past probe_travel its
-// approach axis is steered to the path and ends along the handle's arc, where unsteered it would
-// keep the 8 degrees (seen: 7 degrees past a knob door at 23, then 33 N sideways).
-double knob_push_yaw_error_deg(double steer_rate) {
+// the round knob), and a torque about the vertical on the sensor (1 N m, the arm's load)
+// turns the loops' gripper on. Past probe_travel a knob's grasped push keeps the heading it began
+// with; unheld, the loops turn it (seen: 37 degrees on a knob door at 23, the wrist then at the
+// latch-side jamb, 53 N sideways).
+double knob_push_heading_change_deg(double steer_rate) {
   GraspWorld w;
   w.opens_away = true;
   w.K_rot = 0.0;
   OpHarness h = holding(w, HandleType::kKnob);
   h.strategy = Strategy::kFtOnly;  // the tactile theta of GraspWorld would hold the yaw itself
   h.settings.knob_steer_rate = steer_rate;
-  const Pose yawed = rotate_in_world(h.ep, Eigen::Vector3d::UnitZ() * (8.0 * M_PI / 180.0));
-  h.ep = yawed;
-  w.X_WG = yawed;
-  w.R0 = yawed;
+  const Eigen::Vector3d z0 = h.ep.linear().col(2);
   PullOp op(h.settings, PullOp::Sense::kPush);
   OpResult r = OpResult::kRunning;
-  while (r == OpResult::kRunning && w.q < 0.4 && h.t < 60.0) r = h.step(w, op);
+  while (r == OpResult::kRunning && w.q < 0.4 && h.t < 60.0)
+    r = h.step(w, op, [](Inputs& in) { in.wrench->torque_W += 1.0 * Eigen::Vector3d::UnitZ(); });
   EXPECT_EQ(r, OpResult::kRunning) << h.status.reason;
-  EXPECT_GE(w.q, 0.4);
-  const Eigen::Vector3d z = h.ep.linear().col(2), t = w.tangent(w.q);
-  return std::abs(std::atan2(z.x() * t.y() - z.y() * t.x(), z.x() * t.x() + z.y() * t.y())) * 180.0 / M_PI;
+  EXPECT_GE(w.q, 0.4);  // the door went 23 degrees with the heading held
+  const Eigen::Vector3d z = h.ep.linear().col(2);
+  return std::abs(std::atan2(z0.x() * z.y() - z0.y() * z.x(), z0.x() * z.x() + z0.y() * z.y())) * 180.0 / M_PI;
 }
 
-TEST(PullOp, AKnobsGraspedPushIsSteeredAlongTheHandlesPath) {
-  EXPECT_LT(knob_push_yaw_error_deg(PlannerSettings{}.knob_steer_rate), 2.0);
-  EXPECT_GT(knob_push_yaw_error_deg(1e-9), 6.0);  // unsteered: the 8 degrees stay
+TEST(PullOp, AKnobsGraspedPushKeepsTheHeadingItBeganWith) {
+  EXPECT_LT(knob_push_heading_change_deg(PlannerSettings{}.knob_steer_rate), 0.5);
+  EXPECT_GT(knob_push_heading_change_deg(1e-9), 10.0);  // unheld: the loops turn it
 }
 
 }  // namespace

@@ -107,8 +107,6 @@ OpResult PullOp::pull(OpContext& c) {
     if (own_reference_) c.out.request_motion_reference = true;
     door_path_.reset(g.X_WG.translation());
     leaf_anchor_.reset();
-    chord_from_W_ = g.X_WG.translation();
-    knob_path_dir_.reset();
     stage_ = Stage::kPulling;
     return OpResult::kRunning;
   }
@@ -276,29 +274,31 @@ OpResult PullOp::pull(OpContext& c) {
   // Stop pulling when the equilibrium point runs away from a gripper that does not follow.
   const bool runaway = (c.ep.translation() - g.X_WG.translation()).norm() > s.pull_runaway_distance;
   const double speed = runaway ? 0.0 : sense_ == Sense::kPull ? s.pull_speed : -s.push_speed;
+  const Eigen::Vector3d z_before = c.ep.linear().col(2);
   c.ep = controller_.update(c.ep, g.X_WG, c.in.wrench, c.in.tactile, c.strategy, c.dt, speed);
-  if (knob && latch_clear) steer_to_knob_path(c);
+  if (knob && latch_clear && sense_ == Sense::kPush) hold_knob_push_heading(c, z_before);
   return OpResult::kRunning;
 }
 
-void PullOp::steer_to_knob_path(OpContext& c) {
-  const PlannerSettings& s = c.settings;
-  const Eigen::Vector3d p = c.gripper().X_WG.translation();
-  const Eigen::Vector2d chord = (p - chord_from_W_).head<2>();
-  if (chord.norm() >= s.knob_path_chord) {
-    knob_path_dir_ = chord.normalized();
-    chord_from_W_ = p;
-  }
-  if (!knob_path_dir_) return;
-  // The knob travels along its circle's tangent, the leaf's normal (5 degrees off it at most: the
-  // knob's standoff over the hinge's distance), whatever the grasp does.
-  const Eigen::Vector2d want = (sense_ == Sense::kPush ? 1.0 : -1.0) * *knob_path_dir_;
-  const Eigen::Vector3d z = c.ep.linear().col(2);
-  const Eigen::Vector2d have(z.x(), z.y());
-  if (have.norm() < 0.2) return;  // an approach axis near the vertical: no heading to steer
-  const double error = std::atan2(have.x() * want.y() - have.y() * want.x(), have.dot(want));
-  const double limit = s.knob_steer_rate * c.dt;
-  c.ep = rotate_in_world(c.ep, Eigen::Vector3d::UnitZ() * std::clamp(error, -limit, limit));
+namespace {
+// Signed turn about the vertical from the heading of a to that of b [rad]; 0 when either is
+// within about 12 degrees of the vertical.
+double heading_turn(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector2d pa(a.x(), a.y()), pb(b.x(), b.y());
+  if (pa.norm() < 0.2 || pb.norm() < 0.2) return 0.0;
+  return std::atan2(pa.x() * pb.y() - pa.y() * pb.x(), pa.dot(pb));
 }
+}  // namespace
+
+void PullOp::hold_knob_push_heading(OpContext& c, const Eigen::Vector3d& z_before) {
+  const PlannerSettings& s = c.settings;
+  // The loops' turn about the vertical in this step is taken back whole, and what turned before
+  // the latch was clear is turned back at knob_steer_rate.
+  const double loops_turn = heading_turn(z_before, c.ep.linear().col(2));
+  const double back = heading_turn(z_before, z0_W_);
+  const double limit = s.knob_steer_rate * c.dt;
+  c.ep = rotate_in_world(c.ep, Eigen::Vector3d::UnitZ() * (std::clamp(back, -limit, limit) - loops_turn));
+}
+
 
 }  // namespace ajar::planner

@@ -144,13 +144,12 @@ struct PlannerSettings {
   double lever_follow_ratio = 0.3;
   double unwind_speed = 0.05;  // [m/s] a refused lever's turn goes back at this (and turn_speed)
   // A grasped knob holds no torque about the vertical: its two finger contacts on a round knob
-  // pivot, so the loops cannot tell the gripper's yaw from the door's (seen on knob push doors:
-  // the gripper yawed 7 degrees past a door at 23, then 33 N sideways and the force stop, where
-  // a lever's bar keeps the yaw and its doors reached 38). Past probe_travel the approach axis is
-  // steered to the handle's path, the direction the TCP travelled over its last knob_path_chord,
-  // at up to knob_steer_rate.
-  double knob_path_chord = 0.02;                      // [m]
-  double knob_steer_rate = 10.0 * M_PI / 180.0;       // [rad/s]
+  // pivot, and the loops turned the gripper past the leaf (seen on knob push doors: 37 degrees on
+  // a door at 23, the wrist then at the latch-side jamb, 53 N sideways and the force stop, where
+  // a lever's grasp, nearer the hinge, reached 38). Past probe_travel a knob's grasped push keeps
+  // the approach axis's heading it began with, turned back at up to knob_steer_rate; the
+  // position loop gives way along the knob's arc.
+  double knob_steer_rate = 10.0 * M_PI / 180.0;  // [rad/s]
   // Check, retreat, retries.
   uint32_t motion_points = 20;
   double check_travel = 0.05;

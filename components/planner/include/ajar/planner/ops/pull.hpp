@@ -28,8 +28,8 @@
 // wrist comes closer to the shoulder than pull_keep_wrist_distance (base_follow_velocity); a
 // grasped push brings it after a wrist farther than push_max_wrist_distance, short of the door's
 // plane by base_door_clearance; up to base_follow_max, and it stops when the operation ends.
-// A knob's approach axis, past probe_travel, is steered to the direction of its measured path
-// (knob_path_chord, knob_steer_rate): the knob gives the loops no torque about the vertical.
+// A knob's grasped push, past probe_travel, keeps the heading of the approach axis it began with
+// (knob_steer_rate): the knob pivots in the fingers and the position loop follows its arc.
 // status.travel [m], status.angle [rad] since the pull began; status.object_kind.
 #pragma once
 
@@ -75,12 +75,9 @@ class PullOp {
     double chord = 0.0;  // [m] the TCP's horizontal distance from where the pull began, then
   };
   std::optional<LeafAnchor> leaf_anchor_;                // the door's angle goes on from it
-  Eigen::Vector3d chord_from_W_ = Eigen::Vector3d::Zero();  // [m] where the knob path's last chord began
-  std::optional<Eigen::Vector2d> knob_path_dir_;            // its horizontal direction (unit, W)
-
-  // Turns the equilibrium point about the vertical towards a knob's path (push: z_G along it;
-  // pull: against it), at most knob_steer_rate.
-  void steer_to_knob_path(OpContext& c);
+  // Keeps the heading the grasped push of a knob began with: the loops' turn about the vertical
+  // in this step (from z_before) undone, an earlier one turned back at most knob_steer_rate.
+  void hold_knob_push_heading(OpContext& c, const Eigen::Vector3d& z_before);
 
   OpResult pull(OpContext& c);
   void follow_with_base(OpContext& c);

@@ -73,3 +73,23 @@ if(TARGET ajar_cyclone_ros2_types)  # tests/integration's Cyclone DDS IDL types
     COMMAND bench_wrench_latency --samples 300 --rounds 1 --source-root ${CMAKE_SOURCE_DIR})
   set_tests_properties(bench_wrench_latency_smoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
+
+# --- soak (issue 16) -------------------------------------------------------------------------
+# build/bin/bench_soak [--seconds 600] [--warmup 120] [--json build/soak.json]: deployments/sim.pbtxt
+# through `ajar launch` for the warm-up plus --seconds of wall time: reliable samples written vs
+# received (a KEEP_ALL observer in the lockstep), every component's RSS, open descriptors and
+# threads from /proc, every topic's rate per sim second (run from the source root; domains kSoak,
+# kSoakSmoke in tests/support/domains.hpp). README "Soak".
+if(TARGET ajar_eval_observer AND TARGET ajar_sim AND TARGET ajar_planner)
+  add_executable(bench_soak soak/soak_main.cpp)
+  target_link_libraries(bench_soak PRIVATE ajar_eval_observer ajar_runtime ajar_msgs CLI11::CLI11)
+  add_dependencies(bench_soak ajar)
+  # Smoke (label bench): the whole deployment for 20 s + 40 s of wall time; asserts no reliable
+  # sample lost, the sensors' rates and that every component was measured (not the memory: a
+  # minute is warm-up). Both cores for a minute: alone with the e2e cases' lock.
+  add_test(NAME bench_soak_smoke
+    COMMAND bench_soak --smoke --warmup 20 --seconds 40 --interval 2
+            --bin-dir ${CMAKE_BINARY_DIR}/bin --json ${CMAKE_BINARY_DIR}/soak_smoke.json
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(bench_soak_smoke PROPERTIES LABELS bench TIMEOUT 300 RESOURCE_LOCK ajar_e2e)
+endif()

@@ -92,4 +92,6 @@ if(TARGET ajar_eval_observer AND TARGET ajar_sim AND TARGET ajar_planner)
             --bin-dir ${CMAKE_BINARY_DIR}/bin --json ${CMAKE_BINARY_DIR}/soak_smoke.json
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(bench_soak_smoke PROPERTIES LABELS bench TIMEOUT 300 RESOURCE_LOCK ajar_e2e)
+  # The count itself: a sample a reader never saw is counted lost, none when all arrived.
+  ajar_add_gtest(soak_count_test SOURCES soak/soak_count_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration bench)
 endif()

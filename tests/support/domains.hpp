@@ -120,6 +120,7 @@ inline constexpr int kSecurityDoor = 209;  // the default door opened with sim_s
 // Soak (tests/bench/soak/: bench_soak), 206-208
 inline constexpr int kSoak = 206;       // bench_soak's default: the 10-minute soak of deployments/sim.pbtxt
 inline constexpr int kSoakSmoke = 207;  // bench_soak_smoke (CTest, label bench)
+inline constexpr int kSoakCount = 208;  // soak_count_test: the reliable-sample count on one participant
 // Foxglove bridge (tests/integration/bridge_foxglove_test.cpp), 210-219
 inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglove client during a run
 inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
@@ -131,7 +132,7 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 69> kEntries{{
+inline constexpr std::array<Entry, 70> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -199,6 +200,7 @@ inline constexpr std::array<Entry, 69> kEntries{{
     {"security: the default door, secure", kSecurityDoor, 1, "secure_door_e2e_test"},
     {"soak benchmark", kSoak, 1, "bench_soak"},
     {"soak benchmark smoke", kSoakSmoke, 1, "bench_soak"},
+    {"soak reliable-sample count", kSoakCount, 1, "soak_count_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
 }};

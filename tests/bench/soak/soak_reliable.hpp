@@ -17,6 +17,7 @@
 // (`writers_changed`).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -57,9 +58,17 @@ class ReliableCount {
   explicit ReliableCount(std::string topic) : topic_(std::move(topic)) {}
   const std::string& topic() const { return topic_; }
 
+  /// A reader of the topic in a component (the soak's observer), profile kCountProfile.
   template <class PubSubT>
   void subscribe(runtime::NodeContext& ctx) {
     reader_ = ctx.make_reader<PubSubT>(topic_, kCountProfile, [this](const typename PubSubT::type&) { on_sample(); });
+  }
+  /// A reader on a bare participant with any profile, delivering while `gate` is true (tests).
+  template <class PubSubT>
+  std::shared_ptr<runtime::ReaderBase> subscribe(runtime::Participant& p, const std::string& profile,
+                                                 const std::atomic<bool>* gate) {
+    reader_ = p.make_reader<PubSubT>(topic_, profile, [this](const typename PubSubT::type&) { on_sample(); }, gate);
+    return reader_;
   }
 
   /// The state at the latest callback (the samples before it).

@@ -15,6 +15,8 @@
 //   capture without security and not found with it (the payload is AES-GCM encrypted).
 // - Tools: `ajar echo --deployment` of a secure deployment joins as ajar_tools and prints a
 //   secure planner's task/goal; without it, echo finds no writer.
+// - RecordAndPlay: `ajar record --deployment` records a secure planner's goal (as ajar_tools),
+//   `ajar play --deployment --identity planner` publishes it again to a secure reader.
 // - MissingKeys: a deployment whose keys are not made is refused with what to run.
 #include <arpa/inet.h>
 #include <linux/if_packet.h>
@@ -61,6 +63,7 @@ constexpr int kOtherCa = ajar::test::domain::kSecurityOtherCa;
 constexpr int kCapturePlain = ajar::test::domain::kSecurityCapturePlain;
 constexpr int kCaptureSecure = ajar::test::domain::kSecurityCaptureSecure;
 constexpr int kTools = ajar::test::domain::kSecurityTools;
+constexpr int kRecordPlay = ajar::test::domain::kSecurityRecordPlay;
 
 constexpr auto kMatchTimeout = 30s;   // authentication and discovery on a loaded 2-core machine
 constexpr double kPlannerStiffness = 1.0;
@@ -410,6 +413,44 @@ TEST_F(Security, ToolsJoinASecureDeploymentAsAjarTools) {
                                                  std::to_string(kTools), 60);
   EXPECT_EQ(blind.exit_code, 1) << blind.output;
   EXPECT_NE(blind.output.find("no writer"), std::string::npos) << blind.output;
+}
+
+// `ajar record --deployment` of a secure deployment records as ajar_tools; `ajar play
+// --deployment --identity planner` publishes the trace as the planner, and a secure reader
+// (perception's identity) takes it. Domain kSecurityRecordPlay.
+TEST_F(Security, RecordAndPlayJoinASecureDeployment) {
+  claim(kRecordPlay);
+  const Keys& k = keys();
+  const std::string file = (k.root / "record_play.pbtxt").string();
+  const std::string trace = (k.root / "secure_goal.mcap").string();
+  std::ofstream(file) << "name: \"record_play\"\ndomain_id: " << kRecordPlay << "\nqos_file: \"" << ajar::test::source_dir()
+                      << "/deployments/qos/ajar_qos.xml\"\nsecurity { keys_dir: \"" << k.deployment_keys.string()
+                      << "\" }\n";
+  const std::string ajar_bin = "env -u AJAR_KEYS_DIR " + ajar::test::bin("ajar");
+  {
+    auto planner = participant(kRecordPlay, "planner", identity(k.deployment_keys, "planner"));
+    auto writer = planner->make_writer<ajar::msg::TaskGoalPubSubType>("task/goal", "event");  // transient local
+    ajar::msg::TaskGoal goal;
+    goal.strategy("recorded-in-a-secure-run");
+    ASSERT_TRUE(writer->publish(goal));
+    // A fixed recording time: authentication and discovery take seconds on a loaded machine.
+    const auto rec = ajar::test::run_command(ajar_bin + " record task/goal --duration 20 -o " + trace + " --deployment " + file, 90);
+    ASSERT_EQ(rec.exit_code, 0) << rec.output;
+  }
+  const auto cat = ajar::test::run_command(ajar::test::bin("ajar") + " trace cat " + trace, 60);
+  EXPECT_EQ(cat.exit_code, 0) << cat.output;
+  ASSERT_NE(cat.output.find("recorded-in-a-secure-run"), std::string::npos) << "the recorder took no goal: " << cat.output;
+
+  std::atomic<int> played{0};
+  auto perception = participant(kRecordPlay, "perception", identity(k.deployment_keys, "perception"));
+  auto reader = perception->make_reader<ajar::msg::TaskGoalPubSubType>("task/goal", "event", [&](const ajar::msg::TaskGoal& g) {
+    if (g.strategy() == "recorded-in-a-secure-run") ++played;
+  });
+  const auto play = ajar::test::run_command(
+      ajar_bin + " play " + trace + " --wait-for-readers 30 --deployment " + file + " --identity planner", 90);
+  EXPECT_EQ(play.exit_code, 0) << play.output;
+  EXPECT_NE(play.output.find("played 1 messages"), std::string::npos) << play.output;
+  EXPECT_TRUE(wait_until([&] { return played.load() > 0; }, kMatchTimeout)) << "the played goal never reached perception";
 }
 
 TEST_F(Security, MissingKeysAreAClearError) {

@@ -78,6 +78,8 @@ inline constexpr int kFaultKillFirst = 52;     // fault_kill_test: one per compo
 inline constexpr int kFaultKillCount = 7;
 // perception
 inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
+// 61-64: issue 16's soak and sanitizer work
+inline constexpr int kSecurityRecordPlay = 61;  // security_test: ajar record / play of a secure deployment
 // planner
 inline constexpr int kPlannerNode = 70;        // data/planner_node.pbtxt
 inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
@@ -132,7 +134,7 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 70> kEntries{{
+inline constexpr std::array<Entry, 71> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -201,6 +203,7 @@ inline constexpr std::array<Entry, 70> kEntries{{
     {"soak benchmark", kSoak, 1, "bench_soak"},
     {"soak benchmark smoke", kSoakSmoke, 1, "bench_soak"},
     {"soak reliable-sample count", kSoakCount, 1, "soak_count_test"},
+    {"security: ajar record and play join a secure deployment", kSecurityRecordPlay, 1, "security_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
 }};

@@ -11,8 +11,11 @@
 #include <sstream>
 #include <thread>
 
+#include "ajar/runtime/config.hpp"
 #include "ajar/runtime/graph.hpp"
+#include "ajar/runtime/network.hpp"
 #include "ajar/runtime/participant.hpp"
+#include "ajar/runtime/security.hpp"
 #include "ajar/trace/cli.hpp"
 #include "ajar/trace/mcap_reader.hpp"
 #include "ajar/trace/player.hpp"
@@ -52,12 +55,40 @@ int default_domain() {
 
 struct BusArgs {
   int domain = default_domain();
+  bool domain_given = false;
   std::string qos_file;
+  // --deployment: join that deployment as its components do (domain, QoS file, hosts' transports,
+  // DDS-Security with the keys of `identity`; README "Security (DDS-Security)").
+  std::string deployment;
+  std::string host;
+  std::string identity;
 };
 
 void add_bus_options(CLI::App* app, BusArgs& bus) {
-  app->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0)");
+  app->add_option("--domain", bus.domain, "DDS domain (default $AJAR_DOMAIN or 0, or the deployment's)")
+      ->each([&bus](const std::string&) { bus.domain_given = true; });
   app->add_option("--qos-file", bus.qos_file, "Fast DDS XML profiles to load (e.g. deployments/qos/ajar_qos.xml)");
+  app->add_option("--deployment", bus.deployment,
+                  "join this deployment: its domain, QoS file, transports and (secure) keys");
+  app->add_option("--host", bus.host, "with --deployment: the host of a multi-host deployment this runs on");
+}
+
+// The participant's network plan from --deployment (nothing without it); fills in the domain and
+// the QoS file the deployment names unless given. Throws runtime::ConfigError.
+runtime::NetworkPlan join_deployment(BusArgs& bus, const std::string& default_identity) {
+  runtime::NetworkPlan plan;
+  if (bus.deployment.empty()) return plan;
+  const auto d = runtime::load_deployment(bus.deployment);
+  if (runtime::is_multi_host(d) && bus.host.empty()) {
+    throw runtime::ConfigError(bus.deployment + ": a multi-host deployment: name the host this runs on (--host NAME)");
+  }
+  plan = runtime::network_plan(d, bus.host, bus.deployment);
+  plan.security = runtime::security_plan(d, bus.identity.empty() ? default_identity : bus.identity, bus.deployment);
+  if (!bus.domain_given) bus.domain = static_cast<int>(d.domain_id());
+  if (bus.qos_file.empty() && !d.qos_file().empty()) bus.qos_file = runtime::resolve_relative_to(bus.deployment, d.qos_file());
+  // A tool sees the whole graph over a Discovery Server, as `ajar topics` does.
+  if (plan.discovery == runtime::NetworkPlan::Discovery::kClient) plan.discovery = runtime::NetworkPlan::Discovery::kSuperClient;
+  return plan;
 }
 
 [[noreturn]] void exit_with(int code) { throw CLI::RuntimeError(code); }
@@ -67,6 +98,9 @@ int guarded(const std::function<int()>& body) {
     return body();
   } catch (const TraceError& e) {
     std::cerr << "ajar: " << e.what() << "\n";
+    return 2;
+  } catch (const runtime::ConfigError& e) {
+    std::cerr << e.what() << (std::string(e.what()).empty() || std::string(e.what()).back() != '\n' ? "\n" : "");
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "ajar: " << e.what() << "\n";
@@ -85,7 +119,7 @@ struct RecordArgs {
   BusArgs bus;
 };
 
-int record(const RecordArgs& a) {
+int record(RecordArgs a) {
   if (!a.all && a.topics.empty()) {
     std::cerr << "ajar record: give topics to record, or --all\n";
     return 2;
@@ -97,13 +131,16 @@ int record(const RecordArgs& a) {
   o.exclude = a.exclude;
   o.writer.compression = compression_from_name(a.compression == "none" ? "" : a.compression);
   o.writer.chunk_size = a.chunk_size;
+  // On a secure deployment the recorder reads as the read-only tools' identity.
+  const runtime::NetworkPlan plan = join_deployment(a.bus, runtime::kToolsIdentity);
   StopSignals signals;
   runtime::ParticipantOptions po;
   po.domain_id = static_cast<uint32_t>(a.bus.domain);
   po.qos_file = a.bus.qos_file;
   po.name = "ajar_record";
+  po.network = plan;
   runtime::Participant participant(po);
-  runtime::GraphMonitor graph(static_cast<uint32_t>(a.bus.domain), "ajar_record_graph");
+  runtime::GraphMonitor graph(static_cast<uint32_t>(a.bus.domain), "ajar_record_graph", plan);
   Recorder recorder(participant, graph, o);
   const auto start = std::chrono::steady_clock::now();
   std::cerr << "recording to " << a.output << " (domain " << a.bus.domain << "); Ctrl-C to stop\n";
@@ -136,7 +173,7 @@ struct PlayArgs {
   BusArgs bus;
 };
 
-int play(const PlayArgs& a) {
+int play(PlayArgs a) {
   if (a.rate < 0) {
     std::cerr << "ajar play: --rate must be >= 0 (0 = as fast as readers take it)\n";
     return 2;
@@ -157,10 +194,14 @@ int play(const PlayArgs& a) {
   if (a.realtime && !try_realtime_priority()) {
     std::cerr << "warning: --realtime: cannot use SCHED_FIFO (needs root or CAP_SYS_NICE); timing may jitter\n";
   }
+  // On a secure deployment the player writes as --identity: one whose permissions allow the
+  // trace's topics (the tools' identity publishes nothing).
+  const runtime::NetworkPlan plan = join_deployment(a.bus, runtime::kToolsIdentity);
   runtime::ParticipantOptions po;
   po.domain_id = static_cast<uint32_t>(a.bus.domain);
   po.qos_file = a.bus.qos_file;
   po.name = "ajar_play";
+  po.network = plan;
   runtime::Participant participant(po);
   Player player(participant, trace, o);
   if (a.wait_s > 0 && !player.wait_for_readers(std::chrono::milliseconds(static_cast<int64_t>(a.wait_s * 1000)))) {
@@ -204,6 +245,8 @@ void add_cli_verbs(CLI::App& app) {
   p->add_flag("--verify-crc", pl->verify_crc, "check chunk CRCs while replaying (`ajar trace check` checks a whole file)");
   p->add_flag("--realtime", pl->realtime, "publish from SCHED_FIFO threads (root): sub-ms timing on a busy machine");
   add_bus_options(p, pl->bus);
+  p->add_option("--identity", pl->bus.identity,
+                "with a secure --deployment: the identity (keys) to publish as, e.g. sim for hw/* topics");
   p->callback([pl] { if (int c = guarded([&] { return play(*pl); })) exit_with(c); });
 
   auto* t = app.add_subcommand("trace", "look into MCAP traces: info, cat, check");

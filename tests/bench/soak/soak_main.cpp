@@ -335,7 +335,8 @@ int run(const Options& o) {
   }
   const double wall = since();
   const std::string load_end = load_average();
-  observer.finish();
+  const ajar::eval::RunRecord record = observer.finish();
+  const auto* verdict = record.final_event();
   const int launch_code = launch.stop();
   (void)launch_code;
 
@@ -440,6 +441,8 @@ int run(const Options& o) {
 
   std::cout << "bench_soak: " << number(wall) << " s wall, " << number(sim_run) << " s of sim time measured (RTF "
             << number(o.seconds > 0 ? sim_run / o.seconds : 0) << "), load " << load_start << " -> " << load_end << "\n";
+  std::cout << "  task: outcome '" << record.outcome << "', " << record.events.size() << " task/event samples"
+            << (verdict ? ", final at " + number(ajar::eval::seconds(verdict->header().stamp())) + " s of sim time" : "") << "\n";
   std::cout << "  reliable samples after the warm-up: " << total_written << " written, " << total_lost << " lost\n";
   for (const auto& s : series) {
     if (s.samples.size() < 2 || s.warm_index + 1 >= s.samples.size()) continue;

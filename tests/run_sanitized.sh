@@ -33,7 +33,7 @@ cmake --build build-asan -j"$jobs" --target "${targets[@]}"
 # halt_on_error: the first finding fails the test. Leaks: see ASAN_OPTIONS below.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-# gtest_discover_tests lists only the executables built above; tests of other kinds (add_test:
-# fuzz corpora, the package test, the soak smoke) would name binaries that are not there.
+# gtest_discover_tests lists only the executables built above; the tests added by add_test (the
+# package test, the npm trace reader, the distributed launches) name binaries not built here.
 exec ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 600 -L "unit|integration" \
-  -E "^(package_outside_project|security_topics_match_code)$" "$@"
+  -E "^(package_outside_project|trace_npm_mcap_core_test|Distributed\..*)$" "$@"

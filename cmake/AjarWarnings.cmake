@@ -11,6 +11,21 @@ option(AJAR_WERROR "warnings are errors in ajar's own code (tests/run.sh and CI)
 if(AJAR_WERROR)
   target_compile_options(ajar_warnings INTERFACE -Werror)
 endif()
+# What ajar's own code needs under -DAJAR_SANITIZE=ON (this target reaches exactly that code):
+# - GCC's -Wmaybe-uninitialized gives false positives on the sanitizers' instrumentation (GCC's
+#   manual says so): libstdc++'s own <regex> failed -Werror in domains_registry_test. Off there
+#   only; the plain build keeps it.
+# - Eigen allocates with its own "handmade" aligned malloc when __SANITIZE_ADDRESS__ is defined
+#   (Eigen/src/Core/util/Memory.h), and with plain malloc otherwise, as Debian's KDL and PCL were
+#   built: a KDL::JntArray that KDL's ChainIkSolverPos_LMA allocated and ajar's inlined Eigen code
+#   resized was freed as a handmade block, a heap-buffer-overflow in every IK test (2026-12-24).
+#   glibc's and ASan's malloc both return 16-byte-aligned blocks on x86-64, so the plain
+#   allocator is right here too, and one allocator for all of ajar's code keeps its inline Eigen
+#   functions the same in every object (generated code includes no Eigen).
+if(AJAR_SANITIZE)
+  target_compile_options(ajar_warnings INTERFACE -Wno-maybe-uninitialized)
+  target_compile_definitions(ajar_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 
 # Links ajar_warnings into every compiled target defined in `dir` and its subfolders (idl/ skipped). Called once
 # at the end of the top-level CMakeLists.txt, so the parts' CMakeLists.txt need not name it.

@@ -22,7 +22,13 @@ fi
 # The first run includes the fuzz targets (tests/fuzz): label fuzz (seeds, committed regression
 # inputs, deterministic corruptions) and, when clang's libFuzzer links, label fuzz_live (each
 # target fuzzed for AJAR_FUZZ_SECONDS, 15 s).
+# Last, the sanitizer stage (tests/run_sanitized.sh, issue 16): a second build tree, build-asan/,
+# with ASan and UBSan, of the unit tests and the in-process integration tests (its header says
+# which), and those tests run. AJAR_SKIP_SANITIZED=1 leaves it out (a quick local run).
 status=0
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 -LE e2e || status=$?
 ctest --test-dir build --output-on-failure --timeout 1500 -L e2e -E KnownIssues || status=$?
+if [ "${AJAR_SKIP_SANITIZED:-0}" != 1 ]; then
+  tests/run_sanitized.sh || status=$?
+fi
 exit "$status"

@@ -30,8 +30,12 @@ targets=(
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAJAR_TESTS=ON -DAJAR_PARTS="" -DAJAR_WERROR=ON \
   -DAJAR_SANITIZE=ON
 cmake --build build-asan -j"$jobs" --target "${targets[@]}"
-# halt_on_error: the first finding fails the test. Leaks: see ASAN_OPTIONS below.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1}"
+# halt_on_error: the first finding fails the test; leaks are checked at exit.
+# new_delete_type_mismatch=0: Fast DDS 2.9.1 itself (not instrumented) deletes a statistics
+# object of its RTPSReader / RTPSWriter through a pointer to a smaller type (~RTPSReader,
+# ~RTPSWriter: 64 or 88 bytes allocated, 56 deleted), at every endpoint's deletion; seen in every
+# DDS test here (2026-12-24). Not ajar's code; the check is off so the tests reach ajar's.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:strict_string_checks=1:new_delete_type_mismatch=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # gtest_discover_tests lists only the executables built above; the tests added by add_test (the
 # package test, the npm trace reader, the distributed launches) name binaries not built here.

@@ -10,7 +10,7 @@
 # integration tests that run inside their own process (the runtime's reader, lockstep and data
 # sharing, the planner-monitor contract, the soak count). The integration tests that start
 # component binaries would need every binary sanitized too: a full second build, which does not
-# fit CI's time on two cores (README "Soak and sanitizers" has the measured costs).
+# fit CI's time on two cores (README "Soak", "The sanitizer build": the measured costs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1

@@ -80,6 +80,7 @@ inline constexpr int kFaultKillCount = 7;
 inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
 // 61-64: issue 16's soak and sanitizer work
 inline constexpr int kSecurityRecordPlay = 61;  // security_test: ajar record / play of a secure deployment
+inline constexpr int kSoakCountLoss = 62;       // soak_count_test: the case that loses samples
 // planner
 inline constexpr int kPlannerNode = 70;        // data/planner_node.pbtxt
 inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
@@ -134,7 +135,7 @@ inline constexpr int kSwapPerception = 221;  // perception strategies swapped mi
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 71> kEntries{{
+inline constexpr std::array<Entry, 72> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -203,6 +204,7 @@ inline constexpr std::array<Entry, 71> kEntries{{
     {"soak benchmark", kSoak, 1, "bench_soak"},
     {"soak benchmark smoke", kSoakSmoke, 1, "bench_soak"},
     {"soak reliable-sample count", kSoakCount, 1, "soak_count_test"},
+    {"soak reliable-sample count, samples lost", kSoakCountLoss, 1, "soak_count_test"},
     {"security: ajar record and play join a secure deployment", kSecurityRecordPlay, 1, "security_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},

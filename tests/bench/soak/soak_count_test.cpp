@@ -1,6 +1,6 @@
-// The soak's reliable-sample count (soak_reliable.hpp) on one participant (domain kSoakCount): it
-// counts a sample the reader never saw as lost, and none when every sample arrived. The reader's
-// gate (a component's lifecycle) is closed while the writer writes a burst, so the reader's
+// The soak's reliable-sample count (soak_reliable.hpp) on one participant (domains kSoakCount,
+// kSoakCountLoss): it counts a sample the reader never saw as lost, and none when every sample
+// arrived. The reader's gate (a component's lifecycle) is closed while the writer writes a burst, so the reader's
 // history decides: KEEP_LAST 1 ("state") keeps only the newest of the burst, keep last 100
 // ("event") all of it. The writer is "event" (reliable, keep last 100), so it never drops one.
 #include <gtest/gtest.h>
@@ -22,10 +22,11 @@ using ajar::soak::ReliableCount;
 
 // One sample with the gate open (mark a at its callback), a burst of `burst` with it closed, the gate opened, one
 // more sample (mark b): what ReliableCount makes of it with `reader_profile`.
-ReliableCount::Figures burst_through(const std::string& reader_profile, int burst) {
-  ajar::test::domain::Claim claim(ajar::test::domain::kSoakCount);
+// Each case has its own domain (CTest runs them in parallel).
+ReliableCount::Figures burst_through(int domain, const std::string& reader_profile, int burst) {
+  ajar::test::domain::Claim claim(domain);
   EXPECT_TRUE(claim.ok()) << claim.error();
-  auto p = ajar::test::test_participant(ajar::test::domain::kSoakCount, "soak_count_test");
+  auto p = ajar::test::test_participant(static_cast<uint32_t>(domain), "soak_count_test");
   auto writer = p->make_writer<ajar::msg::TaskGoalPubSubType>("test/soak_count", "event");
   std::atomic<bool> gate{true};
   ReliableCount count("test/soak_count");
@@ -64,7 +65,7 @@ ReliableCount::Figures burst_through(const std::string& reader_profile, int burs
 }
 
 TEST(SoakCount, EverySampleOfABurstArrivedNoneLost) {
-  const auto f = burst_through("event", 50);
+  const auto f = burst_through(ajar::test::domain::kSoakCount, "event", 50);
   EXPECT_EQ(f.written, 51u);
   EXPECT_EQ(f.received, 51u);
   EXPECT_EQ(f.lost, 0);
@@ -73,7 +74,7 @@ TEST(SoakCount, EverySampleOfABurstArrivedNoneLost) {
 }
 
 TEST(SoakCount, SamplesReplacedInAKeepLastOneHistoryAreCountedLost) {
-  const auto f = burst_through("state", 50);
+  const auto f = burst_through(ajar::test::domain::kSoakCountLoss, "state", 50);
   // The reader kept only the burst's newest: of the first and the 50, it saw the first and that one.
   EXPECT_EQ(f.written, 51u);
   EXPECT_EQ(f.received, 2u);

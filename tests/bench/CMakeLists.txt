@@ -80,18 +80,26 @@ endif()
 # received (a KEEP_ALL observer in the lockstep), every component's RSS, open descriptors and
 # threads from /proc, every topic's rate per sim second (run from the source root; domains kSoak,
 # kSoakSmoke in tests/support/domains.hpp). README "Soak".
-if(TARGET ajar_eval_observer AND TARGET ajar_sim AND TARGET ajar_planner)
+set(ajar_soak_binaries ajar ajar_sim ajar_arm ajar_tactile ajar_ft_sensor ajar_camera ajar_perception ajar_planner
+    ajar_monitor)
+set(ajar_soak_built TRUE)
+foreach(t ajar_eval_observer ${ajar_soak_binaries})
+  if(NOT TARGET ${t})
+    set(ajar_soak_built FALSE)
+  endif()
+endforeach()
+if(ajar_soak_built)
   add_executable(bench_soak soak/soak_main.cpp)
   target_link_libraries(bench_soak PRIVATE ajar_eval_observer ajar_runtime ajar_msgs CLI11::CLI11)
-  add_dependencies(bench_soak ajar)
-  # Smoke (label bench): the whole deployment for 20 s + 40 s of wall time; asserts no reliable
-  # sample lost, the sensors' rates and that every component was measured (not the memory: a
-  # minute is warm-up). Both cores for a minute: alone with the e2e cases' lock.
+  add_dependencies(bench_soak ${ajar_soak_binaries})
+  # Smoke (labels bench and e2e): the whole deployment for 20 s + 40 s of wall time; asserts no
+  # reliable sample lost, the sensors' rates and that every component was measured (not the
+  # memory: a minute is warm-up). Both cores for a minute: in tests/run.sh's serial e2e stage.
   add_test(NAME bench_soak_smoke
     COMMAND bench_soak --smoke --warmup 20 --seconds 40 --interval 2
             --bin-dir ${CMAKE_BINARY_DIR}/bin --json ${CMAKE_BINARY_DIR}/soak_smoke.json
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(bench_soak_smoke PROPERTIES LABELS bench TIMEOUT 300 RESOURCE_LOCK ajar_e2e)
+  set_tests_properties(bench_soak_smoke PROPERTIES LABELS "bench;e2e" TIMEOUT 300 RESOURCE_LOCK ajar_e2e)
   # The count itself: a sample a reader never saw is counted lost, none when all arrived.
   ajar_add_gtest(soak_count_test SOURCES soak/soak_count_test.cpp LIBS ajar_runtime ajar_msgs LABELS integration bench)
 endif()

@@ -428,7 +428,10 @@ int run(const Options& o) {
        << ",\n  \"wall_s\": " << number(wall) << ",\n  \"sim_s_measured\": " << number(sim_run)
        << ",\n  \"sim_s_at_warmup\": " << number(sim_a) << ",\n  \"rtf\": " << number(o.seconds > 0 ? sim_run / o.seconds : 0)
        << ",\n  \"nproc\": " << std::thread::hardware_concurrency() << ",\n  \"loadavg_start\": " << json_string(load_start)
-       << ",\n  \"loadavg_end\": " << json_string(load_end) << ",\n  \"max_rss_growth_pct\": " << number(o.max_rss_growth)
+       << ",\n  \"loadavg_end\": " << json_string(load_end) << ",\n  \"task_outcome\": " << json_string(record.outcome)
+       << ",\n  \"task_events\": " << record.events.size() << ",\n  \"final_event_kind\": " << (verdict ? verdict->kind() : -1)
+       << ",\n  \"final_event_sim_s\": " << (verdict ? number(ajar::eval::seconds(verdict->header().stamp())) : std::string("null"))
+       << ",\n  \"max_rss_growth_pct\": " << number(o.max_rss_growth)
        << ",\n  \"reliable_written\": " << total_written << ",\n  \"reliable_lost\": " << total_lost
        << ",\n  \"pass\": " << (pass ? "true" : "false") << ",\n  \"problems\": [";
   for (size_t i = 0; i < problems.size(); ++i) json << (i ? ", " : "") << json_string(problems[i]);

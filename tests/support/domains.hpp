@@ -78,6 +78,9 @@ inline constexpr int kFaultKillFirst = 52;     // fault_kill_test: one per compo
 inline constexpr int kFaultKillCount = 7;
 // perception
 inline constexpr int kPerceptionNode = 60;     // data/perception_node.pbtxt
+// 61-64: issue 16's soak and sanitizer work
+inline constexpr int kSecurityRecordPlay = 61;  // security_test: ajar record / play of a secure deployment
+inline constexpr int kSoakCountLoss = 62;       // soak_count_test: the case that loses samples
 // planner
 inline constexpr int kPlannerNode = 70;        // data/planner_node.pbtxt
 inline constexpr int kPlannerExit = 71;        // data/planner_exit.pbtxt
@@ -120,6 +123,10 @@ inline constexpr int kSecurityCapturePlain = 203;
 inline constexpr int kSecurityCaptureSecure = 204;
 inline constexpr int kSecurityTools = 205;
 inline constexpr int kSecurityDoor = 209;  // the default door opened with sim_secure.pbtxt
+// Soak (tests/bench/soak/: bench_soak), 206-208
+inline constexpr int kSoak = 206;       // bench_soak's default: the 10-minute soak of deployments/sim.pbtxt
+inline constexpr int kSoakSmoke = 207;  // bench_soak_smoke (CTest, label bench)
+inline constexpr int kSoakCount = 208;  // soak_count_test: the reliable-sample count on one participant
 // Foxglove bridge (tests/integration/bridge_foxglove_test.cpp), 210-219
 inline constexpr int kBridgeLive = 210;     // data/bridge_live.pbtxt: a Foxglove client during a run
 inline constexpr int kBridgeRefusal = 211;  // `ajar bridge --publish arm/...` refused at start (never joins)
@@ -139,7 +146,7 @@ inline constexpr int kStandbyTactile = 228;          // standby_tactile_test: th
 
 inline constexpr int kMaxDomain = 232;  // the highest domain Fast DDS's default port mapping allows
 
-inline constexpr std::array<Entry, 76> kEntries{{
+inline constexpr std::array<Entry, 81> kEntries{{
     {"foundation talk", kFoundationTalk, 1, "foundation_launch_test", "foundation_talk.pbtxt"},
     {"foundation QoS mismatch", kFoundationQosMismatch, 1, "foundation_launch_test", "foundation_qos_mismatch.pbtxt"},
     {"foundation typo", kFoundationTypo, 1, "foundation_launch_test", "foundation_typo.pbtxt"},
@@ -207,6 +214,11 @@ inline constexpr std::array<Entry, 76> kEntries{{
     {"security: capture with security", kSecurityCaptureSecure, 1, "security_test"},
     {"security: tools join as ajar_tools", kSecurityTools, 1, "security_test"},
     {"security: the default door, secure", kSecurityDoor, 1, "secure_door_e2e_test"},
+    {"soak benchmark", kSoak, 1, "bench_soak"},
+    {"soak benchmark smoke", kSoakSmoke, 1, "bench_soak"},
+    {"soak reliable-sample count", kSoakCount, 1, "soak_count_test"},
+    {"soak reliable-sample count, samples lost", kSoakCountLoss, 1, "soak_count_test"},
+    {"security: ajar record and play join a secure deployment", kSecurityRecordPlay, 1, "security_test"},
     {"standby F/T driver takes over", kSwapStandby, 1, "swap_standby_test"},
     {"perception swapped mid-task", kSwapPerception, 1, "swap_standby_test"},
     {"network cut mid-task", kNetworkCut, 1, "network_cut_test"},

@@ -105,6 +105,7 @@ if(ajar_deployment_built)
             --source-root ${CMAKE_SOURCE_DIR} --ajar $<TARGET_FILE:ajar>)
   set_tests_properties(bench_control_loop_smoke bench_deployment_resources_smoke
     PROPERTIES LABELS "bench;e2e" RESOURCE_LOCK ajar_e2e TIMEOUT 400)
+endif()
 
 # --- soak (issue 16) -------------------------------------------------------------------------
 # build/bin/bench_soak [--seconds 600] [--warmup 120] [--json build/soak.json]: deployments/sim.pbtxt

@@ -299,13 +299,11 @@ const std::map<std::string, std::string>& camera_known_issues() {
       // Measured 2026-12-24 (36b88ad): blocked (BLOCKED at 18.0 s, the door stopped at 0.250 rad,
       // 29.0 N) and lever_pull_tactile_only (SUCCESS at 28.8 s, 0.593 rad, 24.6 N) pass since and
       // are Worlds cases again; so is slippery since 2026-12-21.
-      // Measured 2026-12-24 on 35b635d: perception's fixture now says drawer, so the pull is a
-      // drawer's; before (36b88ad) the pull took it for a lever's door and went on to the end stop
-      // (BLOCKED at 25.6 s, the drawer truly out 0.329 m, 27.3 N).
-      {"drawer", "PARTIAL at 55.9 s, the drawer out 0.083 m at most, 7.5 N, three SLIPs in the pull: the camera's "
-                 "bar is taken for a lever, its grasped 'turn' twists the gripper on a bar that does not turn, "
-                 "and the turn held until probe_travel keeps the twisted grasp, which slips (a turn that the "
-                 "gripper's measured rotation does not confirm is not yet told from a lever's)"},
+      // Measured 2026-12-24 (583e599): the drawer through the camera passes (SUCCESS at 34.2 s,
+      // the drawer out 0.277 m, 7.3 N) and is a Worlds case again: its bar, taken for a lever,
+      // refuses both turns (the gripper twists round it in place) and is pulled as a fixed handle
+      // from the same grasp. Before (35b635d) the held "turn" twisted the grasp and it slipped:
+      // PARTIAL, 0.083 m.
   };
   return issues;
 }

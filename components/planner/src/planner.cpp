@@ -88,7 +88,11 @@ void Planner::mistake(double now, const std::string& reason, bool next_variant) 
 bool Planner::refused(const Variant& v) const {
   const bool turns = std::find(v.ops.begin(), v.ops.end(), task::Operation::kRotateKnob) != v.ops.end() ||
                      std::find(v.ops.begin(), v.ops.end(), task::Operation::kRotateLever) != v.ops.end();
-  return turns && std::find(refused_sides_.begin(), refused_sides_.end(), v.side) != refused_sides_.end();
+  return turns && side_refused(v.side);
+}
+
+bool Planner::side_refused(Side side) const {
+  return std::find(refused_sides_.begin(), refused_sides_.end(), side) != refused_sides_.end();
 }
 
 std::size_t Planner::next_variant_after(std::size_t i) const {
@@ -103,14 +107,11 @@ bool Planner::lever_locked() const {
   // a locked lever door refused at 21 and 26 N, then pushed by the hook and twist, whose arm in
   // the scan read as motion, and ended PARTIAL).
   if (door_.type != HandleType::kLever) return false;
-  const auto refused_side = [this](Side side) {
-    return std::find(refused_sides_.begin(), refused_sides_.end(), side) != refused_sides_.end();
-  };
   const auto unmoved = [this](Direction d, Side side) {
     return std::find(unmoved_.begin(), unmoved_.end(), task::VariantId{d, side}) != unmoved_.end();
   };
   for (const auto& [turns, refused] : {std::pair{Side::kDown, Side::kUp}, std::pair{Side::kUp, Side::kDown}}) {
-    if (refused_side(refused) && !refused_side(turns) && unmoved(Direction::kPull, turns) &&
+    if (side_refused(refused) && !side_refused(turns) && unmoved(Direction::kPull, turns) &&
         unmoved(Direction::kPush, turns))
       return true;
   }
@@ -132,10 +133,7 @@ void Planner::turn_refused(double now, const std::string& reason) {
     start_retreat(now, After::kFail, Outcome::kLocked, reason + "; " + lever_locked_reason());
     return;
   }
-  const auto was_refused = [this](Side side) {
-    return std::find(refused_sides_.begin(), refused_sides_.end(), side) != refused_sides_.end();
-  };
-  if (door_.type == HandleType::kLever && was_refused(Side::kDown) && was_refused(Side::kUp)) {
+  if (door_.type == HandleType::kLever && side_refused(Side::kDown) && side_refused(Side::kUp)) {
     // A "lever" that turns neither way is a handle that does not turn: a bar seen with a mount at
     // one end (seen: a drawer's bar, both "turns" twisting the gripper round it). What is left of
     // the pattern is a fixed handle's, grasped and pulled or pushed as it is; later looks that

@@ -116,6 +116,7 @@ class Planner {
   bool lever_locked() const;
   std::string lever_locked_reason() const;
   bool refused(const Variant& v) const;
+  bool side_refused(task::Side side) const;  // a turn of this sense was refused in this task
   // The first variant after index i that is not refused; variants_.size() when none is left.
   std::size_t next_variant_after(std::size_t i) const;
   void turn_refused(double now, const std::string& reason);
